@@ -1,0 +1,40 @@
+// Writing files so that a reader never sees a half-written one and nothing a user has is lost.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace flyer {
+
+/// Writes `contents` to `path` through a temporary file in the same directory, then renames it
+/// into place. On failure the temporary file is removed, any existing `path` is left as it was,
+/// and an InputError names the path.
+void write_file_atomically(const std::filesystem::path& path, std::string_view contents);
+
+/// Reads a whole file; throws InputError naming the path when it cannot be read.
+std::string read_file(const std::filesystem::path& path);
+
+/// A temporary sibling of `path` for a writer that streams its output (MP4 encoders, large
+/// recordings): call commit() to rename it onto `path`; destruction without commit removes it.
+class PendingFile {
+ public:
+  explicit PendingFile(std::filesystem::path path);
+  ~PendingFile();
+  PendingFile(const PendingFile&) = delete;
+  PendingFile& operator=(const PendingFile&) = delete;
+
+  /// The temporary path to write to.
+  const std::filesystem::path& temp_path() const { return temp_; }
+  /// The final path.
+  const std::filesystem::path& path() const { return path_; }
+  /// Renames the temporary file onto the final path; throws InputError on failure.
+  void commit();
+
+ private:
+  std::filesystem::path path_;
+  std::filesystem::path temp_;
+  bool committed_ = false;
+};
+
+}  // namespace flyer

@@ -1,0 +1,111 @@
+#include "flight.h"
+
+#include <algorithm>
+
+#include "genome_io.h"
+
+namespace flyer {
+
+FlightRecording start_recording(const CreatureModel& model, const SimOptions& options) {
+  FlightRecording r;
+  r.genome = genome_to_json(model.genome);
+  r.species_text = species_to_text(model.species);
+  r.options = sim_options_to_json(options);
+  r.name = model.genome.name;
+  r.species = model.species.name;
+  r.time_step_s = model.species.time_step_s;
+  r.cycle_period_s = model.genome.cycle_period;
+  r.morphometrics = model.morphometrics;
+  for (const BodyModel& b : model.bodies) r.bodies.push_back({b.name, b.side, b.capsules});
+  for (const MembraneModel& m : model.membranes) r.membrane_owner.push_back(m.owner);
+  r.has_tail = model.tail.present;
+  r.right_tip = model.right_tip;
+  r.left_tip = model.left_tip;
+  for (const DofModel& d : model.dofs) r.dof_names.push_back(d.name);
+  return r;
+}
+
+void record_frame(const CreatureModel& model, const FlightState& s, FlightRecording& r) {
+  auto push3 = [](std::vector<float>& out, const Vec3& v) {
+    out.push_back(static_cast<float>(v.x()));
+    out.push_back(static_cast<float>(v.y()));
+    out.push_back(static_cast<float>(v.z()));
+  };
+  r.time.push_back(s.time());
+  const Vec3 c = s.com(), v = s.com_velocity();
+  r.com.insert(r.com.end(), {c.x(), c.y(), c.z()});
+  r.com_velocity.insert(r.com_velocity.end(), {v.x(), v.y(), v.z()});
+  for (int i = 0; i < s.body_count(); ++i) {
+    const Pose p = s.body_pose(i);
+    push3(r.poses, p.position);
+    const Quat& q = p.orientation;
+    r.poses.insert(r.poses.end(), {static_cast<float>(q.w()), static_cast<float>(q.x()),
+                                   static_cast<float>(q.y()), static_cast<float>(q.z())});
+  }
+  for (const MembraneModel& m : model.membranes) {
+    for (const BodyPoint& bp : m.vertices) push3(r.membranes, s.point(bp));
+  }
+  if (model.tail.present) {
+    const Pose body = s.body_pose(0);
+    for (const Vec3& t : model.tail.vertices) push3(r.tail, body.position + body.orientation * t);
+  }
+  for (double a : s.dof_angles()) r.dof_angles.push_back(static_cast<float>(a));
+  for (double t : s.dof_torques()) r.dof_torques.push_back(static_cast<float>(t));
+  for (const Vec3& f : s.aero_forces()) push3(r.aero_forces, f);
+}
+
+FlightSummary simulate_flight(const CreatureModel& model, const SimOptions& options,
+                              FlightRecording* recording, const StepObserver& observer) {
+  FlightState state(model, options);
+  FlightSummary summary;
+  summary.v_mp_m_s = model.morphometrics.v_mp_m_s;
+  const bool flying = state.body_count() > 0;
+  if (recording != nullptr) {
+    *recording = start_recording(model, options);
+    for (const Impulse& imp : options.impulses) {
+      const std::string detail = std::string(imp.kind == Impulse::Kind::kTorque ? "torque" : "force") +
+                                 (imp.body_frame ? " (body frame)" : " (world frame)");
+      recording->events.push_back({imp.start_step, "impulse_start", imp.value, detail});
+      recording->events.push_back({imp.start_step + imp.steps, "impulse_end", imp.value, detail});
+    }
+    if (flying) record_frame(model, state, *recording);
+  }
+  if (flying) {
+    summary.altitude_start_m = state.com().z();
+    summary.altitude_min_m = summary.altitude_start_m;
+  }
+  const double start_x = flying ? state.com().x() : 0.0;
+  double speed_sum = 0.0;
+  while (!state.ended()) {
+    const StepSample sample = step_flight(model, options, state);
+    if (state.ended() && state.end_reason() == EndReason::kNonviable) break;
+    speed_sum += sample.forward_speed;
+    summary.clapped = summary.clapped || sample.clapping;
+    summary.altitude_min_m = std::min(summary.altitude_min_m, state.com().z());
+    if (recording != nullptr) record_frame(model, state, *recording);
+    if (observer && !observer(state, sample)) {
+      summary.detail = "stopped by the caller at step " + std::to_string(state.step());
+      break;
+    }
+  }
+  summary.end_reason = state.end_reason();
+  if (state.ended()) summary.detail = state.end_detail();
+  summary.steps = state.step();
+  summary.flight_time_s = state.step() * state.dt();
+  if (flying && state.end_reason() != EndReason::kNonviable) {
+    summary.mean_speed_m_s = state.step() > 0 ? speed_sum / state.step() : 0.0;
+    summary.altitude_end_m = state.com().z();
+    summary.distance_m = state.com().x() - start_x;
+  }
+  if (recording != nullptr) {
+    recording->summary = summary;
+    recording->events.push_back({summary.steps, end_reason_name(summary.end_reason), Vec3::Zero(),
+                                 summary.detail});
+    // Events sorted by step keep a renderer's scan simple; stable for equal steps.
+    std::stable_sort(recording->events.begin(), recording->events.end(),
+                     [](const RecordedEvent& a, const RecordedEvent& b) { return a.step < b.step; });
+  }
+  return summary;
+}
+
+}  // namespace flyer

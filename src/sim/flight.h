@@ -1,0 +1,30 @@
+// Simulating a whole flight, optionally recording it (SPEC section 7).
+#pragma once
+
+#include <functional>
+
+#include "creature_model.h"
+#include "flight_state.h"
+#include "flight_summary.h"
+#include "recording.h"
+#include "sim_options.h"
+
+namespace flyer {
+
+/// Called after every step with the state and what the step produced; returning false stops
+/// the flight there (the fitness's early termination).
+using StepObserver = std::function<bool(const FlightState&, const StepSample&)>;
+
+/// Flies `model` under `options` until the flight ends. If `recording` is not null it receives
+/// the launch frame and one frame per step. Never throws for a creature that cannot fly: its
+/// summary says `nonviable` or `crashed`.
+FlightSummary simulate_flight(const CreatureModel& model, const SimOptions& options,
+                              FlightRecording* recording = nullptr,
+                              const StepObserver& observer = nullptr);
+
+/// The static part of a recording (creature, options, shapes) for `model`.
+FlightRecording start_recording(const CreatureModel& model, const SimOptions& options);
+/// Appends the state's current frame.
+void record_frame(const CreatureModel& model, const FlightState& state, FlightRecording& recording);
+
+}  // namespace flyer

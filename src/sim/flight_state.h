@@ -1,0 +1,91 @@
+// The mutable state of one simulated flight, stepped by step_flight() with its immutable
+// CreatureModel and SimOptions (the mjModel / mjData split). ODE stays behind this interface.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "creature_model.h"
+#include "flight_summary.h"
+#include "math.h"
+#include "sim_options.h"
+
+namespace flyer {
+
+/// What one step produced: the quantities the fitness of SPEC section 9 is built from.
+struct StepSample {
+  double time = 0.0;                 ///< Time after the step (s).
+  double forward_speed = 0.0;        ///< Centre-of-mass velocity along +x (m/s).
+  double vertical_acceleration = 0.0;///< Of the centre of mass over the step (m/s^2).
+  double angular_acceleration = 0.0; ///< |d omega / dt| of the central body (rad/s^2).
+  double torque_sum = 0.0;           ///< Sum over DOFs of |motor torque| (N m).
+  bool clapping = false;             ///< A wing crossed the body's plane of symmetry.
+};
+
+/// A rigid body's pose.
+struct Pose {
+  Vec3 position = Vec3::Zero();
+  Quat orientation = Quat::Identity();
+};
+
+class OdeWorld;  // ode_world.h: the ODE objects of one flight.
+
+/// One flight in progress. Create it from a model and options (the launch state of SPEC
+/// section 7), step it with step_flight() until ended(). Thread-safe across instances: every
+/// flight owns its own ODE world and threading implementation.
+class FlightState {
+ public:
+  FlightState(const CreatureModel& model, const SimOptions& options);
+  ~FlightState();
+  FlightState(const FlightState&) = delete;
+  FlightState& operator=(const FlightState&) = delete;
+
+  int step() const { return step_; }
+  double time() const { return step_ * dt_; }
+  double dt() const { return dt_; }
+  int total_steps() const { return total_steps_; }
+  bool ended() const { return ended_; }
+  EndReason end_reason() const { return end_reason_; }
+  const std::string& end_detail() const { return end_detail_; }
+
+  int body_count() const;
+  Pose body_pose(int body) const;
+  Vec3 body_velocity(int body) const;
+  Vec3 body_angular_velocity(int body) const;
+  /// World position of a body-fixed point.
+  Vec3 point(const BodyPoint& p) const;
+  /// Whole-creature centre of mass and its velocity.
+  Vec3 com() const { return com_; }
+  Vec3 com_velocity() const { return com_velocity_; }
+  /// Angle from neutral of each DOF (rad) and its motor torque during the last step (N m).
+  const std::vector<double>& dof_angles() const { return dof_angles_; }
+  const std::vector<double>& dof_torques() const { return dof_torques_; }
+  /// Aerodynamic force on each body during the last step (N).
+  const std::vector<Vec3>& aero_forces() const { return aero_forces_; }
+
+ private:
+  friend StepSample step_flight(const CreatureModel&, const SimOptions&, FlightState&);
+  void update_observations();
+
+  std::unique_ptr<OdeWorld> ode_;
+  double dt_;
+  int step_ = 0;
+  int total_steps_ = 0;
+  bool ended_ = false;
+  EndReason end_reason_ = EndReason::kCompleted;
+  std::string end_detail_;
+  Vec3 com_ = Vec3::Zero();
+  Vec3 com_velocity_ = Vec3::Zero();
+  Vec3 body_omega_ = Vec3::Zero();
+  std::vector<double> masses_;
+  std::vector<double> dof_angles_;
+  std::vector<double> dof_torques_;
+  std::vector<Vec3> aero_forces_;
+};
+
+/// Advances the flight by one step of the species' dt: controllers set the motors, the
+/// aerodynamics of SPEC section 6 and any impulses apply their forces, ODE steps, and the end
+/// conditions of SPEC section 7 are checked. A flight that has ended is left as it is.
+StepSample step_flight(const CreatureModel& model, const SimOptions& options, FlightState& state);
+
+}  // namespace flyer

@@ -1,0 +1,206 @@
+#include "ode_world.h"
+
+#include <mutex>
+
+namespace flyer {
+namespace {
+
+Vec3 to_vec(const dReal* v) { return {v[0], v[1], v[2]}; }
+
+void ensure_ode_ready() {
+  static std::once_flag once;
+  std::call_once(once, [] { dInitODE2(0); });
+  thread_local bool thread_ready = false;
+  if (!thread_ready) {
+    dAllocateODEDataForThread(dAllocateMaskAll);
+    thread_ready = true;
+  }
+}
+
+// Mass of a capsule in the body frame: ODE's capsules lie along their local z axis, so the
+// inertia is built along z and rotated onto the capsule's direction. The one place the
+// creature frame meets ODE's capsule convention.
+void add_capsule_mass(dMass& total, const Capsule& c, double density) {
+  const Vec3 axis = c.end - c.start;
+  const double length = axis.norm();
+  dMass part;
+  dMassSetCapsule(&part, density, 3, c.radius, length);
+  if (length > 0.0) {
+    const Vec3 z = axis / length;
+    const Quat q = Quat::FromTwoVectors(Vec3::UnitZ(), z);
+    const Mat3 R = q.toRotationMatrix();
+    dMatrix3 Rode = {R(0, 0), R(0, 1), R(0, 2), 0, R(1, 0), R(1, 1), R(1, 2), 0,
+                     R(2, 0), R(2, 1), R(2, 2), 0};
+    dMassRotate(&part, Rode);
+  }
+  const Vec3 centre = 0.5 * (c.start + c.end);
+  dMassTranslate(&part, centre.x(), centre.y(), centre.z());
+  dMassAdd(&total, &part);
+}
+
+}  // namespace
+
+OdeWorld::OdeWorld(const CreatureModel& model, const SimOptions& options, const Vec3& origin,
+                   const Vec3& velocity)
+    : model_(model), stepper_(options.stepper) {
+  ensure_ode_ready();
+  world_ = dWorldCreate();
+  threading_ = dThreadingAllocateSelfThreadedImplementation();
+  dWorldSetStepThreadingImplementation(
+      world_, dThreadingImplementationGetFunctions(threading_), threading_);
+  dWorldSetGravity(world_, 0, 0, options.gravity ? -kGravity : 0.0);
+  dWorldSetQuickStepNumIterations(world_, options.quick_iterations);
+  dWorldSetAutoDisableFlag(world_, 0);
+
+  for (const BodyModel& b : model.bodies) {
+    dBodyID id = dBodyCreate(world_);
+    dMass mass;
+    dMassSetZero(&mass);
+    for (const Capsule& c : b.capsules) add_capsule_mass(mass, c, kBodyDensity);
+    // The capsules are placed about the body's centre of mass, so mass.c is ~0; remove the
+    // rounding so ODE's check that the centre of mass sits at the body origin holds.
+    dMassTranslate(&mass, -mass.c[0], -mass.c[1], -mass.c[2]);
+    dBodySetMass(id, &mass);
+    const Vec3 p = origin + b.com;
+    dBodySetPosition(id, p.x(), p.y(), p.z());
+    dBodySetLinearVel(id, velocity.x(), velocity.y(), velocity.z());
+    bodies_.push_back(id);
+  }
+
+  feedback_.resize(model.joints.size());
+  for (std::size_t i = 0; i < model.joints.size(); ++i) {
+    const JointModel& j = model.joints[i];
+    const Vec3 anchor = origin + j.anchor;
+    dJointID id = nullptr;
+    // Body 1 is the segment, body 2 its parent: angles are the segment's rotation.
+    if (j.type == JointType::kBoth) {
+      id = dJointCreateUniversal(world_, nullptr);
+      dJointAttach(id, bodies_[j.child], bodies_[j.parent]);
+      dJointSetUniversalAnchor(id, anchor.x(), anchor.y(), anchor.z());
+      // Axis 1 is fixed in the segment (the wing-plane normal turns with the flap), axis 2 in
+      // the parent (the parent's axis).
+      dJointSetUniversalAxis1(id, j.sweep_axis.x(), j.sweep_axis.y(), j.sweep_axis.z());
+      dJointSetUniversalAxis2(id, j.dihedral_axis.x(), j.dihedral_axis.y(), j.dihedral_axis.z());
+      const Range s = model.dofs[j.sweep_dof].limits, d = model.dofs[j.dihedral_dof].limits;
+      dJointSetUniversalParam(id, dParamLoStop, s.lo);
+      dJointSetUniversalParam(id, dParamHiStop, s.hi);
+      dJointSetUniversalParam(id, dParamLoStop2, d.lo);
+      dJointSetUniversalParam(id, dParamHiStop2, d.hi);
+    } else {
+      id = dJointCreateHinge(world_, nullptr);
+      dJointAttach(id, bodies_[j.child], bodies_[j.parent]);
+      dJointSetHingeAnchor(id, anchor.x(), anchor.y(), anchor.z());
+      const bool dihedral = j.type == JointType::kDihedral;
+      const Vec3 axis = dihedral ? j.dihedral_axis : j.sweep_axis;
+      dJointSetHingeAxis(id, axis.x(), axis.y(), axis.z());
+      const Range lim = model.dofs[dihedral ? j.dihedral_dof : j.sweep_dof].limits;
+      dJointSetHingeParam(id, dParamLoStop, lim.lo);
+      dJointSetHingeParam(id, dParamHiStop, lim.hi);
+    }
+    dJointSetFeedback(id, &feedback_[i]);
+    joints_.push_back(id);
+  }
+}
+
+OdeWorld::~OdeWorld() {
+  if (world_ != nullptr) dWorldDestroy(world_);
+  if (threading_ != nullptr) dThreadingFreeImplementation(threading_);
+}
+
+Pose OdeWorld::pose(int body) const {
+  const dReal* p = dBodyGetPosition(bodies_[body]);
+  const dReal* q = dBodyGetQuaternion(bodies_[body]);
+  return {to_vec(p), Quat(q[0], q[1], q[2], q[3])};
+}
+
+Vec3 OdeWorld::velocity(int body) const { return to_vec(dBodyGetLinearVel(bodies_[body])); }
+
+Vec3 OdeWorld::angular_velocity(int body) const {
+  return to_vec(dBodyGetAngularVel(bodies_[body]));
+}
+
+Vec3 OdeWorld::point_velocity(int body, const Vec3& p) const {
+  dVector3 v;
+  dBodyGetPointVel(bodies_[body], p.x(), p.y(), p.z(), v);
+  return to_vec(v);
+}
+
+void OdeWorld::add_force_at(int body, const Vec3& f, const Vec3& p) {
+  dBodyAddForceAtPos(bodies_[body], f.x(), f.y(), f.z(), p.x(), p.y(), p.z());
+}
+
+void OdeWorld::add_force(int body, const Vec3& f) {
+  dBodyAddForce(bodies_[body], f.x(), f.y(), f.z());
+}
+
+void OdeWorld::add_torque(int body, const Vec3& t) {
+  dBodyAddTorque(bodies_[body], t.x(), t.y(), t.z());
+}
+
+double OdeWorld::dof_angle(const DofModel& dof) const {
+  const JointModel& j = model_.joints[dof.joint];
+  const dJointID id = joints_[dof.joint];
+  if (j.type == JointType::kBoth) {
+    return dof.kind == DofKind::kSweep ? dJointGetUniversalAngle1(id)
+                                       : dJointGetUniversalAngle2(id);
+  }
+  return dJointGetHingeAngle(id);
+}
+
+void OdeWorld::set_motor(const DofModel& dof, double velocity, double max_torque) {
+  const JointModel& j = model_.joints[dof.joint];
+  const dJointID id = joints_[dof.joint];
+  if (j.type == JointType::kBoth) {
+    const bool first = dof.kind == DofKind::kSweep;
+    dJointSetUniversalParam(id, first ? dParamVel : dParamVel2, velocity);
+    dJointSetUniversalParam(id, first ? dParamFMax : dParamFMax2, max_torque);
+  } else {
+    dJointSetHingeParam(id, dParamVel, velocity);
+    dJointSetHingeParam(id, dParamFMax, max_torque);
+  }
+}
+
+Vec3 OdeWorld::dof_axis(const DofModel& dof) const {
+  const JointModel& j = model_.joints[dof.joint];
+  const dJointID id = joints_[dof.joint];
+  dVector3 a;
+  if (j.type == JointType::kBoth) {
+    if (dof.kind == DofKind::kSweep) {
+      dJointGetUniversalAxis1(id, a);
+    } else {
+      dJointGetUniversalAxis2(id, a);
+    }
+  } else {
+    dJointGetHingeAxis(id, a);
+  }
+  return to_vec(a);
+}
+
+Vec3 OdeWorld::joint_anchor(int joint) const {
+  dVector3 a;
+  // The anchor as seen from body 1 (the segment), the body whose feedback we read.
+  if (model_.joints[joint].type == JointType::kBoth) {
+    dJointGetUniversalAnchor(joints_[joint], a);
+  } else {
+    dJointGetHingeAnchor(joints_[joint], a);
+  }
+  return to_vec(a);
+}
+
+double OdeWorld::dof_torque(const DofModel& dof) const {
+  const JointModel& j = model_.joints[dof.joint];
+  const dJointFeedback& fb = feedback_[dof.joint];
+  const Vec3 p1 = to_vec(dBodyGetPosition(bodies_[j.child]));
+  const Vec3 t1 = to_vec(fb.t1), f1 = to_vec(fb.f1);
+  return dof_axis(dof).dot(t1 + (p1 - joint_anchor(dof.joint)).cross(f1));
+}
+
+void OdeWorld::step(double dt) {
+  if (stepper_ == Stepper::kQuickStep) {
+    dWorldQuickStep(world_, dt);
+  } else {
+    dWorldStep(world_, dt);
+  }
+}
+
+}  // namespace flyer

@@ -1,0 +1,28 @@
+find_package(GTest REQUIRED)
+
+add_executable(flyer_tests
+  test_aero.cpp
+  test_controller.cpp
+  test_development.cpp
+  test_flight.cpp
+  test_genome_io.cpp
+  test_power_curve.cpp
+  test_recording.cpp
+  test_helpers.cpp
+)
+target_link_libraries(flyer_tests PRIVATE flyer_sim GTest::gtest_main)
+target_compile_options(flyer_tests PRIVATE ${FLYER_WARNINGS})
+target_compile_definitions(flyer_tests PRIVATE
+  FLYER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  FLYER_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+include(GoogleTest)
+gtest_discover_tests(flyer_tests DISCOVERY_TIMEOUT 60)
+
+# End-to-end tests of the flyer program on real inputs.
+file(GLOB FLYER_CLI_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.sh)
+foreach(script ${FLYER_CLI_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME cli.${name}
+           COMMAND bash ${script} $<TARGET_FILE:flyer> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 600)
+endforeach()

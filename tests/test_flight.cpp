@@ -1,0 +1,227 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <thread>
+
+#include "development.h"
+#include "flight.h"
+#include "genome_io.h"
+#include "hash.h"
+#include "recording.h"
+#include "test_helpers.h"
+
+namespace flyer {
+namespace {
+
+using test::sample_genome;
+using test::shipped_creature;
+
+TEST(FreeFall, FollowsParabolaToFirstOrder) {
+  const CreatureModel m = develop(sample_genome(), load_species("medium"));
+  ASSERT_TRUE(m.viable);
+  SimOptions o;
+  o.seconds = 1.0;
+  o.aerodynamics = false;
+  o.start_altitude = 100.0;
+  o.start_speed = 0.0;
+  FlightState s(m, o);
+  const double z0 = s.com().z(), dt = s.dt();
+  while (!s.ended()) {
+    step_flight(m, o, s);
+    const double t = s.time();
+    const double exact = z0 - 0.5 * kGravity * t * t;
+    // Semi-implicit Euler: z_n = z0 - g dt^2 n (n + 1) / 2, first-order error g t dt / 2.
+    EXPECT_NEAR(s.com().z(), exact - 0.5 * kGravity * t * dt, 1e-9) << "t = " << t;
+    EXPECT_LE(std::abs(s.com().z() - exact), 0.5 * kGravity * t * dt + 1e-9);
+  }
+  EXPECT_EQ(s.end_reason(), EndReason::kCompleted);
+}
+
+TEST(Motors, PositiveDihedralRaisesBothWingtips) {
+  Genome g = sample_genome();
+  for (auto& s : g.segments) {
+    s.joint = JointType::kDihedral;
+    s.sweep.clear();
+    s.dihedral = {{0.4, 0.0}};
+  }
+  const CreatureModel m = develop(g, load_species("medium"));
+  ASSERT_TRUE(m.viable);
+  SimOptions o;
+  o.seconds = 0.5;
+  o.gravity = false;
+  o.aerodynamics = false;
+  o.start_speed = 0.0;
+  FlightState s(m, o);
+  const double z0 = s.point(m.right_tip).z();
+  while (!s.ended()) step_flight(m, o, s);
+  const double body_z = s.body_pose(0).position.z();
+  EXPECT_GT(s.point(m.right_tip).z() - body_z, z0 - body_z + 0.05);
+  EXPECT_NEAR(s.point(m.right_tip).z(), s.point(m.left_tip).z(), 1e-9);
+  for (double a : s.dof_angles()) EXPECT_NEAR(a, 0.4 * kPi / 2, 0.02);
+}
+
+TEST(Motors, FeedbackTorqueEqualsStaticLoad) {
+  Genome g = sample_genome();
+  for (auto& s : g.segments) {
+    s.joint = JointType::kDihedral;
+    s.sweep.clear();
+    s.dihedral = {{0.0, 0.0}};  // hold the neutral pose
+  }
+  const CreatureModel m = develop(g, load_species("medium"));
+  ASSERT_TRUE(m.viable);
+  // Support the central body so that the whole creature is in static equilibrium: a force
+  // equal to the weight and a torque that cancels the wings' moment about its centre of mass.
+  const double weight = m.morphometrics.mass_kg * kGravity;
+  Vec3 moment = Vec3::Zero();
+  for (const BodyModel& b : m.bodies) {
+    moment += (b.com - m.bodies[0].com).cross(Vec3(0, 0, -b.mass * kGravity));
+  }
+  SimOptions o;
+  o.seconds = 2.0;
+  o.aerodynamics = false;
+  o.start_altitude = 50.0;
+  o.start_speed = 0.0;
+  o.impulses.push_back({Impulse::Kind::kForce, 0, 1000, Vec3(0, 0, weight), false});
+  o.impulses.push_back({Impulse::Kind::kTorque, 0, 1000, -moment, false});
+  FlightState s(m, o);
+  while (!s.ended()) step_flight(m, o, s);
+  ASSERT_EQ(s.end_reason(), EndReason::kCompleted);
+  EXPECT_LT((s.body_pose(0).position - (m.bodies[0].com + Vec3(0, 0, 50))).norm(), 1e-6);
+  const int n = m.segment_count();
+  for (std::size_t d = 0; d < m.dofs.size(); ++d) {
+    const JointModel& j = m.joints[m.dofs[d].joint];
+    // The segment and every segment outboard of it (a chain) hang on this joint.
+    const int first = j.child, last = j.child <= n ? n : 2 * n;
+    double load = 0.0;
+    for (int b = first; b <= last; ++b) {
+      const BodyModel& body = m.bodies[b];
+      load += j.dihedral_axis.dot((body.com - j.anchor).cross(Vec3(0, 0, -body.mass * kGravity)));
+    }
+    EXPECT_NEAR(s.dof_torques()[d], -load, 1e-6 * std::max(1.0, std::abs(load)))
+        << m.dofs[d].name;
+    EXPECT_GT(std::abs(load), 1e-3);  // a real load, not a trivially zero one
+  }
+}
+
+TEST(Flight, NanWindEndsNonviableWithoutAborting) {
+  const CreatureModel m = develop(sample_genome(), load_species("medium"));
+  SimOptions o;
+  o.seconds = 1.0;
+  o.wind = Vec3(std::numeric_limits<double>::quiet_NaN(), 0, 0);
+  const FlightSummary s = simulate_flight(m, o);
+  EXPECT_EQ(s.end_reason, EndReason::kNonviable);
+  EXPECT_EQ(s.steps, 0);  // the first step's forces are already NaN
+}
+
+TEST(Flight, HugeForceEndsNonviableAboveMaximumSpeed) {
+  const CreatureModel m = develop(sample_genome(), load_species("medium"));
+  SimOptions o;
+  o.seconds = 1.0;
+  o.impulses.push_back({Impulse::Kind::kForce, 3, 1, Vec3(1e9, 0, 0), true});
+  const FlightSummary s = simulate_flight(m, o);
+  EXPECT_EQ(s.end_reason, EndReason::kNonviable);
+  EXPECT_EQ(s.steps, 4);
+}
+
+TEST(Flight, NonviableCreatureEndsAtOnce) {
+  Genome g = sample_genome();
+  g.body_length = std::numeric_limits<double>::infinity();
+  const CreatureModel m = develop(g, load_species("medium"));
+  FlightRecording rec;
+  const FlightSummary s = simulate_flight(m, SimOptions{}, &rec);
+  EXPECT_EQ(s.end_reason, EndReason::kNonviable);
+  EXPECT_EQ(s.steps, 0);
+  EXPECT_EQ(rec.frame_count(), 0);
+}
+
+struct Attitudes {
+  double max_roll = 0, max_pitch = 0;
+};
+
+Attitudes worst_attitude(const FlightRecording& r) {
+  Attitudes a;
+  for (int f = 0; f < r.frame_count(); ++f) {
+    const Attitude at = attitude_of(r.orientation(f, 0));
+    a.max_roll = std::max(a.max_roll, std::abs(at.roll));
+    a.max_pitch = std::max(a.max_pitch, std::abs(at.pitch));
+  }
+  return a;
+}
+
+class ShippedCreatures : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ShippedCreatures, GliderGlidesWithoutTumbling) {
+  const CreatureModel m = shipped_creature(GetParam(), "glider");
+  ASSERT_TRUE(m.viable);
+  SimOptions o;
+  o.seconds = 10.0;
+  o.start_altitude = 500.0;  // high enough to glide the whole 10 s
+  FlightRecording r;
+  const FlightSummary s = simulate_flight(m, o, &r);
+  ASSERT_EQ(s.end_reason, EndReason::kCompleted);
+  const Attitudes a = worst_attitude(r);
+  EXPECT_LT(a.max_roll, deg_to_rad(10.0));
+  EXPECT_LT(a.max_pitch, deg_to_rad(45.0));
+  // Over the last five seconds: descending, no better than the best glide ratio a membrane
+  // with C_D0 = 0.1 allows (L/D <= 1/2 sqrt(pi AR / C_D0)), and no dive either.
+  const int last = r.frame_count() - 1, mid = last / 2;
+  const Vec3 d = r.com_at(last) - r.com_at(mid);
+  const double sink = -d.z(), forward = d.x();
+  ASSERT_GT(forward, 0.0);
+  const double best_ld = 0.5 * std::sqrt(kPi * m.morphometrics.aspect_ratio / 0.1);
+  EXPECT_GT(sink / forward, 1.0 / best_ld);
+  EXPECT_LT(sink / forward, 1.0);
+  // Still flying near V_mp rather than stalled or diving.
+  const double speed = d.norm() / (r.time[last] - r.time[mid]);
+  EXPECT_GT(speed, 0.5 * m.morphometrics.v_mp_m_s);
+  EXPECT_LT(speed, 2.0 * m.morphometrics.v_mp_m_s);
+}
+
+TEST_P(ShippedCreatures, FlapperStaysAloftTenSeconds) {
+  const CreatureModel m = shipped_creature(GetParam(), "flapper");
+  ASSERT_TRUE(m.viable);
+  SimOptions o;
+  o.seconds = 10.0;
+  const FlightSummary s = simulate_flight(m, o);
+  EXPECT_EQ(s.end_reason, EndReason::kCompleted) << s.detail;
+  EXPECT_GT(s.altitude_min_m, 0.0);
+  EXPECT_NEAR(s.flight_time_s, 10.0, 1e-9);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllSpecies, ShippedCreatures,
+                         ::testing::Values("small", "medium", "heavy"));
+
+std::string flight_bytes(const CreatureModel& m, double seconds) {
+  SimOptions o;
+  o.seconds = seconds;
+  FlightRecording r;
+  simulate_flight(m, o, &r);
+  return encode_recording(r);
+}
+
+TEST(Determinism, SameGenomeGivesIdenticalRecordingBytes) {
+  const CreatureModel m = shipped_creature("medium", "flapper");
+  const std::string a = flight_bytes(m, 3.0), b = flight_bytes(m, 3.0);
+  EXPECT_EQ(a.size(), b.size());
+  EXPECT_EQ(fnv1a(a), fnv1a(b));
+  EXPECT_TRUE(a == b);
+}
+
+TEST(Determinism, FourThreadsGiveTheBytesOfOne) {
+  const CreatureModel m = shipped_creature("medium", "flapper");
+  const std::uint64_t alone = fnv1a(flight_bytes(m, 3.0));
+  std::vector<std::uint64_t> hashes(4);
+  std::vector<std::thread> threads;
+  for (int i = 0; i < 4; ++i) {
+    threads.emplace_back([&, i] {
+      // Each thread develops its own model from the genome, as the evaluators will.
+      const CreatureModel mine = develop(m.genome, m.species);
+      hashes[i] = fnv1a(flight_bytes(mine, 3.0));
+    });
+  }
+  for (auto& t : threads) t.join();
+  for (auto h : hashes) EXPECT_EQ(h, alone);
+}
+
+}  // namespace
+}  // namespace flyer

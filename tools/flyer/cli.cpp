@@ -1,0 +1,127 @@
+#include "cli.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "atomic_file.h"
+#include "development.h"
+#include "error.h"
+#include "genome_io.h"
+#include "json_fields.h"
+#include "species.h"
+
+namespace flyer::cli {
+
+cxxopts::Options make_options(const std::string& name, const std::string& usage,
+                              const std::string& description) {
+  cxxopts::Options options("flyer " + name, description);
+  options.custom_help(usage);
+  options.positional_help("");
+  options.add_options()("h,help", "Show this help");
+  return options;
+}
+
+cxxopts::ParseResult parse(cxxopts::Options& options, int argc, char** argv) {
+  auto result = options.parse(argc, argv);
+  if (result.count("help")) {
+    std::cout << options.help() << std::flush;
+    throw HelpShown{};
+  }
+  return result;
+}
+
+std::vector<std::string> positionals(const cxxopts::ParseResult& result, std::size_t min,
+                                     std::size_t max, const std::string& what) {
+  std::vector<std::string> args = result.unmatched();
+  for (const auto& a : args) {
+    if (a.size() > 1 && a[0] == '-') throw InputError("unknown option " + a);
+  }
+  if (args.size() < min) throw InputError("missing " + what);
+  if (args.size() > max) {
+    throw InputError("too many arguments: expected " + what + ", got \"" + args[max] + "\" too");
+  }
+  return args;
+}
+
+CreatureModel load_creature(const std::filesystem::path& genome_path) {
+  const Genome genome = read_genome_file(genome_path);
+  return develop(genome, load_species(genome.species));
+}
+
+void add_sim_options(cxxopts::Options& options) {
+  options.add_options("Flight")
+      ("stepper", "ODE stepper: world (dWorldStep) or quick (dWorldQuickStep)",
+       cxxopts::value<std::string>()->default_value("world"))
+      ("no-gravity", "Switch gravity off")
+      ("no-aero", "Switch aerodynamic forces off")
+      ("no-motors", "Leave the joints limp (no controllers)")
+      ("wind", "Constant wind X,Y,Z (m/s)", cxxopts::value<std::string>())
+      ("impulse", "torque|force:STEP:COUNT:X,Y,Z[:body|world] on the central body (repeatable)",
+       cxxopts::value<std::vector<std::string>>())
+      ("altitude", "Launch altitude (m); default eq. (14)", cxxopts::value<double>())
+      ("speed", "Launch speed (m/s); default V_mp", cxxopts::value<double>());
+}
+
+SimOptions sim_options_from(const cxxopts::ParseResult& r) {
+  SimOptions o;
+  const std::string stepper = r["stepper"].as<std::string>();
+  if (stepper == "quick") {
+    o.stepper = Stepper::kQuickStep;
+  } else if (stepper != "world") {
+    throw InputError("--stepper: \"" + stepper + "\" is not world or quick");
+  }
+  o.gravity = r.count("no-gravity") == 0;
+  o.aerodynamics = r.count("no-aero") == 0;
+  o.motors = r.count("no-motors") == 0;
+  if (r.count("wind")) o.wind = parse_vec3(r["wind"].as<std::string>(), "--wind");
+  if (r.count("impulse")) {
+    for (const auto& text : r["impulse"].as<std::vector<std::string>>()) {
+      o.impulses.push_back(parse_impulse(text));
+    }
+  }
+  if (r.count("altitude")) {
+    o.start_altitude = r["altitude"].as<double>();
+    require_range("altitude", *o.start_altitude, 1e-9, 1e6);
+  }
+  if (r.count("speed")) {
+    o.start_speed = r["speed"].as<double>();
+    require_range("speed", *o.start_speed, -1000.0, 1000.0);
+  }
+  return o;
+}
+
+void require_range(const std::string& name, double value, double lo, double hi) {
+  if (!std::isfinite(value) || value < lo || value > hi) {
+    throw InputError("--" + name + ": " + format_number(value) + " is out of range [" +
+                     format_number(lo) + ", " + format_number(hi) + "]");
+  }
+}
+
+void require_writable_parent(const std::filesystem::path& path, const std::string& option) {
+  std::filesystem::path dir = path.parent_path();
+  if (dir.empty()) dir = ".";
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) {
+    throw InputError(option + ": " + path.string() + ": the directory " + dir.string() +
+                     " does not exist");
+  }
+  if (::access(dir.c_str(), W_OK) != 0) {
+    throw InputError(option + ": " + path.string() + ": the directory " + dir.string() +
+                     " is not writable");
+  }
+  if (std::filesystem::is_directory(path, ec)) {
+    throw InputError(option + ": " + path.string() + " is a directory, expected a file name");
+  }
+}
+
+void write_output(const std::string& path, const std::string& text) {
+  if (path == "-") {
+    std::cout << text << std::flush;
+    return;
+  }
+  write_file_atomically(path, text);
+}
+
+}  // namespace flyer::cli

@@ -1,0 +1,55 @@
+// Shared pieces of the flyer subcommands: option parsing, creature loading, output files.
+#pragma once
+
+#include <cxxopts.hpp>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "creature_model.h"
+#include "sim_options.h"
+
+namespace flyer::cli {
+
+/// Thrown by parse() after printing --help; main() exits with status 0.
+struct HelpShown {};
+
+/// A subcommand: its name, one line of description and its entry point.
+struct Command {
+  const char* name;
+  const char* summary;
+  int (*run)(int argc, char** argv);
+};
+
+/// Every subcommand, in the order `flyer --help` lists them.
+const std::vector<Command>& commands();
+
+/// Options for subcommand `name` with the usage line `usage` (after "flyer NAME").
+cxxopts::Options make_options(const std::string& name, const std::string& usage,
+                              const std::string& description);
+
+/// Parses argv; prints help and throws HelpShown for --help. Unknown options are errors.
+cxxopts::ParseResult parse(cxxopts::Options& options, int argc, char** argv);
+
+/// The positional arguments; throws InputError unless there are between `min` and `max`.
+std::vector<std::string> positionals(const cxxopts::ParseResult& result, std::size_t min,
+                                     std::size_t max, const std::string& what);
+
+/// Reads a genome file and develops it with its species.
+CreatureModel load_creature(const std::filesystem::path& genome_path);
+
+/// Adds the options that shape a flight (stepper, gravity, wind, impulses, launch state).
+void add_sim_options(cxxopts::Options& options);
+/// Builds SimOptions from them; `seconds` is set by the caller.
+SimOptions sim_options_from(const cxxopts::ParseResult& result);
+
+/// Writes `text` to `path` atomically, or to standard output when `path` is "-".
+void write_output(const std::string& path, const std::string& text);
+
+/// Throws InputError "--NAME: VALUE is out of range ..." unless lo <= value <= hi.
+void require_range(const std::string& name, double value, double lo, double hi);
+
+/// The directory that will hold `path` exists and is writable; otherwise InputError.
+void require_writable_parent(const std::filesystem::path& path, const std::string& option);
+
+}  // namespace flyer::cli

@@ -1,0 +1,59 @@
+#include <cstdio>
+#include <iostream>
+
+#include "cli.h"
+#include "commands.h"
+#include "json_fields.h"
+
+namespace flyer::cli {
+
+int run_info(int argc, char** argv) {
+  auto options = make_options("info", "GENOME [--json]",
+                              "Morphometrics of a genome's creature at the neutral pose (SPEC "
+                              "section 4) and its characteristic speeds.");
+  options.add_options()("json", "Print one JSON object");
+  const auto result = parse(options, argc, argv);
+  const auto args = positionals(result, 1, 1, "GENOME (a genome file)");
+  const CreatureModel m = load_creature(args[0]);
+  const Morphometrics& mm = m.morphometrics;
+  if (result.count("json")) {
+    Json j;
+    j["name"] = m.genome.name;
+    j["species"] = m.species.name;
+    const Json morph = morphometrics_to_json(mm);
+    for (const auto& [k, v] : morph.items()) j[k] = v;
+    j["segments"] = m.segment_count();
+    j["degrees_of_freedom"] = m.dofs.size();
+    j["motor_max_torque_n_m"] = m.motor_max_torque;
+    j["viable"] = m.viable;
+    if (!m.viable) j["problems"] = m.problems;
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  auto row = [](const char* label, double value, const char* unit) {
+    std::printf("  %-22s %12.6g %s\n", label, value, unit);
+  };
+  std::printf("%s (%s), %d segments per wing, %zu degrees of freedom\n",
+              m.genome.name.empty() ? args[0].c_str() : m.genome.name.c_str(),
+              m.species.name.c_str(), m.segment_count(), m.dofs.size());
+  row("mass", mm.mass_kg, "kg");
+  row("wing area", mm.wing_area_m2, "m^2");
+  row("half span", mm.half_span_m, "m");
+  row("aspect ratio", mm.aspect_ratio, "");
+  row("wing loading", mm.wing_loading_g_cm2(), "g/cm^2");
+  row("body frontal area", mm.body_frontal_area_m2, "m^2");
+  row("V_mp", mm.v_mp_m_s, "m/s");
+  row("V_mc", mm.v_mc_m_s, "m/s");
+  row("wingbeat frequency", mm.frequency_hz, "Hz");
+  row("start altitude", mm.start_altitude_m, "m");
+  row("motor torque limit", m.motor_max_torque, "N m");
+  if (m.viable) {
+    std::printf("  viable\n");
+  } else {
+    std::printf("  NOT viable:\n");
+    for (const auto& p : m.problems) std::printf("    %s\n", p.c_str());
+  }
+  return 0;
+}
+
+}  // namespace flyer::cli

@@ -1,0 +1,64 @@
+#include <cstdio>
+#include <iostream>
+
+#include "cli.h"
+#include "commands.h"
+#include "error.h"
+#include "flight.h"
+#include "recording_csv.h"
+
+namespace flyer::cli {
+
+int run_simulate(int argc, char** argv) {
+  auto options = make_options(
+      "simulate", "GENOME --seconds S [--out FLIGHT.rec] [--csv TRAJ.csv] [--json]",
+      "Simulates a creature's flight (SPEC section 7) and records it for rendering and analysis.");
+  options.add_options()("seconds", "Simulated time (s)",
+                        cxxopts::value<double>()->default_value("10"))(
+      "out", "Write the flight recording here", cxxopts::value<std::string>())(
+      "csv", "Write the trajectories as CSV here", cxxopts::value<std::string>())(
+      "json", "Print the summary as one JSON object");
+  add_sim_options(options);
+  const auto result = parse(options, argc, argv);
+  const auto args = positionals(result, 1, 1, "GENOME (a genome file)");
+  SimOptions sim = sim_options_from(result);
+  sim.seconds = result["seconds"].as<double>();
+  require_range("seconds", sim.seconds, 1e-9, 1e5);
+  const std::string out = result.count("out") ? result["out"].as<std::string>() : "";
+  const std::string csv = result.count("csv") ? result["csv"].as<std::string>() : "";
+  if (!out.empty()) require_writable_parent(out, "--out");
+  if (!csv.empty()) require_writable_parent(csv, "--csv");
+
+  const CreatureModel model = load_creature(args[0]);
+  FlightRecording recording;
+  const bool record = !out.empty() || !csv.empty();
+  const FlightSummary summary = simulate_flight(model, sim, record ? &recording : nullptr);
+  if (!out.empty()) write_recording_file(out, recording);
+  if (!csv.empty()) write_output(csv, recording_to_csv(recording));
+
+  if (result.count("json")) {
+    Json j = flight_summary_to_json(summary);
+    j["name"] = model.genome.name;
+    j["species"] = model.species.name;
+    j["seconds_requested"] = sim.seconds;
+    if (!out.empty()) j["recording"] = out;
+    if (!csv.empty()) j["csv"] = csv;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::printf("%s: %s after %.3f s of %.3f s (%d steps)%s%s\n",
+                model.genome.name.empty() ? args[0].c_str() : model.genome.name.c_str(),
+                end_reason_name(summary.end_reason), summary.flight_time_s, sim.seconds,
+                summary.steps, summary.detail.empty() ? "" : ": ", summary.detail.c_str());
+    std::printf("  mean forward speed %.3f m/s (V_mp %.3f m/s, ratio %.3f)\n",
+                summary.mean_speed_m_s, summary.v_mp_m_s,
+                summary.v_mp_m_s > 0 ? summary.mean_speed_m_s / summary.v_mp_m_s : 0.0);
+    std::printf("  altitude %.3f m -> %.3f m (lowest %.3f m), %.2f m flown forward\n",
+                summary.altitude_start_m, summary.altitude_end_m, summary.altitude_min_m,
+                summary.distance_m);
+    if (!out.empty()) std::printf("  recording: %s\n", out.c_str());
+    if (!csv.empty()) std::printf("  trajectories: %s\n", csv.c_str());
+  }
+  return 0;
+}
+
+}  // namespace flyer::cli

@@ -1,0 +1,37 @@
+#include <iostream>
+
+#include "cli.h"
+#include "commands.h"
+#include "development.h"
+#include "error.h"
+#include "genome_io.h"
+
+namespace flyer::cli {
+
+int run_validate(int argc, char** argv) {
+  auto options = make_options("validate", "FILE...",
+                              "Checks genome files: format, fields, ranges, controllers and the "
+                              "viability of the developed creature.\nExit status 0 when all are "
+                              "valid, 2 otherwise, with one line per problem on stderr.");
+  const auto result = parse(options, argc, argv);
+  const auto files = positionals(result, 1, 100000, "FILE... (genome files to check)");
+  int bad = 0;
+  for (const auto& file : files) {
+    try {
+      const Genome genome = read_genome_file(file);
+      const CreatureModel model = develop(genome, load_species(genome.species));
+      if (!model.viable) {
+        for (const auto& p : model.problems) std::cerr << file << ": not viable: " << p << "\n";
+        ++bad;
+        continue;
+      }
+      std::cout << file << ": ok\n";
+    } catch (const InputError& e) {
+      std::cerr << e.what() << "\n";
+      ++bad;
+    }
+  }
+  return bad == 0 ? 0 : 2;
+}
+
+}  // namespace flyer::cli

@@ -1,0 +1,18 @@
+#include "cli.h"
+#include "commands.h"
+
+namespace flyer::cli {
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> all = {
+      {"validate", "check genome files", run_validate},
+      {"info", "morphometrics of a genome", run_info},
+      {"simulate", "simulate and record a flight", run_simulate},
+      {"export", "write a recording's trajectories as CSV", run_export},
+      {"power-curve", "minimum-power and maximum-range speeds", run_power_curve},
+      {"coefficients", "lift and drag coefficient curves", run_coefficients},
+  };
+  return all;
+}
+
+}  // namespace flyer::cli

@@ -1,0 +1,13 @@
+// Entry points of the subcommands, one file each.
+#pragma once
+
+namespace flyer::cli {
+
+int run_validate(int argc, char** argv);
+int run_info(int argc, char** argv);
+int run_coefficients(int argc, char** argv);
+int run_simulate(int argc, char** argv);
+int run_export(int argc, char** argv);
+int run_power_curve(int argc, char** argv);
+
+}  // namespace flyer::cli

@@ -1,0 +1,62 @@
+// flyer: evolve, simulate, study and render flying creatures. Dispatches on the subcommand
+// (cxxopts has none) and turns every user error into one line on stderr and exit status 2.
+#include <cstring>
+#include <iostream>
+#include <sstream>
+
+#include "cli.h"
+#include "error.h"
+
+namespace {
+
+void usage(std::ostream& out) {
+  out << "usage: flyer COMMAND [OPTIONS] [ARGS]\n\ncommands:\n";
+  for (const auto& c : flyer::cli::commands()) {
+    out << "  " << c.name << std::string(16 - std::strlen(c.name), ' ') << c.summary << "\n";
+  }
+  out << "\nflyer COMMAND --help shows a command's options.\n";
+}
+
+void print_error(const std::string& command, const std::string& message) {
+  std::istringstream lines(message);
+  std::string line;
+  while (std::getline(lines, line)) std::cerr << "flyer " << command << ": " << line << "\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    usage(std::cerr);
+    return 2;
+  }
+  const std::string name = argv[1];
+  if (name == "-h" || name == "--help" || name == "help") {
+    usage(std::cout);
+    return 0;
+  }
+  if (name == "--version") {
+    std::cout << "flyer " << FLYER_VERSION << "\n";
+    return 0;
+  }
+  for (const auto& c : flyer::cli::commands()) {
+    if (name != c.name) continue;
+    try {
+      return c.run(argc - 1, argv + 1);
+    } catch (const flyer::cli::HelpShown&) {
+      return 0;
+    } catch (const flyer::InputError& e) {
+      print_error(name, e.what());
+      return 2;
+    } catch (const cxxopts::exceptions::exception& e) {
+      print_error(name, std::string(e.what()) + " (see flyer " + name + " --help)");
+      return 2;
+    } catch (const std::exception& e) {
+      print_error(name, std::string("internal error: ") + e.what());
+      return 1;
+    }
+  }
+  std::cerr << "flyer: unknown command \"" << name << "\"\n";
+  usage(std::cerr);
+  return 2;
+}
