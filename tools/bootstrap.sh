@@ -6,6 +6,7 @@ packages=(
   build-essential cmake pkg-config
   libode-dev libeigen3-dev nlohmann-json3-dev libcxxopts-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  python3
 )
 
 missing=()

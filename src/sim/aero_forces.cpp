@@ -6,21 +6,30 @@ namespace flyer {
 
 PatchAero patch_force(const Vec3& air_velocity, const Vec3& normal, const Vec3& chord,
                       double area, const LiftDragCurves& curves) {
+  return patch_force(air_velocity, normal, chord, normal.cross(chord), area, curves);
+}
+
+PatchAero patch_force(const Vec3& air_velocity, const Vec3& normal, const Vec3& chord,
+                      const Vec3& span, double area, const LiftDragCurves& curves) {
   PatchAero out;
-  const Vec3 span = normal.cross(chord);
   const Vec3 vp = air_velocity - air_velocity.dot(span) * span;
   const double speed2 = vp.squaredNorm();
   if (speed2 == 0.0) return out;  // NaN passes on: a broken state must not look calm.
-  out.alpha = std::atan2(vp.dot(normal), -vp.dot(chord));
+  const double vn = vp.dot(normal);
+  out.alpha = std::atan2(vn, -vp.dot(chord));
   const LiftDrag c = curves.at(out.alpha);
   out.cl = c.cl;
   out.cd = c.cd;
   const double q = 0.5 * kAirDensity * area * speed2;
-  const Vec3 d = vp / std::sqrt(speed2);
-  out.force = q * c.cd * d;
-  const Vec3 l = normal - normal.dot(d) * d;
-  const double ln = l.norm();
-  if (ln > 1e-12) out.force += q * c.cl * (l / ln);
+  const double speed = std::sqrt(speed2);
+  // Drag along the stream d = vp / |vp|; lift along n - (n . d) d, whose length is
+  // sqrt(1 - (n . d)^2) since n is a unit vector.
+  out.force = (q * c.cd / speed) * vp;
+  const double nd = vn / speed;
+  const double ln2 = 1.0 - nd * nd;
+  if (ln2 > 1e-24) {
+    out.force += (q * c.cl / std::sqrt(ln2)) * (normal - (nd / speed) * vp);
+  }
   return out;
 }
 

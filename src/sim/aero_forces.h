@@ -22,6 +22,11 @@ struct PatchAero {
 PatchAero patch_force(const Vec3& air_velocity, const Vec3& normal, const Vec3& chord,
                       double area, const LiftDragCurves& curves);
 
+/// patch_force with the span axis normal x chord supplied (the same for every patch of a
+/// triangle, so the caller computes it once).
+PatchAero patch_force(const Vec3& air_velocity, const Vec3& normal, const Vec3& chord,
+                      const Vec3& span, double area, const LiftDragCurves& curves);
+
 /// Parasite drag of the central body, eq. (8): F = -1/2 rho C_db (2RL sin(theta) + pi R^2) |v| v,
 /// with theta the angle between the body axis `axis` (unit) and `velocity` (m/s, relative to the
 /// air). `radius` R and `length` L in metres; returns newtons.

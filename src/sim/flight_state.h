@@ -28,6 +28,20 @@ struct Pose {
   Quat orientation = Quat::Identity();
 };
 
+/// A rigid body's state as read from ODE once per step (world frame).
+struct BodyKinematics {
+  Vec3 position = Vec3::Zero();          ///< Centre of mass (m).
+  Quat orientation = Quat::Identity();
+  Mat3 rotation = Mat3::Identity();      ///< Body frame to world frame.
+  Vec3 velocity = Vec3::Zero();          ///< m/s
+  Vec3 angular_velocity = Vec3::Zero();  ///< rad/s
+
+  /// World position of a point given in the body frame.
+  Vec3 point(const Vec3& local) const { return position + rotation * local; }
+  /// Velocity of the body-fixed point now at world position `p`.
+  Vec3 point_velocity(const Vec3& p) const { return velocity + angular_velocity.cross(p - position); }
+};
+
 class OdeWorld;  // ode_world.h: the ODE objects of one flight.
 
 /// One flight in progress. Create it from a model and options (the launch state of SPEC
@@ -48,12 +62,14 @@ class FlightState {
   EndReason end_reason() const { return end_reason_; }
   const std::string& end_detail() const { return end_detail_; }
 
-  int body_count() const;
-  Pose body_pose(int body) const;
-  Vec3 body_velocity(int body) const;
-  Vec3 body_angular_velocity(int body) const;
+  int body_count() const { return static_cast<int>(bodies_.size()); }
+  /// The state of every body after the last step (empty for a creature that never flew).
+  const std::vector<BodyKinematics>& bodies() const { return bodies_; }
+  Pose body_pose(int body) const { return {bodies_[body].position, bodies_[body].orientation}; }
+  Vec3 body_velocity(int body) const { return bodies_[body].velocity; }
+  Vec3 body_angular_velocity(int body) const { return bodies_[body].angular_velocity; }
   /// World position of a body-fixed point.
-  Vec3 point(const BodyPoint& p) const;
+  Vec3 point(const BodyPoint& p) const { return bodies_[p.body].point(p.local); }
   /// Whole-creature centre of mass and its velocity.
   Vec3 com() const { return com_; }
   Vec3 com_velocity() const { return com_velocity_; }
@@ -65,6 +81,7 @@ class FlightState {
 
  private:
   friend StepSample step_flight(const CreatureModel&, const SimOptions&, FlightState&);
+  void read_bodies();
   void update_observations();
 
   std::unique_ptr<OdeWorld> ode_;
@@ -77,6 +94,9 @@ class FlightState {
   Vec3 com_ = Vec3::Zero();
   Vec3 com_velocity_ = Vec3::Zero();
   Vec3 body_omega_ = Vec3::Zero();
+  std::vector<BodyKinematics> bodies_;
+  std::vector<Vec3> forces_;   // per body, this step's external force (N) ...
+  std::vector<Vec3> torques_;  // ... and torque about its centre of mass (N m)
   std::vector<double> masses_;
   std::vector<double> dof_angles_;
   std::vector<double> dof_torques_;

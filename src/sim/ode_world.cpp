@@ -107,6 +107,19 @@ OdeWorld::~OdeWorld() {
   if (threading_ != nullptr) dThreadingFreeImplementation(threading_);
 }
 
+BodyKinematics OdeWorld::kinematics(int body) const {
+  const dBodyID id = bodies_[body];
+  BodyKinematics k;
+  k.position = to_vec(dBodyGetPosition(id));
+  const dReal* q = dBodyGetQuaternion(id);
+  k.orientation = Quat(q[0], q[1], q[2], q[3]);
+  const dReal* R = dBodyGetRotation(id);  // row-major 3x4
+  k.rotation << R[0], R[1], R[2], R[4], R[5], R[6], R[8], R[9], R[10];
+  k.velocity = to_vec(dBodyGetLinearVel(id));
+  k.angular_velocity = to_vec(dBodyGetAngularVel(id));
+  return k;
+}
+
 Pose OdeWorld::pose(int body) const {
   const dReal* p = dBodyGetPosition(bodies_[body]);
   const dReal* q = dBodyGetQuaternion(bodies_[body]);

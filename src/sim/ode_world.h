@@ -25,6 +25,8 @@ class OdeWorld {
   OdeWorld& operator=(const OdeWorld&) = delete;
 
   int body_count() const { return static_cast<int>(bodies_.size()); }
+  /// The state of body `body`.
+  BodyKinematics kinematics(int body) const;
   Pose pose(int body) const;
   Vec3 velocity(int body) const;
   Vec3 angular_velocity(int body) const;

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Microseconds per simulation step of every shipped creature, full step against a bare ODE
+# skeleton; writes the table into docs/PERFORMANCE.md.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+build="${FLYER_BUILD_DIR:-build}"
+cmake --build "$build" --target bench_step -j "$(nproc)" >/dev/null
+json=$(mktemp)
+"$build/bench/bench_step" --benchmark_format=json --benchmark_min_time=0.5 \
+  --benchmark_repetitions=3 --benchmark_report_aggregates_only=true >"$json"
+python3 - "$json" "$(bench/machine.sh)" <<'PY' | python3 bench/perf_doc.py step docs/PERFORMANCE.md
+import json, sys
+runs = {b["run_name"]: b for b in json.load(open(sys.argv[1]))["benchmarks"]
+        if b.get("aggregate_name") == "median"}
+print("## Simulation step (issue 2)\n")
+print(f"Machine: {sys.argv[2]}. `bench/step_bench.sh` (Google Benchmark, median of 3).\n")
+print("Full step: controllers, 4 aerodynamic patches per membrane and tail, body drag, joint")
+print("feedback torques, end checks. Bare: the same ODE bodies and joints with motors holding,")
+print("`dWorldStep` only. Target: full / bare <= 1.25.\n")
+print("| creature | bodies | DOFs | full (us/step) | bare (us/step) | full / bare |")
+print("|---|---|---|---|---|---|")
+for species in ("small", "medium", "heavy"):
+    for name in ("flapper", "glider"):
+        f = runs[f"full/{species}/{name}"]; b = runs[f"bare/{species}/{name}"]
+        print(f"| {species} {name} | {f['bodies']:.0f} | {f['dofs']:.0f} | {f['real_time']:.1f} | "
+              f"{b['real_time']:.1f} | {f['real_time'] / b['real_time']:.3f} |")
+PY
+rm -f "$json"
+sed -n '/<!-- step begin -->/,/<!-- step end -->/p' docs/PERFORMANCE.md

@@ -1,0 +1,126 @@
+#include "evaluation.h"
+
+#include <cmath>
+
+#include "development.h"
+#include "error.h"
+#include "flight.h"
+
+namespace flyer {
+
+Json eval_options_to_json(const EvalOptions& o) {
+  return {{"fitness", fitness_params_to_json(o.fitness)},
+          {"stepper", o.stepper == Stepper::kWorldStep ? "world" : "quick"}};
+}
+
+EvalOptions eval_options_from_json(const Json& j, const std::string& source) {
+  FieldReader r(source);
+  EvalOptions o;
+  if (const Json* f = r.object(j, "", "fitness")) o.fitness = fitness_params_from_json(*f, source);
+  if (auto s = r.string(j, "", "stepper")) {
+    if (*s == "quick") {
+      o.stepper = Stepper::kQuickStep;
+    } else if (*s != "world") {
+      r.problem("stepper", "\"" + *s + "\" is not world or quick");
+    }
+  }
+  r.throw_if_problems();
+  return o;
+}
+
+Json eval_result_to_json(const EvalResult& r) {
+  return {{"fitness", r.fitness},
+          {"viable", r.viable},
+          {"end_reason", end_reason_name(r.end_reason)},
+          {"flight_time_s", r.flight_time_s},
+          {"speed_term", r.speed_term},
+          {"equilibrium_term", r.equilibrium_term},
+          {"moment_term", r.moment_term},
+          {"torque_term", r.torque_term},
+          {"speed_ratio", r.speed_ratio},
+          {"mean_speed_m_s", r.mean_speed_m_s},
+          {"target_speed_m_s", r.target_speed_m_s},
+          {"morph_error", r.morph_error},
+          {"clapping", r.clapping},
+          {"early_terminated", r.early_terminated}};
+}
+
+EvalResult eval_result_from_json(const Json& j, const std::string& source) {
+  FieldReader fr(source);
+  EvalResult r;
+  auto num = [&](const char* key) { return fr.number(j, "", key).value_or(0.0); };
+  auto flag = [&](const char* key) {
+    const Json* v = fr.member(j, "", key);
+    if (v != nullptr && !v->is_boolean()) fr.problem(key, "expected true or false");
+    return v != nullptr && v->is_boolean() && v->get<bool>();
+  };
+  r.fitness = num("fitness");
+  r.viable = flag("viable");
+  if (auto e = fr.string(j, "", "end_reason")) {
+    try {
+      r.end_reason = end_reason_from_name(*e);
+    } catch (const InputError& err) {
+      fr.problem("end_reason", err.what());
+    }
+  }
+  r.flight_time_s = num("flight_time_s");
+  r.speed_term = num("speed_term");
+  r.equilibrium_term = num("equilibrium_term");
+  r.moment_term = num("moment_term");
+  r.torque_term = num("torque_term");
+  r.speed_ratio = num("speed_ratio");
+  r.mean_speed_m_s = num("mean_speed_m_s");
+  r.target_speed_m_s = num("target_speed_m_s");
+  r.morph_error = num("morph_error");
+  r.clapping = flag("clapping");
+  r.early_terminated = flag("early_terminated");
+  fr.throw_if_problems();
+  return r;
+}
+
+EvalResult evaluate_genome(const Genome& genome, const Species& species,
+                           const EvalOptions& options, double early_threshold) {
+  const CreatureModel model = develop(genome, species);
+  EvalResult r;
+  r.viable = model.viable;
+  if (!model.viable) return r;
+  const FitnessParams& p = options.fitness;
+  const Morphometrics& mm = model.morphometrics;
+  r.morph_error = morphological_error(mm, species);
+  r.target_speed_m_s = target_speed(mm, p.target);
+
+  SimOptions sim;
+  sim.seconds = p.eval_seconds;
+  sim.stepper = options.stepper;
+  const double dt = species.time_step_s;
+  const int decision_step = static_cast<int>(std::llround(p.eval_seconds * p.early_fraction / dt));
+  FitnessAccumulator acc(p, mm.mass_kg, r.target_speed_m_s, dt);
+  double mean_speed_sum = 0.0;
+  const FlightSummary summary = simulate_flight(
+      model, sim, nullptr, [&](const FlightState& state, const StepSample& sample) {
+        acc.add(sample);
+        mean_speed_sum += sample.forward_speed;
+        if (state.step() == decision_step && !state.ended()) {
+          const double interim = total_fitness(acc.flight_fitness(state.time()), acc.clapped(),
+                                               r.morph_error, p);
+          if (interim < early_threshold) {
+            r.early_terminated = true;
+            return false;
+          }
+        }
+        return true;
+      });
+  r.end_reason = summary.end_reason;
+  r.flight_time_s = acc.steps() * dt;
+  r.speed_term = acc.mean_speed_term();
+  r.equilibrium_term = acc.mean_equilibrium_term();
+  r.moment_term = acc.mean_moment_term();
+  r.torque_term = acc.mean_torque_term();
+  r.speed_ratio = acc.mean_speed_ratio();
+  r.mean_speed_m_s = acc.steps() > 0 ? mean_speed_sum / acc.steps() : 0.0;
+  r.clapping = acc.clapped();
+  r.fitness = total_fitness(acc.flight_fitness(r.flight_time_s), r.clapping, r.morph_error, p);
+  return r;
+}
+
+}  // namespace flyer

@@ -1,0 +1,56 @@
+// One evaluation: a pure function of (genome, species, options, early-termination threshold)
+// that gives the fitness and its sub-scores. Everything in and out serialises to JSON, so an
+// evaluation can run in another thread, process or machine with the same result.
+#pragma once
+
+#include <limits>
+#include <string>
+
+#include "fitness.h"
+#include "flight_summary.h"
+#include "genome.h"
+#include "json_fields.h"
+#include "sim_options.h"
+#include "species.h"
+
+namespace flyer {
+
+/// How creatures are evaluated.
+struct EvalOptions {
+  FitnessParams fitness;
+  Stepper stepper = Stepper::kWorldStep;
+};
+
+Json eval_options_to_json(const EvalOptions& o);
+EvalOptions eval_options_from_json(const Json& j, const std::string& source);
+
+/// The fitness of one creature and its sub-scores (SPEC section 9).
+struct EvalResult {
+  double fitness = 0.0;
+  bool viable = false;             ///< Developed into a viable creature.
+  EndReason end_reason = EndReason::kNonviable;
+  double flight_time_s = 0.0;      ///< t_b
+  double speed_term = 0.0;         ///< Mean of zeta(V / V_target) over flown steps.
+  double equilibrium_term = 0.0;   ///< Mean of 1 / (1 + R(a_v)).
+  double moment_term = 0.0;        ///< Mean of 1 / (1 + |alpha|).
+  double torque_term = 0.0;        ///< Mean of 1 / (1 + sum |Gamma| dt / m).
+  double speed_ratio = 0.0;        ///< Mean of V / V_target.
+  double mean_speed_m_s = 0.0;     ///< Mean forward speed.
+  double target_speed_m_s = 0.0;   ///< V_mp (or V_obs).
+  double morph_error = 0.0;        ///< Relative deviation from the wing-loading and AR ranges.
+  bool clapping = false;           ///< The wings crossed the plane of symmetry (f halved).
+  bool early_terminated = false;   ///< Stopped after T_eval/4 below the threshold.
+
+  bool operator==(const EvalResult&) const = default;
+};
+
+Json eval_result_to_json(const EvalResult& r);
+EvalResult eval_result_from_json(const Json& j, const std::string& source);
+
+/// Evaluates a genome. `early_threshold`: a creature whose interim fitness after
+/// T_eval * early_fraction is below it stops there and keeps that fitness (-infinity: never).
+EvalResult evaluate_genome(const Genome& genome, const Species& species,
+                           const EvalOptions& options,
+                           double early_threshold = -std::numeric_limits<double>::infinity());
+
+}  // namespace flyer

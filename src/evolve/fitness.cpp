@@ -1,0 +1,86 @@
+#include "fitness.h"
+
+#include <cmath>
+
+#include "error.h"
+#include "power_curve.h"
+
+namespace flyer {
+
+Json fitness_params_to_json(const FitnessParams& p) {
+  return {{"eval_seconds", p.eval_seconds},
+          {"kb", p.kb},
+          {"k1", p.k1},
+          {"k2", p.k2},
+          {"k3", p.k3},
+          {"k4", p.k4},
+          {"morph_penalty", p.morph_penalty},
+          {"target", p.target == TargetSpeed::kMinimumPower ? "vmp" : "vobs"},
+          {"early_fraction", p.early_fraction},
+          {"early_ratio", p.early_ratio}};
+}
+
+FitnessParams fitness_params_from_json(const Json& j, const std::string& source) {
+  FieldReader r(source);
+  FitnessParams p;
+  auto get = [&](const char* key, double& out, Range range) {
+    if (auto v = r.number_in(j, "", key, range)) out = *v;
+  };
+  get("eval_seconds", p.eval_seconds, {1e-6, 1e6});
+  get("kb", p.kb, {0, 2});
+  get("k1", p.k1, {0, 100});
+  get("k2", p.k2, {0, 100});
+  get("k3", p.k3, {0, 100});
+  get("k4", p.k4, {0, 100});
+  get("morph_penalty", p.morph_penalty, {0, 1e6});
+  get("early_fraction", p.early_fraction, {0, 1});
+  get("early_ratio", p.early_ratio, {0, 1e6});
+  if (auto t = r.string(j, "", "target")) {
+    if (*t == "vobs") {
+      p.target = TargetSpeed::kObserved;
+    } else if (*t != "vmp") {
+      r.problem("target", "\"" + *t + "\" is not vmp or vobs");
+    }
+  }
+  r.throw_if_problems();
+  return p;
+}
+
+double morphological_error(const Morphometrics& m, const Species& s) {
+  return s.wing_loading_g_cm2.relative_deviation(m.wing_loading_g_cm2()) +
+         s.aspect_ratio.relative_deviation(m.aspect_ratio);
+}
+
+double target_speed(const Morphometrics& m, TargetSpeed target) {
+  return target == TargetSpeed::kObserved ? observed_speed_ratio(m.mass_kg) * m.v_mp_m_s
+                                          : m.v_mp_m_s;
+}
+
+FitnessAccumulator::FitnessAccumulator(const FitnessParams& params, double mass,
+                                       double target_speed, double dt)
+    : p_(params), mass_(mass), target_(target_speed), dt_(dt) {}
+
+void FitnessAccumulator::add(const StepSample& s) {
+  const double ratio = s.forward_speed / target_;
+  ratio_ += ratio;
+  speed_ += zeta(ratio);
+  equilibrium_ += 1.0 / (1.0 + fall_cost(s.vertical_acceleration));
+  moment_ += 1.0 / (1.0 + std::abs(s.angular_acceleration));
+  torque_ += 1.0 / (1.0 + s.torque_sum * dt_ / mass_);
+  clapped_ = clapped_ || s.clapping;
+  ++steps_;
+}
+
+double FitnessAccumulator::flight_fitness(double flight_time) const {
+  const double ksum = p_.k1 + p_.k2 + p_.k3 + p_.k4;
+  const double f = p_.k1 * mean(speed_) + p_.k2 * mean(equilibrium_) + p_.k3 * mean(moment_) +
+                   p_.k4 * mean(torque_);
+  return p_.kb * flight_time / p_.eval_seconds + (2.0 - p_.kb) * f / ksum;
+}
+
+double total_fitness(double flight_fitness, bool clapped, double morph_error,
+                     const FitnessParams& params) {
+  return (clapped ? 0.5 : 1.0) * flight_fitness - params.morph_penalty * morph_error;
+}
+
+}  // namespace flyer
