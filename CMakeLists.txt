@@ -23,6 +23,7 @@ find_package(cxxopts REQUIRED)
 enable_testing()
 
 add_subdirectory(src/sim)
+add_subdirectory(src/evolve)
 add_subdirectory(tools/flyer)
 add_subdirectory(tests)
 add_subdirectory(bench)

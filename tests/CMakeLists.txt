@@ -4,13 +4,16 @@ add_executable(flyer_tests
   test_aero.cpp
   test_controller.cpp
   test_development.cpp
+  test_evolution.cpp
+  test_fitness.cpp
+  test_genetics.cpp
   test_flight.cpp
   test_genome_io.cpp
   test_power_curve.cpp
   test_recording.cpp
   test_helpers.cpp
 )
-target_link_libraries(flyer_tests PRIVATE flyer_sim GTest::gtest_main)
+target_link_libraries(flyer_tests PRIVATE flyer_evolve GTest::gtest_main)
 target_compile_options(flyer_tests PRIVATE ${FLYER_WARNINGS})
 target_compile_definitions(flyer_tests PRIVATE
   FLYER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

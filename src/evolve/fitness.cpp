@@ -1,5 +1,6 @@
 #include "fitness.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "error.h"
@@ -16,6 +17,7 @@ Json fitness_params_to_json(const FitnessParams& p) {
           {"k4", p.k4},
           {"morph_penalty", p.morph_penalty},
           {"target", p.target == TargetSpeed::kMinimumPower ? "vmp" : "vobs"},
+          {"mean_over", p.mean_over == FitnessMean::kFlownSteps ? "flown" : "evaluation"},
           {"early_fraction", p.early_fraction},
           {"early_ratio", p.early_ratio}};
 }
@@ -40,6 +42,13 @@ FitnessParams fitness_params_from_json(const Json& j, const std::string& source)
       p.target = TargetSpeed::kObserved;
     } else if (*t != "vmp") {
       r.problem("target", "\"" + *t + "\" is not vmp or vobs");
+    }
+  }
+  if (auto m = r.string(j, "", "mean_over")) {
+    if (*m == "evaluation") {
+      p.mean_over = FitnessMean::kEvaluationSteps;
+    } else if (*m != "flown") {
+      r.problem("mean_over", "\"" + *m + "\" is not flown or evaluation");
     }
   }
   r.throw_if_problems();
@@ -73,8 +82,11 @@ void FitnessAccumulator::add(const StepSample& s) {
 
 double FitnessAccumulator::flight_fitness(double flight_time) const {
   const double ksum = p_.k1 + p_.k2 + p_.k3 + p_.k4;
-  const double f = p_.k1 * mean(speed_) + p_.k2 * mean(equilibrium_) + p_.k3 * mean(moment_) +
-                   p_.k4 * mean(torque_);
+  const double sum = p_.k1 * speed_ + p_.k2 * equilibrium_ + p_.k3 * moment_ + p_.k4 * torque_;
+  const double steps = p_.mean_over == FitnessMean::kFlownSteps
+                           ? static_cast<double>(steps_)
+                           : std::max(1.0, std::round(p_.eval_seconds / dt_));
+  const double f = steps_ > 0 ? sum / steps : 0.0;
   return p_.kb * flight_time / p_.eval_seconds + (2.0 - p_.kb) * f / ksum;
 }
 

@@ -11,6 +11,12 @@ namespace flyer {
 /// The speed the fitness rewards: V_mp (default) or the bird regression's V_obs, eq. (11).
 enum class TargetSpeed { kMinimumPower, kObserved };
 
+/// What the mean of eq. (12) runs over.
+enum class FitnessMean {
+  kFlownSteps,       ///< The steps actually flown (SPEC section 9's choice).
+  kEvaluationSteps,  ///< All T_eval / dt steps, unflown ones counting zero (docs/RESULTS.md).
+};
+
 /// Weights and constants of the fitness.
 struct FitnessParams {
   double eval_seconds = 45.0;   ///< T_eval (s); ours: 45.
@@ -21,6 +27,7 @@ struct FitnessParams {
   double k4 = 1.0;              ///< Torque term.
   double morph_penalty = 1.0;   ///< Penalty per unit of relative deviation from the ranges (ours).
   TargetSpeed target = TargetSpeed::kMinimumPower;
+  FitnessMean mean_over = FitnessMean::kFlownSteps;
   double early_fraction = 0.25; ///< Early termination is decided after this fraction of T_eval.
   double early_ratio = 0.2;     ///< ... against this fraction of the previous generation's least fitness.
 };

@@ -3,12 +3,14 @@ add_executable(flyer
   cli.cpp
   commands.cpp
   cmd_coefficients.cpp
+  cmd_evolve.cpp
   cmd_export.cpp
   cmd_info.cpp
   cmd_power_curve.cpp
   cmd_simulate.cpp
   cmd_validate.cpp
+  progress.cpp
 )
-target_link_libraries(flyer PRIVATE flyer_sim cxxopts::cxxopts)
+target_link_libraries(flyer PRIVATE flyer_evolve cxxopts::cxxopts)
 target_compile_options(flyer PRIVATE ${FLYER_WARNINGS})
 target_compile_definitions(flyer PRIVATE FLYER_VERSION="${PROJECT_VERSION}")

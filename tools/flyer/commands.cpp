@@ -11,6 +11,7 @@ const std::vector<Command>& commands() {
       {"export", "write a recording's trajectories as CSV", run_export},
       {"power-curve", "minimum-power and maximum-range speeds", run_power_curve},
       {"coefficients", "lift and drag coefficient curves", run_coefficients},
+      {"evolve", "evolve a population (resumable)", run_evolve},
   };
   return all;
 }

@@ -9,5 +9,6 @@ int run_coefficients(int argc, char** argv);
 int run_simulate(int argc, char** argv);
 int run_export(int argc, char** argv);
 int run_power_curve(int argc, char** argv);
+int run_evolve(int argc, char** argv);
 
 }  // namespace flyer::cli

@@ -1,0 +1,20 @@
+# flyer_evolve: fitness, the genetic algorithm, evaluators and checkpoints. Uses flyer_sim,
+# never the renderer.
+add_library(flyer_evolve STATIC
+  checkpoint.cpp
+  evaluation.cpp
+  evaluator.cpp
+  evolution.cpp
+  fitness.cpp
+  genetics.cpp
+  grid.cpp
+  random.cpp
+  run_dir.cpp
+  selection.cpp
+  thread_pool_evaluator.cpp
+)
+target_include_directories(flyer_evolve PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(flyer_evolve PUBLIC flyer_sim)
+target_compile_options(flyer_evolve PRIVATE ${FLYER_WARNINGS})
+find_package(Threads REQUIRED)
+target_link_libraries(flyer_evolve PUBLIC Threads::Threads)

@@ -1,0 +1,92 @@
+#include "checkpoint.h"
+
+#include "atomic_file.h"
+#include "error.h"
+
+namespace flyer {
+
+Json checkpoint_to_json(const EvolutionState& s) {
+  Json cells = Json::array(), hall = Json::array(), stats = Json::array();
+  for (const Individual& i : s.cells) cells.push_back(individual_to_json(i));
+  for (const Individual& i : s.hall_of_fame) hall.push_back(individual_to_json(i));
+  for (const GenerationStats& g : s.stats) stats.push_back(generation_stats_to_json(g));
+  return {{"format", "flyer-checkpoint"},
+          {"version", 1},
+          {"config", evolution_config_to_json(s.config)},
+          {"generation", s.generation},
+          {"next_id", s.next_id},
+          {"evaluations", s.evaluations},
+          {"random_state", s.rng.state()},
+          {"population", cells},
+          {"hall_of_fame", hall},
+          {"stats", stats}};
+}
+
+EvolutionState checkpoint_from_json(const Json& j, const std::string& source) {
+  FieldReader r(source);
+  const auto format = r.string(j, "", "format");
+  if (format && *format != "flyer-checkpoint") {
+    r.problem("format", "\"" + *format + "\" is not \"flyer-checkpoint\"");
+  }
+  const auto version = r.integer(j, "", "version");
+  if (version && *version != 1) {
+    r.problem("version", std::to_string(*version) + " is not supported (expected 1)");
+  }
+  r.throw_if_problems();
+  EvolutionState s;
+  const Json* config = r.object(j, "", "config");
+  s.generation = static_cast<int>(r.integer(j, "", "generation").value_or(-1));
+  const Json* next_id = r.member(j, "", "next_id");
+  s.evaluations = r.integer(j, "", "evaluations").value_or(0);
+  const auto rng = r.string(j, "", "random_state");
+  const Json* cells = r.member(j, "", "population");
+  const Json* hall = r.member(j, "", "hall_of_fame");
+  const Json* stats = r.member(j, "", "stats");
+  for (const auto& [key, v] : {std::pair{"population", cells}, std::pair{"hall_of_fame", hall},
+                               std::pair{"stats", stats}}) {
+    if (v != nullptr && !v->is_array()) r.problem(key, "expected an array");
+  }
+  if (next_id != nullptr && !next_id->is_number_unsigned()) r.problem("next_id", "expected an integer");
+  if (rng && !s.rng.set_state(*rng)) r.problem("random_state", "expected four 64-bit words");
+  r.throw_if_problems();
+  s.config = evolution_config_from_json(*config, source + " (config)");
+  s.next_id = next_id->get<std::uint64_t>();
+  for (std::size_t i = 0; i < cells->size(); ++i) {
+    s.cells.push_back(individual_from_json((*cells)[i], s.config.species,
+                                           source + " (population[" + std::to_string(i) + "])"));
+  }
+  for (std::size_t i = 0; i < hall->size(); ++i) {
+    s.hall_of_fame.push_back(individual_from_json(
+        (*hall)[i], s.config.species, source + " (hall_of_fame[" + std::to_string(i) + "])"));
+  }
+  for (std::size_t i = 0; i < stats->size(); ++i) {
+    s.stats.push_back(
+        generation_stats_from_json((*stats)[i], source + " (stats[" + std::to_string(i) + "])"));
+  }
+  if (static_cast<int>(s.cells.size()) != s.config.population()) {
+    throw InputError(source + ": field population: " + std::to_string(s.cells.size()) +
+                     " individuals, the grid has " + std::to_string(s.config.population()));
+  }
+  if (static_cast<int>(s.stats.size()) != s.generation + 1) {
+    throw InputError(source + ": field stats: " + std::to_string(s.stats.size()) +
+                     " rows for generation " + std::to_string(s.generation));
+  }
+  return s;
+}
+
+void write_checkpoint(const std::filesystem::path& dir, const EvolutionState& state) {
+  write_file_atomically(dir / "checkpoint.json", checkpoint_to_json(state).dump() + "\n");
+}
+
+EvolutionState read_checkpoint(const std::filesystem::path& dir) {
+  const auto path = dir / "checkpoint.json";
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    throw InputError(path.string() + ": no checkpoint (is " + dir.string() +
+                     " a run directory of flyer evolve?)");
+  }
+  const std::string text = read_file(path);
+  return checkpoint_from_json(parse_json(text, path.string()), path.string());
+}
+
+}  // namespace flyer

@@ -1,0 +1,22 @@
+// The checkpoint of a run: its whole state (population, hall of fame, statistics, the random
+// stream's state) as one JSON document, written atomically after every generation.
+#pragma once
+
+#include <filesystem>
+
+#include "evolution.h"
+#include "json_fields.h"
+
+namespace flyer {
+
+/// The checkpoint document ("format": "flyer-checkpoint", "version": 1).
+Json checkpoint_to_json(const EvolutionState& state);
+/// Restores a state; throws InputError naming `source` for a foreign or damaged document.
+EvolutionState checkpoint_from_json(const Json& json, const std::string& source);
+
+/// Writes `dir`/checkpoint.json atomically.
+void write_checkpoint(const std::filesystem::path& dir, const EvolutionState& state);
+/// Reads `dir`/checkpoint.json.
+EvolutionState read_checkpoint(const std::filesystem::path& dir);
+
+}  // namespace flyer

@@ -1,0 +1,330 @@
+#include "evolution.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+#include "error.h"
+#include "genetics.h"
+#include "genome_io.h"
+#include "grid.h"
+#include "hash.h"
+#include "selection.h"
+
+namespace flyer {
+namespace {
+
+constexpr double kRateStep = 0.001;     // adaptive mutation-rate step (SPEC section 10)
+constexpr double kRateThreshold = 0.7;  // child beats 70% of the parents' mean fitness
+
+std::vector<double> fitness_of(const std::vector<Individual>& cells) {
+  std::vector<double> f;
+  f.reserve(cells.size());
+  for (const auto& c : cells) f.push_back(c.result.fitness);
+  return f;
+}
+
+// Identity of a genome for the hall of fame: everything but its name and mutation rate.
+std::uint64_t genome_key(const Genome& g) {
+  Genome k = g;
+  k.name.clear();
+  k.mutation_rate = 0.0;
+  return fnv1a(genome_to_text(k));
+}
+
+void add_to_hall(EvolutionState& s, const std::vector<Individual>& candidates) {
+  auto& hall = s.hall_of_fame;
+  for (const Individual& c : candidates) {
+    if (!c.result.viable) continue;
+    const std::uint64_t key = genome_key(c.genome);
+    bool seen = false;
+    for (const Individual& h : hall) seen = seen || genome_key(h.genome) == key;
+    if (!seen) hall.push_back(c);
+  }
+  std::stable_sort(hall.begin(), hall.end(), [](const Individual& a, const Individual& b) {
+    if (a.result.fitness != b.result.fitness) return a.result.fitness > b.result.fitness;
+    return a.id < b.id;
+  });
+  if (static_cast<int>(hall.size()) > s.config.hall_of_fame_size) {
+    hall.resize(s.config.hall_of_fame_size);
+  }
+}
+
+GenerationStats summarise(const EvolutionState& s, const std::vector<EvalResult>& evaluated,
+                          int nonviable, double wall) {
+  GenerationStats st;
+  st.generation = s.generation;
+  st.evaluations = s.evaluations;
+  st.generation_evaluations = static_cast<int>(evaluated.size());
+  const double n = static_cast<double>(s.cells.size());
+  for (const Individual& c : s.cells) {
+    st.mean_fitness += c.result.fitness / n;
+    st.mean_flight_time_s += c.result.flight_time_s / n;
+    st.mean_speed_ratio += c.result.speed_ratio / n;
+    st.mean_equilibrium += c.result.equilibrium_term / n;
+    st.mean_moment += c.result.moment_term / n;
+    st.mean_torque += c.result.torque_term / n;
+    st.mean_mutation_rate += c.genome.mutation_rate / n;
+  }
+  const Individual& best = s.best();
+  st.best_fitness = best.result.fitness;
+  st.best_flight_time_s = best.result.flight_time_s;
+  st.best_speed_ratio = best.result.speed_ratio;
+  for (const EvalResult& r : evaluated) {
+    st.morph_errors += r.morph_error > 0.0;
+    st.clapping += r.clapping;
+    st.early_terminated += r.early_terminated;
+  }
+  st.nonviable_replaced = nonviable;
+  st.wall_s = wall;
+  return st;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+const Individual& EvolutionState::best() const {
+  const int c = best_cell(fitness_of(cells));
+  return cells[c];
+}
+
+EvolutionState start_evolution(const EvolutionConfig& config, Evaluator& evaluator,
+                               const EvalProgress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  EvolutionState s;
+  s.config = config;
+  s.rng = Random(config.seed);
+  const EvalContext context{config.species, config.eval};
+  std::vector<EvalTask> tasks;
+  for (int i = 0; i < config.population(); ++i) {
+    Individual ind;
+    ind.id = s.next_id++;
+    ind.born = 0;
+    ind.genome = random_viable_genome(config.species, s.rng);
+    s.cells.push_back(ind);
+    tasks.push_back({ind.genome});
+  }
+  const std::vector<EvalResult> results = evaluator.evaluate(context, tasks, progress);
+  for (std::size_t i = 0; i < results.size(); ++i) s.cells[i].result = results[i];
+  s.evaluations = static_cast<long long>(results.size());
+  s.generation = 0;
+  add_to_hall(s, s.cells);
+  s.stats.push_back(summarise(s, results, 0, seconds_since(t0)));
+  return s;
+}
+
+void run_generation(EvolutionState& s, Evaluator& evaluator, const EvalProgress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const EvolutionConfig& cfg = s.config;
+  const Grid grid(cfg.width, cfg.height);
+  const std::vector<double> fitness = fitness_of(s.cells);
+  const int best = best_cell(fitness);
+  const double least = *std::min_element(fitness.begin(), fitness.end());
+  const double threshold = least * cfg.eval.fitness.early_ratio;
+
+  // Draw every mating and child first, from the run's stream, in order.
+  struct Mating {
+    MatingCells cells;
+    std::uint64_t parent1_id, parent2_id;
+    double parents_mean;
+  };
+  std::vector<Mating> matings;
+  std::vector<Individual> children;
+  std::vector<EvalTask> tasks;
+  int nonviable = 0;
+  for (int k = 0; k < cfg.matings_per_generation(); ++k) {
+    const MatingCells mc = draw_mating(grid, fitness, best, s.rng);
+    const Individual& p1 = s.cells[mc.parent1];
+    const Individual& p2 = s.cells[mc.parent2];
+    Genome child = s.rng.chance(0.5) ? crossover(p1.genome, p2.genome, cfg.species, s.rng)
+                                     : graft(p1.genome, p2.genome, cfg.species, s.rng);
+    const double rate = 0.5 * (p1.genome.mutation_rate + p2.genome.mutation_rate);
+    child.mutation_rate = rate;
+    mutate(child, cfg.species, s.rng);
+    if (!is_viable(child, cfg.species)) {
+      child = random_viable_genome(cfg.species, s.rng);
+      child.mutation_rate = rate;
+      ++nonviable;
+    }
+    matings.push_back({mc, p1.id, p2.id, 0.5 * (p1.result.fitness + p2.result.fitness)});
+    Individual ind;
+    ind.id = s.next_id++;
+    ind.born = s.generation + 1;
+    ind.genome = child;
+    children.push_back(ind);
+    tasks.push_back({child, threshold});
+  }
+
+  const std::vector<EvalResult> results =
+      evaluator.evaluate({cfg.species, cfg.eval}, tasks, progress);
+  for (std::size_t k = 0; k < results.size(); ++k) children[k].result = results[k];
+
+  // Apply in the order drawn: the parents' rates move, then the child takes its cell.
+  for (std::size_t k = 0; k < matings.size(); ++k) {
+    const Mating& m = matings[k];
+    const double delta =
+        children[k].result.fitness > kRateThreshold * m.parents_mean ? kRateStep : -kRateStep;
+    for (auto [cell, id] : {std::pair{m.cells.parent1, m.parent1_id},
+                            std::pair{m.cells.parent2, m.parent2_id}}) {
+      Individual& p = s.cells[cell];
+      if (p.id == id) p.genome.mutation_rate = std::clamp(p.genome.mutation_rate + delta, 0.0, 1.0);
+    }
+    s.cells[m.cells.replaced] = children[k];
+  }
+  s.evaluations += static_cast<long long>(results.size());
+  s.generation += 1;
+  add_to_hall(s, children);
+  s.stats.push_back(summarise(s, results, nonviable, seconds_since(t0)));
+}
+
+// --- serialisation ---------------------------------------------------------------------
+
+Json evolution_config_to_json(const EvolutionConfig& c) {
+  return {{"species", species_to_text(c.species)},
+          {"width", c.width},
+          {"height", c.height},
+          {"population", c.population()},
+          {"generations", c.generations},
+          {"seed", c.seed},
+          {"matings_per_generation", c.matings_per_generation()},
+          {"eval", eval_options_to_json(c.eval)},
+          {"hall_of_fame_size", c.hall_of_fame_size}};
+}
+
+EvolutionConfig evolution_config_from_json(const Json& j, const std::string& source) {
+  FieldReader r(source);
+  EvolutionConfig c;
+  const auto species = r.string(j, "", "species");
+  c.width = static_cast<int>(r.integer(j, "", "width").value_or(0));
+  c.height = static_cast<int>(r.integer(j, "", "height").value_or(0));
+  c.generations = static_cast<int>(r.integer(j, "", "generations").value_or(0));
+  const Json* seed = r.member(j, "", "seed");
+  if (seed != nullptr && !seed->is_number_unsigned()) r.problem("seed", "expected an integer >= 0");
+  c.matings = static_cast<int>(r.integer(j, "", "matings_per_generation").value_or(0));
+  c.hall_of_fame_size = static_cast<int>(r.integer(j, "", "hall_of_fame_size").value_or(20));
+  const Json* eval = r.object(j, "", "eval");
+  if (c.width < 5 || c.height < 5) r.problem("width", "the grid must be at least 5 x 5");
+  r.throw_if_problems();
+  c.seed = seed->get<std::uint64_t>();
+  c.species = parse_species(*species, source + " (species)");
+  c.eval = eval_options_from_json(*eval, source + " (eval)");
+  return c;
+}
+
+Json individual_to_json(const Individual& i) {
+  return {{"id", i.id}, {"born", i.born}, {"result", eval_result_to_json(i.result)},
+          {"genome", genome_to_json(i.genome)}};
+}
+
+Individual individual_from_json(const Json& j, const Species& species, const std::string& source) {
+  FieldReader r(source);
+  Individual i;
+  const Json* id = r.member(j, "", "id");
+  if (id != nullptr && !id->is_number_unsigned()) r.problem("id", "expected an integer >= 0");
+  i.born = static_cast<int>(r.integer(j, "", "born").value_or(0));
+  const Json* result = r.object(j, "", "result");
+  const Json* genome = r.object(j, "", "genome");
+  r.throw_if_problems();
+  i.id = id->get<std::uint64_t>();
+  i.result = eval_result_from_json(*result, source + " (result)");
+  i.genome = parse_genome(genome->dump(), source + " (genome)", species);
+  return i;
+}
+
+std::string stats_csv_header() {
+  return "generation,evaluations,best_fitness,mean_fitness,best_flight_time_s,"
+         "mean_flight_time_s,mean_speed_ratio,mean_equilibrium,mean_moment,mean_torque,"
+         "morph_errors,clapping,early_terminated,wall_s,best_speed_ratio,mean_mutation_rate,"
+         "nonviable_replaced,generation_evaluations\n";
+}
+
+std::string stats_csv_row(const GenerationStats& s, bool with_wall) {
+  char wall[32] = "";
+  if (with_wall) std::snprintf(wall, sizeof wall, "%.3f", s.wall_s);
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "%d,%lld,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%d,%d,%s,%.9g,%.9g,%d,%d\n",
+                s.generation, s.evaluations, s.best_fitness, s.mean_fitness, s.best_flight_time_s,
+                s.mean_flight_time_s, s.mean_speed_ratio, s.mean_equilibrium, s.mean_moment,
+                s.mean_torque, s.morph_errors, s.clapping, s.early_terminated, wall,
+                s.best_speed_ratio, s.mean_mutation_rate, s.nonviable_replaced,
+                s.generation_evaluations);
+  return buf;
+}
+
+Json generation_stats_to_json(const GenerationStats& s) {
+  return {{"generation", s.generation},
+          {"evaluations", s.evaluations},
+          {"best_fitness", s.best_fitness},
+          {"mean_fitness", s.mean_fitness},
+          {"best_flight_time_s", s.best_flight_time_s},
+          {"mean_flight_time_s", s.mean_flight_time_s},
+          {"mean_speed_ratio", s.mean_speed_ratio},
+          {"mean_equilibrium", s.mean_equilibrium},
+          {"mean_moment", s.mean_moment},
+          {"mean_torque", s.mean_torque},
+          {"morph_errors", s.morph_errors},
+          {"clapping", s.clapping},
+          {"early_terminated", s.early_terminated},
+          {"wall_s", s.wall_s},
+          {"best_speed_ratio", s.best_speed_ratio},
+          {"mean_mutation_rate", s.mean_mutation_rate},
+          {"nonviable_replaced", s.nonviable_replaced},
+          {"generation_evaluations", s.generation_evaluations}};
+}
+
+GenerationStats generation_stats_from_json(const Json& j, const std::string& source) {
+  FieldReader r(source);
+  GenerationStats s;
+  auto num = [&](const char* k) { return r.number(j, "", k).value_or(0.0); };
+  auto count = [&](const char* k) { return r.integer(j, "", k).value_or(0); };
+  s.generation = static_cast<int>(count("generation"));
+  s.evaluations = count("evaluations");
+  s.best_fitness = num("best_fitness");
+  s.mean_fitness = num("mean_fitness");
+  s.best_flight_time_s = num("best_flight_time_s");
+  s.mean_flight_time_s = num("mean_flight_time_s");
+  s.mean_speed_ratio = num("mean_speed_ratio");
+  s.mean_equilibrium = num("mean_equilibrium");
+  s.mean_moment = num("mean_moment");
+  s.mean_torque = num("mean_torque");
+  s.morph_errors = static_cast<int>(count("morph_errors"));
+  s.clapping = static_cast<int>(count("clapping"));
+  s.early_terminated = static_cast<int>(count("early_terminated"));
+  s.wall_s = num("wall_s");
+  s.best_speed_ratio = num("best_speed_ratio");
+  s.mean_mutation_rate = num("mean_mutation_rate");
+  s.nonviable_replaced = static_cast<int>(count("nonviable_replaced"));
+  s.generation_evaluations = static_cast<int>(count("generation_evaluations"));
+  r.throw_if_problems();
+  return s;
+}
+
+Json hall_of_fame_to_json(const EvolutionState& s) {
+  Json list = Json::array();
+  int rank = 1;
+  for (const Individual& i : s.hall_of_fame) {
+    Json j = individual_to_json(i);
+    j["rank"] = rank++;
+    list.push_back(j);
+  }
+  return {{"format", "flyer-hall-of-fame"},
+          {"version", 1},
+          {"species", s.config.species.name},
+          {"generation", s.generation},
+          {"individuals", list}};
+}
+
+std::uint64_t state_fingerprint(const EvolutionState& s) {
+  Fnv1a h;
+  for (const GenerationStats& st : s.stats) h.add(stats_csv_row(st, false));
+  h.add(hall_of_fame_to_json(s).dump());
+  for (const Individual& i : s.cells) h.add(individual_to_json(i).dump());
+  h.add(s.rng.state());
+  return h.value();
+}
+
+}  // namespace flyer

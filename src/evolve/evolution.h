@@ -1,0 +1,113 @@
+// The cellular genetic algorithm of SPEC section 10: a population on a torus, matings drawn
+// generation by generation from one random stream, children evaluated as a batch by any
+// Evaluator, replacements and mutation-rate updates applied in the order drawn.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "evaluation.h"
+#include "evaluator.h"
+#include "genome.h"
+#include "random.h"
+#include "species.h"
+
+namespace flyer {
+
+/// Everything that decides a run's result (the thread count does not).
+struct EvolutionConfig {
+  Species species;
+  int width = 20;                ///< Grid columns.
+  int height = 20;               ///< Grid rows.
+  int generations = 100;         ///< Breeding generations after the initial population.
+  std::uint64_t seed = 1;
+  int matings = 0;               ///< Per generation; 0 means population / 2 (ours).
+  EvalOptions eval;
+  int hall_of_fame_size = 20;
+
+  int population() const { return width * height; }
+  int matings_per_generation() const { return matings > 0 ? matings : population() / 2; }
+};
+
+Json evolution_config_to_json(const EvolutionConfig& c);
+EvolutionConfig evolution_config_from_json(const Json& j, const std::string& source);
+
+/// One member of the population (or of the hall of fame).
+struct Individual {
+  std::uint64_t id = 0;  ///< Unique within a run, in order of creation.
+  int born = 0;          ///< Generation it was created in (0: the initial population).
+  Genome genome;
+  EvalResult result;
+  bool operator==(const Individual&) const = default;
+};
+
+Json individual_to_json(const Individual& i);
+Individual individual_from_json(const Json& j, const Species& species, const std::string& source);
+
+/// One row of stats.csv.
+struct GenerationStats {
+  int generation = 0;
+  long long evaluations = 0;       ///< Evaluations so far in the run (cumulative).
+  double best_fitness = 0.0;       ///< Of the population after the generation.
+  double mean_fitness = 0.0;
+  double best_flight_time_s = 0.0; ///< Flight time of the best individual.
+  double mean_flight_time_s = 0.0;
+  double mean_speed_ratio = 0.0;   ///< Population means of the sub-scores.
+  double mean_equilibrium = 0.0;
+  double mean_moment = 0.0;
+  double mean_torque = 0.0;
+  int morph_errors = 0;            ///< Among this generation's evaluations.
+  int clapping = 0;
+  int early_terminated = 0;
+  double wall_s = 0.0;             ///< Wall time of the generation (machine-dependent).
+  double best_speed_ratio = 0.0;   ///< Of the best individual.
+  double mean_mutation_rate = 0.0;
+  int nonviable_replaced = 0;      ///< Children redrawn at random because not viable.
+  int generation_evaluations = 0;  ///< Evaluations in this generation.
+};
+
+/// The stats.csv header and one row; `with_wall` false leaves wall_s empty (for comparisons).
+std::string stats_csv_header();
+std::string stats_csv_row(const GenerationStats& s, bool with_wall = true);
+Json generation_stats_to_json(const GenerationStats& s);
+GenerationStats generation_stats_from_json(const Json& j, const std::string& source);
+
+/// The whole state of a run: what a checkpoint holds.
+struct EvolutionState {
+  EvolutionConfig config;
+  int generation = -1;               ///< Last completed generation; -1 before the first.
+  std::vector<Individual> cells;     ///< The grid, row by row.
+  Random rng;                        ///< The run's random stream.
+  std::uint64_t next_id = 0;
+  long long evaluations = 0;
+  std::vector<GenerationStats> stats;
+  std::vector<Individual> hall_of_fame;  ///< Best distinct genomes, fitness first.
+
+  /// The fittest individual now.
+  const Individual& best() const;
+};
+
+/// Called with the state after each generation.
+using GenerationObserver = std::function<void(const EvolutionState&)>;
+
+/// Creates and evaluates the initial population (generation 0: random viable genomes, no
+/// early termination).
+EvolutionState start_evolution(const EvolutionConfig& config, Evaluator& evaluator,
+                               const EvalProgress& progress = nullptr);
+
+/// Runs one breeding generation: draws config.matings_per_generation() matings and their
+/// children from the run's random stream, evaluates the children as one batch (early
+/// termination against the previous generation's least fit), then applies the mutation-rate
+/// updates and replacements in the order drawn.
+void run_generation(EvolutionState& state, Evaluator& evaluator,
+                    const EvalProgress& progress = nullptr);
+
+/// A fingerprint of everything deterministic in a state (stats without wall_s, hall of fame,
+/// population, random state): equal for equal runs.
+std::uint64_t state_fingerprint(const EvolutionState& state);
+
+/// The hall of fame as JSON (hall_of_fame.json): nothing in it depends on the machine.
+Json hall_of_fame_to_json(const EvolutionState& state);
+
+}  // namespace flyer

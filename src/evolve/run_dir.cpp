@@ -1,0 +1,48 @@
+#include "run_dir.h"
+
+#include <cstdio>
+
+#include "atomic_file.h"
+#include "checkpoint.h"
+#include "error.h"
+#include "genome_io.h"
+
+namespace flyer {
+
+void create_run_dir(const std::filesystem::path& dir, const Json& config) {
+  std::error_code ec;
+  if (std::filesystem::exists(dir, ec)) {
+    if (!std::filesystem::is_directory(dir, ec)) {
+      throw InputError(dir.string() + ": exists and is not a directory");
+    }
+    if (!std::filesystem::is_empty(dir, ec)) {
+      throw InputError(dir.string() +
+                       ": is not empty (use --resume to continue a run, or another --out)");
+    }
+  }
+  std::filesystem::create_directories(dir / "best", ec);
+  if (ec) throw InputError(dir.string() + ": cannot create the run directory: " + ec.message());
+  write_file_atomically(dir / "config.json", config.dump(2) + "\n");
+}
+
+std::string individual_genome_text(const Individual& i, const std::string& name) {
+  Genome g = i.genome;
+  g.name = name;
+  Json meta = {{"id", i.id}, {"born", i.born}, {"fitness", i.result.fitness},
+               {"scores", eval_result_to_json(i.result)}};
+  return genome_to_text(g, meta);
+}
+
+void save_generation(const std::filesystem::path& dir, const EvolutionState& s) {
+  write_checkpoint(dir, s);
+  std::string csv = stats_csv_header();
+  for (const GenerationStats& g : s.stats) csv += stats_csv_row(g);
+  write_file_atomically(dir / "stats.csv", csv);
+  char name[32];
+  std::snprintf(name, sizeof name, "gen_%04d", s.generation);
+  write_file_atomically(dir / "best" / (std::string(name) + ".json"),
+                        individual_genome_text(s.best(), name));
+  write_file_atomically(dir / "hall_of_fame.json", hall_of_fame_to_json(s).dump(2) + "\n");
+}
+
+}  // namespace flyer

@@ -1,0 +1,42 @@
+source "$(dirname "$0")/lib.sh"
+base=(--population 25 --generations 1 --eval-seconds 1)
+
+expect_one_line_error "$FLYER" evolve --species dragon "${base[@]}" --out a
+contains err.txt 'unknown species "dragon"'
+expect_one_line_error "$FLYER" evolve --species medium --grid 7x7 --population 50 --generations 1 --out a
+contains err.txt "does not fit the grid"
+expect_one_line_error "$FLYER" evolve --species medium --grid 3x3 --generations 1 --out a
+expect_one_line_error "$FLYER" evolve --species medium --grid axb --generations 1 --out a
+expect_one_line_error "$FLYER" evolve --species medium --population 0 --generations 1 --out a
+expect_one_line_error "$FLYER" evolve --species medium --population 29 --generations 1 --out a
+expect_one_line_error "$FLYER" evolve --species medium "${base[@]/--generations/--generations}" --generations 0 --out a
+expect_one_line_error "$FLYER" evolve --species medium --population 25 --generations -3 --out a
+expect_one_line_error "$FLYER" evolve --species medium "${base[@]}" --threads 0 --out a
+expect_one_line_error "$FLYER" evolve --species medium "${base[@]}" --eval-seconds -1 --out a
+expect_one_line_error "$FLYER" evolve --species medium "${base[@]}"
+expect_one_line_error "$FLYER" evolve --species medium "${base[@]}" --out /proc/flyer-cannot-write
+[ -e a ] && fail "a failed start left a directory"
+
+# A non-empty directory is not taken over, and what is in it stays.
+mkdir full && echo precious >full/notes.txt
+expect_one_line_error "$FLYER" evolve --species medium "${base[@]}" --out full
+contains err.txt "not empty"
+[ "$(cat full/notes.txt)" = precious ] || fail "notes.txt changed"
+
+# Corrupt and foreign checkpoints are refused and left as they are.
+expect_status 0 "$FLYER" evolve --species medium "${base[@]}" --threads 1 --out run
+cp run/checkpoint.json good.json
+head -c 5000 good.json >run/checkpoint.json
+cp run/checkpoint.json corrupt.json
+expect_one_line_error "$FLYER" evolve --resume run
+contains err.txt "checkpoint.json"
+cmp -s run/checkpoint.json corrupt.json || fail "a corrupt checkpoint was changed"
+cp "$GENOMES/valid.json" run/checkpoint.json
+expect_one_line_error "$FLYER" evolve --resume run
+contains err.txt 'field format'
+cmp -s run/checkpoint.json "$GENOMES/valid.json" || fail "a foreign checkpoint was changed"
+cp good.json run/checkpoint.json
+expect_one_line_error "$FLYER" evolve --resume run --species small
+expect_one_line_error "$FLYER" evolve --resume run --generations 0
+expect_one_line_error "$FLYER" evolve --resume nowhere
+echo ok

@@ -1,0 +1,44 @@
+source "$(dirname "$0")/lib.sh"
+# A run killed with SIGKILL at any moment resumes and ends as the uninterrupted run did.
+args=(--species medium --population 25 --generations 8 --eval-seconds 8 --seed 7)
+
+expect_status 0 "$FLYER" evolve "${args[@]}" --threads 2 --out ref
+for f in config.json stats.csv hall_of_fame.json checkpoint.json best/gen_0000.json best/gen_0008.json; do
+  [ -s "ref/$f" ] || fail "ref/$f missing"
+done
+[ "$(wc -l <ref/stats.csv)" -eq 10 ] || fail "stats.csv should have a header and 9 rows"
+head -1 ref/stats.csv | grep -q '^generation,evaluations,best_fitness,mean_fitness,best_flight_time_s,mean_flight_time_s,mean_speed_ratio,mean_equilibrium,mean_moment,mean_torque,morph_errors,clapping,early_terminated,wall_s' \
+  || fail "stats.csv header: $(head -1 ref/stats.csv)"
+
+# The parts that must agree: stats without wall_s (column 14), the hall of fame, the population.
+digest() {
+  cut -d, -f1-13,15- "$1/stats.csv" >"$1.stats"
+  $PY - "$1" <<'PY' >"$1.state"
+import json, sys
+cp = json.load(open(sys.argv[1] + "/checkpoint.json"))
+print(json.dumps(cp["population"], sort_keys=True))
+print(json.dumps(json.load(open(sys.argv[1] + "/hall_of_fame.json")), sort_keys=True))
+PY
+}
+digest ref
+elapsed=$(awk -F, 'NR > 1 {s += $14} END {print s}' ref/stats.csv)
+
+for attempt in 1 2 3; do
+  rm -rf run
+  "$FLYER" evolve "${args[@]}" --threads 2 --out run >/dev/null 2>&1 &
+  pid=$!
+  # Somewhere inside the run (the uninterrupted one took $elapsed s).
+  sleep "$($PY -c "import random; random.seed($attempt); print(round(random.uniform(0.05, 0.9) * $elapsed, 3))")"
+  kill -9 "$pid" 2>/dev/null
+  wait "$pid" 2>/dev/null
+  expect_status 0 "$FLYER" evolve --resume run --threads 1
+  digest run
+  cmp -s ref.stats run.stats || { diff ref.stats run.stats | head; fail "attempt $attempt: stats differ"; }
+  cmp -s ref.state run.state || fail "attempt $attempt: population or hall of fame differ"
+  ls run/best | grep -c json | grep -qx 9 || fail "best/ should hold 9 genomes"
+done
+
+# Extending a finished run continues it.
+expect_status 0 "$FLYER" evolve --resume run --generations 9 --threads 2
+[ "$(wc -l <run/stats.csv)" -eq 11 ] || fail "resume --generations 9 did not add a row"
+echo ok

@@ -1,0 +1,153 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "checkpoint.h"
+#include "error.h"
+#include "evolution.h"
+#include "test_helpers.h"
+#include "thread_pool_evaluator.h"
+
+namespace flyer {
+namespace {
+
+EvolutionConfig small_run() {
+  EvolutionConfig c;
+  c.species = load_species("medium");
+  c.width = 5;
+  c.height = 5;
+  c.generations = 4;
+  c.seed = 99;
+  c.eval.fitness.eval_seconds = 3.0;
+  return c;
+}
+
+EvolutionState run(const EvolutionConfig& c, int threads) {
+  ThreadPoolEvaluator evaluator(threads);
+  EvolutionState s = start_evolution(c, evaluator);
+  while (s.generation < c.generations) run_generation(s, evaluator);
+  return s;
+}
+
+TEST(Evolution, SameSeedSameRunWithOneTwoAndFourThreads) {
+  const EvolutionConfig c = small_run();
+  const EvolutionState one = run(c, 1), two = run(c, 2), four = run(c, 4);
+  EXPECT_EQ(state_fingerprint(one), state_fingerprint(two));
+  EXPECT_EQ(state_fingerprint(one), state_fingerprint(four));
+  EXPECT_TRUE(one.cells == four.cells);
+  EXPECT_TRUE(one.hall_of_fame == four.hall_of_fame);
+  ASSERT_EQ(one.stats.size(), 5u);
+  for (std::size_t i = 0; i < one.stats.size(); ++i) {
+    EXPECT_EQ(stats_csv_row(one.stats[i], false), stats_csv_row(four.stats[i], false));
+  }
+  // A different seed is a different run.
+  EvolutionConfig other = c;
+  other.seed = 100;
+  EXPECT_NE(state_fingerprint(run(other, 2)), state_fingerprint(one));
+}
+
+TEST(Evolution, GenerationDrawsHalfThePopulationAsChildren) {
+  const EvolutionState s = run(small_run(), 2);
+  EXPECT_EQ(s.evaluations, 25 + 4 * 12);
+  EXPECT_EQ(s.stats.back().generation_evaluations, 12);
+  EXPECT_EQ(s.next_id, static_cast<std::uint64_t>(25 + 4 * 12));
+  for (std::size_t i = 1; i < s.hall_of_fame.size(); ++i) {
+    EXPECT_GE(s.hall_of_fame[i - 1].result.fitness, s.hall_of_fame[i].result.fitness);
+  }
+}
+
+// Gives every child the same fitness, so the adaptive rate rule's direction is known.
+class FixedEvaluator : public Evaluator {
+ public:
+  explicit FixedEvaluator(double fitness) : fitness_(fitness) {}
+  std::vector<EvalResult> evaluate(const EvalContext&, const std::vector<EvalTask>& tasks,
+                                   const EvalProgress&) override {
+    std::vector<EvalResult> out(tasks.size());
+    for (auto& r : out) {
+      r.viable = true;
+      r.fitness = fitness_;
+    }
+    return out;
+  }
+  std::string describe() const override { return "fixed"; }
+  double fitness_;
+};
+
+void expect_rates_moved_by_steps(double child_fitness, int sign) {
+  EvolutionConfig c = small_run();
+  FixedEvaluator initial(1.0), breeding(child_fitness);
+  EvolutionState s = start_evolution(c, initial);
+  run_generation(s, breeding);
+  int moved = 0;
+  for (const Individual& i : s.cells) {
+    if (i.born != 0) {
+      EXPECT_DOUBLE_EQ(i.genome.mutation_rate, 0.5);  // the mean of its parents' rates
+      continue;
+    }
+    const double steps = (i.genome.mutation_rate - 0.5) / 0.001;
+    EXPECT_NEAR(steps, std::round(steps), 1e-6) << i.genome.mutation_rate;
+    EXPECT_GE(sign * steps, -1e-9);
+    moved += std::round(steps) != 0;
+  }
+  EXPECT_GT(moved, 0);
+}
+
+TEST(Evolution, GoodChildrenRaiseBothParentsRatesByAThousandth) {
+  expect_rates_moved_by_steps(10.0, +1);  // 10 > 0.7 * 1
+}
+
+TEST(Evolution, PoorChildrenLowerBothParentsRatesByAThousandth) {
+  expect_rates_moved_by_steps(0.1, -1);
+}
+
+TEST(Checkpoint, RoundTripRestoresTheWholeState) {
+  const EvolutionState s = run(small_run(), 2);
+  const EvolutionState back = checkpoint_from_json(checkpoint_to_json(s), "rt");
+  EXPECT_EQ(state_fingerprint(back), state_fingerprint(s));
+  EXPECT_TRUE(back.rng == s.rng);
+  EXPECT_EQ(checkpoint_to_json(back).dump(), checkpoint_to_json(s).dump());
+}
+
+TEST(Checkpoint, ResumedRunEqualsUninterrupted) {
+  EvolutionConfig c = small_run();
+  const EvolutionState whole = run(c, 2);
+  ThreadPoolEvaluator evaluator(1);
+  EvolutionState part = start_evolution(c, evaluator);
+  run_generation(part, evaluator);
+  EvolutionState resumed = checkpoint_from_json(checkpoint_to_json(part), "cp");
+  while (resumed.generation < c.generations) run_generation(resumed, evaluator);
+  EXPECT_EQ(state_fingerprint(resumed), state_fingerprint(whole));
+}
+
+TEST(Checkpoint, ForeignAndDamagedDocumentsAreRefused) {
+  const Json good = checkpoint_to_json(run(small_run(), 1));
+  Json foreign = good;
+  foreign["format"] = "flyer-genome";
+  EXPECT_THROW(checkpoint_from_json(foreign, "x"), InputError);
+  Json missing = good;
+  missing.erase("population");
+  EXPECT_THROW(checkpoint_from_json(missing, "x"), InputError);
+  Json short_pop = good;
+  short_pop["population"].erase(0);
+  EXPECT_THROW(checkpoint_from_json(short_pop, "x"), InputError);
+  Json bad_rng = good;
+  bad_rng["random_state"] = "1 2";
+  EXPECT_THROW(checkpoint_from_json(bad_rng, "x"), InputError);
+}
+
+TEST(Evolution, AShortRealRunImproves) {
+  EvolutionConfig c = small_run();
+  c.width = 6;
+  c.height = 6;
+  c.generations = 12;
+  c.seed = 5;
+  c.eval.fitness.eval_seconds = 6.0;
+  const EvolutionState s = run(c, 2);
+  const GenerationStats& first = s.stats.front();
+  const GenerationStats& last = s.stats.back();
+  EXPECT_GT(last.best_fitness, first.best_fitness);
+  EXPECT_GT(last.mean_fitness, first.mean_fitness);
+}
+
+}  // namespace
+}  // namespace flyer

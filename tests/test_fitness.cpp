@@ -1,0 +1,144 @@
+#include <gtest/gtest.h>
+
+#include "development.h"
+#include "evaluation.h"
+#include "fitness.h"
+#include "test_helpers.h"
+
+namespace flyer {
+namespace {
+
+StepSample sample(double v, double av = 0.0, double alpha = 0.0, double torque = 0.0,
+                  bool clap = false) {
+  StepSample s;
+  s.forward_speed = v;
+  s.vertical_acceleration = av;
+  s.angular_acceleration = alpha;
+  s.torque_sum = torque;
+  s.clapping = clap;
+  return s;
+}
+
+TEST(Fitness, SpeedTermSaturatesAtVmp) {
+  EXPECT_DOUBLE_EQ(zeta(0.5), 0.5);
+  EXPECT_DOUBLE_EQ(zeta(1.0), 1.0);
+  EXPECT_DOUBLE_EQ(zeta(1.7), 1.0);
+  FitnessAccumulator slow(FitnessParams{}, 1.0, 10.0, 0.01), fast(FitnessParams{}, 1.0, 10.0, 0.01);
+  slow.add(sample(5.0));
+  fast.add(sample(25.0));
+  EXPECT_DOUBLE_EQ(slow.mean_speed_term(), 0.5);
+  EXPECT_DOUBLE_EQ(fast.mean_speed_term(), 1.0);
+  EXPECT_DOUBLE_EQ(fast.mean_speed_ratio(), 2.5);
+}
+
+TEST(Fitness, FallingCostsDouble) {
+  EXPECT_DOUBLE_EQ(fall_cost(3.0), 3.0);
+  EXPECT_DOUBLE_EQ(fall_cost(-3.0), 6.0);
+  FitnessAccumulator up(FitnessParams{}, 1.0, 10.0, 0.01), down(FitnessParams{}, 1.0, 10.0, 0.01);
+  up.add(sample(10, 2.0));
+  down.add(sample(10, -2.0));
+  EXPECT_DOUBLE_EQ(up.mean_equilibrium_term(), 1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(down.mean_equilibrium_term(), 1.0 / 5.0);
+}
+
+TEST(Fitness, MomentTermUsesAngularAcceleration) {
+  FitnessAccumulator a(FitnessParams{}, 1.0, 10.0, 0.01);
+  a.add(sample(10, 0, 4.0));
+  EXPECT_DOUBLE_EQ(a.mean_moment_term(), 0.2);
+}
+
+TEST(Fitness, TorqueTermDividesByMass) {
+  // sum |Gamma| = 30 N m over dt = 0.01 s: 0.3 N m s; per kilogram of a 2 kg creature 0.15.
+  FitnessAccumulator a(FitnessParams{}, 2.0, 10.0, 0.01);
+  a.add(sample(10, 0, 0, 30.0));
+  EXPECT_DOUBLE_EQ(a.mean_torque_term(), 1.0 / 1.15);
+  FitnessAccumulator heavy(FitnessParams{}, 6.0, 10.0, 0.01);
+  heavy.add(sample(10, 0, 0, 30.0));
+  EXPECT_DOUBLE_EQ(heavy.mean_torque_term(), 1.0 / 1.05);
+}
+
+TEST(Fitness, FlightTimeTermAndMeanOfEquationTwelve) {
+  FitnessParams p;  // T_eval 45 s, kb 0.9
+  FitnessAccumulator a(p, 1.0, 10.0, 0.01);
+  // A perfect step: V = V_mp, no acceleration, no torque: f(t) = sum k_i.
+  for (int i = 0; i < 100; ++i) a.add(sample(10.0));
+  EXPECT_NEAR(a.flight_fitness(1.0), 0.9 * 1.0 / 45.0 + 1.1, 1e-12);
+  EXPECT_NEAR(a.flight_fitness(45.0), 2.0, 1e-12);
+  // Over all T_eval steps, the unflown 4400 count zero.
+  p.mean_over = FitnessMean::kEvaluationSteps;
+  FitnessAccumulator b(p, 1.0, 10.0, 0.01);
+  for (int i = 0; i < 100; ++i) b.add(sample(10.0));
+  EXPECT_NEAR(b.flight_fitness(1.0), 0.9 / 45.0 + 1.1 * 100.0 / 4500.0, 1e-12);
+}
+
+TEST(Fitness, MorphologicalPenaltyIsRelativeDeviation) {
+  const Species medium = load_species("medium");  // loading 0.3-1.0 g/cm^2, AR 3-20
+  Morphometrics m;
+  m.wing_loading_kg_m2 = 12.0;  // 1.2 g/cm^2: 20% above
+  m.aspect_ratio = 2.4;         // 20% below 3
+  EXPECT_NEAR(morphological_error(m, medium), 0.4, 1e-12);
+  m.wing_loading_kg_m2 = 5.0;
+  m.aspect_ratio = 8.0;
+  EXPECT_DOUBLE_EQ(morphological_error(m, medium), 0.0);
+  FitnessParams p;
+  EXPECT_NEAR(total_fitness(1.5, false, 0.4, p), 1.5 - 0.4, 1e-12);
+}
+
+TEST(Fitness, ClappingHalves) {
+  FitnessParams p;
+  EXPECT_DOUBLE_EQ(total_fitness(1.6, true, 0.0, p), 0.8);
+  EXPECT_DOUBLE_EQ(total_fitness(1.6, true, 0.2, p), 0.8 - 0.2);  // the penalty is not halved
+}
+
+TEST(Evaluation, FlapperScoresAboveGliderAndResultsRoundTrip) {
+  const auto flapper = test::shipped_creature("medium", "flapper");
+  const auto glider = test::shipped_creature("medium", "glider");
+  EvalOptions o;
+  o.fitness.eval_seconds = 10.0;
+  const EvalResult f = evaluate_genome(flapper.genome, flapper.species, o);
+  const EvalResult g = evaluate_genome(glider.genome, glider.species, o);
+  EXPECT_EQ(f.end_reason, EndReason::kCompleted);
+  EXPECT_NEAR(f.flight_time_s, 10.0, 1e-9);
+  EXPECT_LT(g.flight_time_s, 10.0);
+  EXPECT_GT(f.fitness, g.fitness);
+  EXPECT_GT(f.speed_term, 0.95);
+  EXPECT_EQ(f.morph_error, 0.0);
+  EXPECT_TRUE(eval_result_from_json(eval_result_to_json(f), "rt") == f);
+}
+
+TEST(Evaluation, EarlyTerminationStopsAtAQuarterAndKeepsTheInterimFitness) {
+  const auto glider = test::shipped_creature("medium", "glider");
+  EvalOptions o;
+  o.fitness.eval_seconds = 8.0;  // the glider lands after about 3.9 s
+  const EvalResult full = evaluate_genome(glider.genome, glider.species, o);
+  const EvalResult early = evaluate_genome(glider.genome, glider.species, o, 1e9);
+  EXPECT_FALSE(full.early_terminated);
+  EXPECT_TRUE(early.early_terminated);
+  EXPECT_NEAR(early.flight_time_s, 2.0, 1e-9);
+  EXPECT_LT(early.fitness, full.fitness);
+  const EvalResult spared = evaluate_genome(glider.genome, glider.species, o, -1e9);
+  EXPECT_TRUE(spared == full);
+}
+
+TEST(Evaluation, MorphologicalPenaltyStopsShrinkingWings) {
+  // Shrinking the flapper's wings raises its wing loading past the species' 1.0 g/cm^2 and,
+  // by eq. (14), its launch altitude: flight time alone would reward it; the penalty must not.
+  const auto flapper = test::shipped_creature("medium", "flapper");
+  Genome shrunk = flapper.genome;
+  for (auto& s : shrunk.segments) s.length *= 0.8;
+  const CreatureModel small_wings = develop(shrunk, flapper.species);
+  ASSERT_GT(small_wings.morphometrics.wing_loading_g_cm2(), 1.2);
+  ASSERT_GT(small_wings.morphometrics.start_altitude_m, flapper.morphometrics.start_altitude_m);
+  EvalOptions o;
+  o.fitness.eval_seconds = 10.0;
+  const EvalResult a = evaluate_genome(flapper.genome, flapper.species, o);
+  const EvalResult b = evaluate_genome(shrunk, flapper.species, o);
+  EXPECT_GT(b.morph_error, 0.2);
+  EXPECT_GT(a.fitness, b.fitness);
+  o.fitness.morph_penalty = 0.0;
+  const EvalResult unpenalised = evaluate_genome(shrunk, flapper.species, o);
+  EXPECT_NEAR(unpenalised.fitness - b.fitness, b.morph_error, 1e-12);
+}
+
+}  // namespace
+}  // namespace flyer

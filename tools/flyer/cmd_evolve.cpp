@@ -1,0 +1,246 @@
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <thread>
+
+#include "atomic_file.h"
+#include "checkpoint.h"
+#include "cli.h"
+#include "commands.h"
+#include "error.h"
+#include "evolution.h"
+#include "progress.h"
+#include "run_dir.h"
+#include "species.h"
+#include "thread_pool_evaluator.h"
+
+namespace flyer::cli {
+namespace {
+
+int parse_count(const cxxopts::ParseResult& r, const char* name, int lo, int hi) {
+  const long long v = r[name].as<long long>();
+  if (v < lo || v > hi) {
+    throw InputError(std::string("--") + name + ": " + std::to_string(v) + " is out of range [" +
+                     std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
+  return static_cast<int>(v);
+}
+
+// "20x20" -> (20, 20).
+std::pair<int, int> parse_grid(const std::string& text) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') ||
+      w < 5 || h < 5 || w > 1000 || h > 1000) {
+    throw InputError("--grid: \"" + text + "\" is not WxH with both sides from 5 to 1000");
+  }
+  return {w, h};
+}
+
+// The most nearly square grid of `population` cells with both sides >= 5.
+std::pair<int, int> grid_for(int population) {
+  for (int w = static_cast<int>(std::sqrt(static_cast<double>(population))); w >= 5; --w) {
+    if (population % w == 0 && population / w >= 5) return {population / w, w};
+  }
+  throw InputError("--population: " + std::to_string(population) +
+                   " cells do not form a grid with both sides at least 5 (give --grid WxH)");
+}
+
+std::string status_line(const EvolutionState& s, int target, double rate, double eta) {
+  const GenerationStats& g = s.stats.back();
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "gen %d/%d  evals %lld  %.1f evals/s  ETA %s  best %.4f  mean %.4f  "
+                "best flight %.1f s",
+                s.generation, target, s.evaluations, rate, format_duration(eta).c_str(),
+                g.best_fitness, g.mean_fitness, g.best_flight_time_s);
+  return buf;
+}
+
+}  // namespace
+
+int run_evolve(int argc, char** argv) {
+  auto options = make_options(
+      "evolve",
+      "--species S [--population P] [--grid WxH] --generations G [--eval-seconds E] [--seed N] "
+      "[--threads T] --out DIR\n  or: flyer evolve --resume DIR [--generations G] [--threads T]",
+      "Evolves creatures with the cellular genetic algorithm of SPEC sections 9 and 10. DIR "
+      "receives config.json, stats.csv, best/gen_NNNN.json, hall_of_fame.json and a checkpoint "
+      "after every generation; a killed run continues with --resume.");
+  options.add_options()("species", "small, medium, heavy or a species file",
+                        cxxopts::value<std::string>())(
+      "population", "Individuals (default: the grid's cells, 400)", cxxopts::value<long long>())(
+      "grid", "Grid WxH, wrapping at the edges (default 20x20)", cxxopts::value<std::string>())(
+      "generations", "Breeding generations after the initial population (total, with --resume)",
+      cxxopts::value<long long>())(
+      "eval-seconds", "Evaluation time T_eval (s)", cxxopts::value<double>()->default_value("45"))(
+      "seed", "Random seed", cxxopts::value<unsigned long long>()->default_value("1"))(
+      "threads", "Evaluation threads (default: all cores)", cxxopts::value<long long>())(
+      "matings", "Matings per generation (default: population / 2)", cxxopts::value<long long>())(
+      "morph-penalty", "Penalty per unit of relative morphological deviation",
+      cxxopts::value<double>()->default_value("1"))(
+      "target", "Speed the fitness rewards: vmp or vobs",
+      cxxopts::value<std::string>()->default_value("vmp"))(
+      "fitness-mean", "Eq. (12)'s mean over the flown steps (flown) or all T_eval steps (evaluation)",
+      cxxopts::value<std::string>()->default_value("flown"))(
+      "stepper", "ODE stepper: world or quick", cxxopts::value<std::string>()->default_value("world"))(
+      "out", "New run directory", cxxopts::value<std::string>())(
+      "resume", "Continue the run in this directory", cxxopts::value<std::string>());
+  const auto r = parse(options, argc, argv);
+  positionals(r, 0, 0, "no arguments");
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const int threads = r.count("threads") ? parse_count(r, "threads", 1, 4096) : static_cast<int>(hw);
+
+  std::filesystem::path dir;
+  EvolutionState state;
+  Json config_file;
+  ThreadPoolEvaluator evaluator(threads);
+  Progress progress;
+  const bool resume = r.count("resume") > 0;
+  if (resume) {
+    for (const char* k : {"species", "population", "grid", "eval-seconds", "seed", "matings",
+                          "morph-penalty", "target", "fitness-mean", "stepper", "out"}) {
+      if (r.count(k)) {
+        throw InputError(std::string("--") + k +
+                         ": not allowed with --resume (the run keeps its settings; only "
+                         "--generations and --threads may change)");
+      }
+    }
+    dir = r["resume"].as<std::string>();
+    config_file = parse_json(read_file(dir / "config.json"), (dir / "config.json").string());
+    std::error_code ec;
+    if (std::filesystem::exists(dir / "checkpoint.json", ec)) {
+      state = read_checkpoint(dir);
+    } else {
+      // Killed before its first checkpoint: start again from the settings in config.json.
+      if (!config_file.is_object() || !config_file.contains("run")) {
+        throw InputError((dir / "config.json").string() +
+                         ": field run: missing (not a flyer evolve run directory)");
+      }
+      const EvolutionConfig c = evolution_config_from_json(config_file["run"],
+                                                           (dir / "config.json").string());
+      progress.log("no checkpoint yet in " + dir.string() + ": starting the run again");
+      state = start_evolution(c, evaluator);
+    }
+    if (r.count("generations")) {
+      state.config.generations = parse_count(r, "generations", 1, 1000000);
+      if (state.config.generations < state.generation) {
+        throw InputError("--generations: " + std::to_string(state.config.generations) +
+                         " is below the " + std::to_string(state.generation) +
+                         " generations already run");
+      }
+    }
+    progress.log("resuming " + dir.string() + " at generation " + std::to_string(state.generation) +
+                 " of " + std::to_string(state.config.generations));
+  } else {
+    if (!r.count("out")) throw InputError("--out: required (a new run directory), or --resume DIR");
+    if (!r.count("species")) throw InputError("--species: required (small, medium or heavy)");
+    if (!r.count("generations")) throw InputError("--generations: required");
+    EvolutionConfig c;
+    c.species = load_species(r["species"].as<std::string>());
+    int w = 20, h = 20;
+    if (r.count("grid")) std::tie(w, h) = parse_grid(r["grid"].as<std::string>());
+    if (r.count("population")) {
+      const int p = parse_count(r, "population", 25, 1000000);
+      if (r.count("grid") && p != w * h) {
+        throw InputError("--population: " + std::to_string(p) + " does not fit the grid " +
+                         std::to_string(w) + "x" + std::to_string(h) + " (" +
+                         std::to_string(w * h) + " cells)");
+      }
+      if (!r.count("grid")) std::tie(w, h) = grid_for(p);
+    }
+    c.width = w;
+    c.height = h;
+    c.generations = parse_count(r, "generations", 1, 1000000);
+    c.seed = r["seed"].as<unsigned long long>();
+    if (r.count("matings")) c.matings = parse_count(r, "matings", 1, 1000000);
+    c.eval.fitness.eval_seconds = r["eval-seconds"].as<double>();
+    require_range("eval-seconds", c.eval.fitness.eval_seconds, 0.01, 100000);
+    c.eval.fitness.morph_penalty = r["morph-penalty"].as<double>();
+    require_range("morph-penalty", c.eval.fitness.morph_penalty, 0, 1e6);
+    const std::string target = r["target"].as<std::string>();
+    if (target != "vmp" && target != "vobs") throw InputError("--target: \"" + target + "\" is not vmp or vobs");
+    c.eval.fitness.target = target == "vobs" ? TargetSpeed::kObserved : TargetSpeed::kMinimumPower;
+    const std::string mean = r["fitness-mean"].as<std::string>();
+    if (mean != "flown" && mean != "evaluation") {
+      throw InputError("--fitness-mean: \"" + mean + "\" is not flown or evaluation");
+    }
+    c.eval.fitness.mean_over =
+        mean == "evaluation" ? FitnessMean::kEvaluationSteps : FitnessMean::kFlownSteps;
+    const std::string stepper = r["stepper"].as<std::string>();
+    if (stepper != "world" && stepper != "quick") throw InputError("--stepper: \"" + stepper + "\" is not world or quick");
+    c.eval.stepper = stepper == "quick" ? Stepper::kQuickStep : Stepper::kWorldStep;
+    dir = r["out"].as<std::string>();
+    config_file = {{"format", "flyer-run-config"},
+                   {"version", 1},
+                   {"program", std::string("flyer ") + FLYER_VERSION},
+                   {"species", c.species.name},
+                   {"population", c.population()},
+                   {"grid", std::to_string(w) + "x" + std::to_string(h)},
+                   {"generations", c.generations},
+                   {"eval_seconds", c.eval.fitness.eval_seconds},
+                   {"seed", c.seed},
+                   {"threads", threads},
+                   {"evaluator", evaluator.describe()},
+                   {"run", evolution_config_to_json(c)}};
+    create_run_dir(dir, config_file);
+    progress.log("evolving " + std::to_string(c.population()) + " " + c.species.name +
+                 " creatures on a " + std::to_string(w) + "x" + std::to_string(h) +
+                 " grid for " + std::to_string(c.generations) + " generations, " +
+                 std::to_string(threads) + " threads, into " + dir.string());
+    const auto t0 = std::chrono::steady_clock::now();
+    state = start_evolution(c, evaluator, [&](int done, int total) {
+      progress.show("initial population: " + std::to_string(done) + "/" + std::to_string(total) +
+                    " evaluated");
+    });
+    save_generation(dir, state);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    progress.log(status_line(state, c.generations, state.evaluations / s, 0.0));
+  }
+  if (resume) {
+    // Files derived from the checkpoint may be a generation ahead of it: rewrite them.
+    save_generation(dir, state);
+    config_file["generations"] = state.config.generations;
+    config_file["threads"] = threads;
+    if (!config_file.contains("resumed")) config_file["resumed"] = Json::array();
+    config_file["resumed"].push_back({{"at_generation", state.generation}, {"threads", threads}});
+    write_file_atomically(dir / "config.json", config_file.dump(2) + "\n");
+  }
+
+  const int target = state.config.generations;
+  const auto run_start = std::chrono::steady_clock::now();
+  const int first = state.generation;
+  long long evals_start = state.evaluations;
+  while (state.generation < target) {
+    const int per_gen = state.config.matings_per_generation();
+    run_generation(state, evaluator, [&](int done, int total) {
+      const double el =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
+      const double rate = (state.evaluations - evals_start + done) / std::max(el, 1e-9);
+      const double left = (target - state.generation - 1) * double(per_gen) + (total - done);
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "gen %d/%d  [%d/%d]  %.1f evals/s  ETA %s  best %.4f",
+                    state.generation + 1, target, done, total, rate,
+                    format_duration(left / std::max(rate, 1e-9)).c_str(),
+                    state.stats.back().best_fitness);
+      progress.show(buf);
+    });
+    save_generation(dir, state);
+    const double el =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
+    const double rate = (state.evaluations - evals_start) / std::max(el, 1e-9);
+    const double eta = el / (state.generation - first) * (target - state.generation);
+    progress.log(status_line(state, target, rate, eta));
+  }
+  progress.finish();
+  const Individual& best = state.best();
+  std::printf("%s: %d generations, %lld evaluations; best fitness %.4f (flight %.1f s, V/V_mp %.2f)\n",
+              dir.c_str(), state.generation, state.evaluations, best.result.fitness,
+              best.result.flight_time_s, best.result.speed_ratio);
+  std::printf("  stats: %s\n  best genomes: %s\n  hall of fame: %s\n",
+              (dir / "stats.csv").c_str(), (dir / "best").c_str(), (dir / "hall_of_fame.json").c_str());
+  return 0;
+}
+
+}  // namespace flyer::cli

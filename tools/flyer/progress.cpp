@@ -1,0 +1,53 @@
+#include "progress.h"
+
+#include <unistd.h>
+
+#include <cmath>
+
+namespace flyer::cli {
+
+Progress::Progress() : terminal_(::isatty(STDERR_FILENO) == 1) {}
+
+void Progress::show(const std::string& line, bool force) {
+  if (!terminal_) return;
+  std::lock_guard lock(mutex_);
+  const auto now = std::chrono::steady_clock::now();
+  if (!force && now - last_ < std::chrono::milliseconds(200)) return;
+  last_ = now;
+  bar_ = line;
+  std::fprintf(stderr, "\r\033[K%s", line.c_str());
+  std::fflush(stderr);
+}
+
+void Progress::log(const std::string& line) {
+  std::lock_guard lock(mutex_);
+  if (terminal_) {
+    std::fprintf(stderr, "\r\033[K%s\n%s", line.c_str(), bar_.c_str());
+  } else {
+    std::fprintf(stderr, "%s\n", line.c_str());
+  }
+  std::fflush(stderr);
+}
+
+void Progress::finish() {
+  std::lock_guard lock(mutex_);
+  if (terminal_ && !bar_.empty()) std::fprintf(stderr, "\r\033[K");
+  bar_.clear();
+  std::fflush(stderr);
+}
+
+std::string format_duration(double s) {
+  if (!std::isfinite(s) || s < 0) return "?";
+  char buf[32];
+  const long t = std::lround(s);
+  if (t >= 3600) {
+    std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t / 60) % 60);
+  } else if (t >= 60) {
+    std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
+  } else {
+    std::snprintf(buf, sizeof buf, "%lds", t);
+  }
+  return buf;
+}
+
+}  // namespace flyer::cli

@@ -1,0 +1,34 @@
+// Progress of long commands: a one-line bar on a terminal, plain log lines otherwise.
+#pragma once
+
+#include <chrono>
+#include <cstdio>
+#include <mutex>
+#include <string>
+
+namespace flyer::cli {
+
+/// Shows progress on stderr. On a terminal one line is redrawn at most five times a second;
+/// elsewhere only the lines passed to log() appear.
+class Progress {
+ public:
+  Progress();
+  bool terminal() const { return terminal_; }
+  /// Redraws the bar with `line` (terminal only, rate-limited unless `force`).
+  void show(const std::string& line, bool force = false);
+  /// A permanent line: on a terminal it replaces the bar, which is redrawn after it.
+  void log(const std::string& line);
+  /// Clears the bar (at the end).
+  void finish();
+
+ private:
+  bool terminal_;
+  std::mutex mutex_;
+  std::chrono::steady_clock::time_point last_{};
+  std::string bar_;
+};
+
+/// "1h02m", "3m05s", "12s".
+std::string format_duration(double seconds);
+
+}  // namespace flyer::cli
