@@ -59,6 +59,7 @@ TEST(Fitness, TorqueTermDividesByMass) {
 
 TEST(Fitness, FlightTimeTermAndMeanOfEquationTwelve) {
   FitnessParams p;  // T_eval 45 s, kb 0.9
+  p.mean_over = FitnessMean::kFlownSteps;
   FitnessAccumulator a(p, 1.0, 10.0, 0.01);
   // A perfect step: V = V_mp, no acceleration, no torque: f(t) = sum k_i.
   for (int i = 0; i < 100; ++i) a.add(sample(10.0));

@@ -134,6 +134,29 @@ TEST(Flight, NonviableCreatureEndsAtOnce) {
   EXPECT_EQ(rec.frame_count(), 0);
 }
 
+TEST(Flight, OdeSolverFailureEndsNonviableInEveryThread) {
+  // A genome (found by an evolution) whose tiny segments make ODE's LCP factorisation hit a
+  // zero pivot at step 102; ODE would abort the process.
+  const Genome g = read_genome_file(test::data_path("genomes/ode_singular.json"));
+  const CreatureModel m = develop(g, load_species(g.species));
+  ASSERT_TRUE(m.viable);
+  SimOptions o;
+  o.seconds = 2.0;
+  const FlightSummary alone = simulate_flight(m, o);
+  EXPECT_EQ(alone.end_reason, EndReason::kNonviable);
+  EXPECT_NE(alone.detail.find("ODE error"), std::string::npos) << alone.detail;
+  EXPECT_EQ(alone.steps, 101);
+  std::vector<std::thread> threads;
+  std::vector<int> steps(4);
+  for (int i = 0; i < 4; ++i) {
+    threads.emplace_back([&, i] {
+      for (int k = 0; k < 5; ++k) steps[i] = simulate_flight(develop(g, m.species), o).steps;
+    });
+  }
+  for (auto& t : threads) t.join();
+  for (int s : steps) EXPECT_EQ(s, 101);
+}
+
 struct Attitudes {
   double max_roll = 0, max_pitch = 0;
 };

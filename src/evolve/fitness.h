@@ -13,8 +13,9 @@ enum class TargetSpeed { kMinimumPower, kObserved };
 
 /// What the mean of eq. (12) runs over.
 enum class FitnessMean {
-  kFlownSteps,       ///< The steps actually flown (SPEC section 9's choice).
-  kEvaluationSteps,  ///< All T_eval / dt steps, unflown ones counting zero (docs/RESULTS.md).
+  kFlownSteps,       ///< The steps actually flown (SPEC section 9's choice; see below).
+  kEvaluationSteps,  ///< All T_eval / dt steps, unflown ones counting zero: our default, as
+                     ///< the SPEC's choice rewards short dives (docs/RESULTS.md).
 };
 
 /// Weights and constants of the fitness.
@@ -27,7 +28,7 @@ struct FitnessParams {
   double k4 = 1.0;              ///< Torque term.
   double morph_penalty = 1.0;   ///< Penalty per unit of relative deviation from the ranges (ours).
   TargetSpeed target = TargetSpeed::kMinimumPower;
-  FitnessMean mean_over = FitnessMean::kFlownSteps;
+  FitnessMean mean_over = FitnessMean::kEvaluationSteps;
   double early_fraction = 0.25; ///< Early termination is decided after this fraction of T_eval.
   double early_ratio = 0.2;     ///< ... against this fraction of the previous generation's least fitness.
 };

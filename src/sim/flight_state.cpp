@@ -181,7 +181,16 @@ StepSample step_flight(const CreatureModel& model, const SimOptions& options, Fl
 
   const Vec3 previous_velocity = s.com_velocity_;
   const Vec3 previous_omega = s.body_omega_;
-  ode.step(dt);
+  try {
+    ode.step(dt);
+  } catch (const OdeFailure& e) {
+    // The world is in an unknown state: drop it, keep the last good observations.
+    s.ended_ = true;
+    s.end_reason_ = EndReason::kNonviable;
+    s.end_detail_ = std::string(e.what()) + " in step " + std::to_string(s.step_ + 1);
+    s.ode_.reset();
+    return sample;
+  }
   s.step_ += 1;
   s.read_bodies();
   sample.time = s.time();

@@ -1,5 +1,7 @@
 #include "ode_world.h"
 
+#include <cstdarg>
+#include <cstdio>
 #include <mutex>
 
 namespace flyer {
@@ -7,9 +9,22 @@ namespace {
 
 Vec3 to_vec(const dReal* v) { return {v[0], v[1], v[2]}; }
 
+// ODE calls abort() after its error and debug handlers return, so these never return: the
+// exception unwinds through ODE (built as C++ with unwind tables) to the step that failed,
+// whose world is then discarded.
+[[noreturn]] void throw_ode_failure(int number, const char* message, va_list args) {
+  char text[512];
+  std::vsnprintf(text, sizeof text, message, args);
+  throw OdeFailure("ODE error " + std::to_string(number) + ": " + text);
+}
+
 void ensure_ode_ready() {
   static std::once_flag once;
-  std::call_once(once, [] { dInitODE2(0); });
+  std::call_once(once, [] {
+    dInitODE2(0);
+    dSetErrorHandler(throw_ode_failure);
+    dSetDebugHandler(throw_ode_failure);
+  });
   thread_local bool thread_ready = false;
   if (!thread_ready) {
     dAllocateODEDataForThread(dAllocateMaskAll);
@@ -103,6 +118,9 @@ OdeWorld::OdeWorld(const CreatureModel& model, const SimOptions& options, const 
 }
 
 OdeWorld::~OdeWorld() {
+  // A world whose step failed is left allocated: ODE's destructors assert on the half-finished
+  // step (its job list), and a failed assertion would end the process. The leak is one world.
+  if (broken_) return;
   if (world_ != nullptr) dWorldDestroy(world_);
   if (threading_ != nullptr) dThreadingFreeImplementation(threading_);
 }
@@ -209,10 +227,15 @@ double OdeWorld::dof_torque(const DofModel& dof) const {
 }
 
 void OdeWorld::step(double dt) {
-  if (stepper_ == Stepper::kQuickStep) {
-    dWorldQuickStep(world_, dt);
-  } else {
-    dWorldStep(world_, dt);
+  try {
+    if (stepper_ == Stepper::kQuickStep) {
+      dWorldQuickStep(world_, dt);
+    } else {
+      dWorldStep(world_, dt);
+    }
+  } catch (const OdeFailure&) {
+    broken_ = true;
+    throw;
   }
 }
 

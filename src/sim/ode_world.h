@@ -4,6 +4,8 @@
 
 #include <ode/ode.h>
 
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "creature_model.h"
@@ -11,6 +13,14 @@
 #include "sim_options.h"
 
 namespace flyer {
+
+/// ODE reported an internal error (a failed assertion in its solver, usually a degenerate
+/// constraint matrix). ODE would abort the process; our handlers throw this instead, and the
+/// flight ends as non-viable.
+class OdeFailure : public std::runtime_error {
+ public:
+  explicit OdeFailure(const std::string& what) : std::runtime_error(what) {}
+};
 
 /// Owns an ODE world built from a creature model, with its own threading implementation so
 /// that worlds in different threads never share state.
@@ -45,7 +55,8 @@ class OdeWorld {
   /// axis . (t1 + (p1 - anchor) x f1), body 1 being the segment.
   double dof_torque(const DofModel& dof) const;
 
-  /// One step of `dt` seconds.
+  /// One step of `dt` seconds. Throws OdeFailure if ODE's solver fails; the world is then
+  /// unusable and is never freed.
   void step(double dt);
 
  private:
@@ -54,6 +65,7 @@ class OdeWorld {
 
   const CreatureModel& model_;
   Stepper stepper_;
+  bool broken_ = false;
   dWorldID world_ = nullptr;
   dThreadingImplementationID threading_ = nullptr;
   std::vector<dBodyID> bodies_;

@@ -82,8 +82,10 @@ int run_evolve(int argc, char** argv) {
       cxxopts::value<double>()->default_value("1"))(
       "target", "Speed the fitness rewards: vmp or vobs",
       cxxopts::value<std::string>()->default_value("vmp"))(
-      "fitness-mean", "Eq. (12)'s mean over the flown steps (flown) or all T_eval steps (evaluation)",
-      cxxopts::value<std::string>()->default_value("flown"))(
+      "fitness-mean",
+      "Eq. (12)'s mean over all T_eval steps (evaluation) or the flown steps only (flown, "
+      "the SPEC's choice; see docs/RESULTS.md)",
+      cxxopts::value<std::string>()->default_value("evaluation"))(
       "stepper", "ODE stepper: world or quick", cxxopts::value<std::string>()->default_value("world"))(
       "out", "New run directory", cxxopts::value<std::string>())(
       "resume", "Continue the run in this directory", cxxopts::value<std::string>());
