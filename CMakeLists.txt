@@ -24,6 +24,7 @@ enable_testing()
 
 add_subdirectory(src/sim)
 add_subdirectory(src/evolve)
+add_subdirectory(src/render)
 add_subdirectory(tools/flyer)
 add_subdirectory(tests)
 add_subdirectory(bench)

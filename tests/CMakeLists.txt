@@ -11,13 +11,15 @@ add_executable(flyer_tests
   test_genome_io.cpp
   test_power_curve.cpp
   test_recording.cpp
+  test_render.cpp
   test_helpers.cpp
 )
-target_link_libraries(flyer_tests PRIVATE flyer_evolve GTest::gtest_main)
+target_link_libraries(flyer_tests PRIVATE flyer_evolve flyer_render GTest::gtest_main)
 target_compile_options(flyer_tests PRIVATE ${FLYER_WARNINGS})
 target_compile_definitions(flyer_tests PRIVATE
   FLYER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  FLYER_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+  FLYER_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
+  FLYER_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 include(GoogleTest)
 gtest_discover_tests(flyer_tests DISCOVERY_TIMEOUT 60)
 

@@ -6,7 +6,8 @@ packages=(
   build-essential cmake pkg-config
   libode-dev libeigen3-dev nlohmann-json3-dev libcxxopts-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3
+  libosmesa6-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libstb-dev
+  ffmpeg python3
 )
 
 missing=()

@@ -14,6 +14,7 @@ add_library(flyer_model STATIC
   power_curve.cpp
   recording_csv.cpp
   recording_io.cpp
+  recording_start.cpp
   sim_options.cpp
   species.cpp
   viability.cpp

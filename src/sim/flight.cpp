@@ -2,28 +2,8 @@
 
 #include <algorithm>
 
-#include "genome_io.h"
 
 namespace flyer {
-
-FlightRecording start_recording(const CreatureModel& model, const SimOptions& options) {
-  FlightRecording r;
-  r.genome = genome_to_json(model.genome);
-  r.species_text = species_to_text(model.species);
-  r.options = sim_options_to_json(options);
-  r.name = model.genome.name;
-  r.species = model.species.name;
-  r.time_step_s = model.species.time_step_s;
-  r.cycle_period_s = model.genome.cycle_period;
-  r.morphometrics = model.morphometrics;
-  for (const BodyModel& b : model.bodies) r.bodies.push_back({b.name, b.side, b.capsules});
-  for (const MembraneModel& m : model.membranes) r.membrane_owner.push_back(m.owner);
-  r.has_tail = model.tail.present;
-  r.right_tip = model.right_tip;
-  r.left_tip = model.left_tip;
-  for (const DofModel& d : model.dofs) r.dof_names.push_back(d.name);
-  return r;
-}
 
 void record_frame(const CreatureModel& model, const FlightState& s, FlightRecording& r) {
   auto push3 = [](std::vector<float>& out, const Vec3& v) {

@@ -7,6 +7,7 @@
 #include "flight_state.h"
 #include "flight_summary.h"
 #include "recording.h"
+#include "recording_start.h"
 #include "sim_options.h"
 
 namespace flyer {
@@ -22,8 +23,6 @@ FlightSummary simulate_flight(const CreatureModel& model, const SimOptions& opti
                               FlightRecording* recording = nullptr,
                               const StepObserver& observer = nullptr);
 
-/// The static part of a recording (creature, options, shapes) for `model`.
-FlightRecording start_recording(const CreatureModel& model, const SimOptions& options);
 /// Appends the state's current frame.
 void record_frame(const CreatureModel& model, const FlightState& state, FlightRecording& recording);
 

@@ -5,12 +5,15 @@ add_executable(flyer
   cmd_coefficients.cpp
   cmd_evolve.cpp
   cmd_export.cpp
+  cmd_filmstrip.cpp
+  cmd_lineup.cpp
   cmd_info.cpp
   cmd_power_curve.cpp
+  cmd_render.cpp
   cmd_simulate.cpp
   cmd_validate.cpp
   progress.cpp
 )
-target_link_libraries(flyer PRIVATE flyer_evolve cxxopts::cxxopts)
+target_link_libraries(flyer PRIVATE flyer_evolve flyer_render cxxopts::cxxopts)
 target_compile_options(flyer PRIVATE ${FLYER_WARNINGS})
 target_compile_definitions(flyer PRIVATE FLYER_VERSION="${PROJECT_VERSION}")

@@ -3,11 +3,13 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <fstream>
 #include <iostream>
 
 #include "atomic_file.h"
 #include "development.h"
 #include "error.h"
+#include "flight.h"
 #include "genome_io.h"
 #include "json_fields.h"
 #include "species.h"
@@ -48,6 +50,27 @@ std::vector<std::string> positionals(const cxxopts::ParseResult& result, std::si
 CreatureModel load_creature(const std::filesystem::path& genome_path) {
   const Genome genome = read_genome_file(genome_path);
   return develop(genome, load_species(genome.species));
+}
+
+bool is_recording_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  char magic[8] = {0};
+  in.read(magic, sizeof magic);
+  return in.gcount() == 8 && std::string(magic, 8) == "FLYERREC";
+}
+
+FlightRecording recording_or_simulation(const std::string& path, const cxxopts::ParseResult& r,
+                                        double seconds) {
+  if (is_recording_file(path)) return read_recording_file(path);
+  const CreatureModel model = load_creature(path);
+  SimOptions sim = sim_options_from(r);
+  sim.seconds = seconds;
+  FlightRecording recording;
+  simulate_flight(model, sim, &recording);
+  if (recording.frame_count() == 0) {
+    throw InputError(path + ": the creature cannot fly (" + recording.summary.detail + ")");
+  }
+  return recording;
 }
 
 void add_sim_options(cxxopts::Options& options) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "creature_model.h"
+#include "recording.h"
 #include "sim_options.h"
 
 namespace flyer::cli {
@@ -40,6 +41,14 @@ std::vector<std::string> positionals(const cxxopts::ParseResult& result, std::si
 
 /// Reads a genome file and develops it with its species.
 CreatureModel load_creature(const std::filesystem::path& genome_path);
+
+/// True if `path` starts with the recording magic (else it is taken for a genome).
+bool is_recording_file(const std::filesystem::path& path);
+
+/// A recording read from FLIGHT.rec, or simulated from GENOME.json for `seconds` with the
+/// flight options of `result` (the same code as `flyer simulate`).
+FlightRecording recording_or_simulation(const std::string& path, const cxxopts::ParseResult& result,
+                                        double seconds);
 
 /// Adds the options that shape a flight (stepper, gravity, wind, impulses, launch state).
 void add_sim_options(cxxopts::Options& options);

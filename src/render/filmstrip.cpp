@@ -1,0 +1,147 @@
+#include "filmstrip.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include "error.h"
+#include "font.h"
+#include "gl_context.h"
+#include "scene.h"
+
+namespace flyer {
+namespace {
+
+void blit(Image& dst, const Image& src, int x0, int y0) {
+  for (int y = 0; y < src.height; ++y) {
+    std::memcpy(&dst.rgba[(static_cast<std::size_t>(y0 + y) * dst.width + x0) * 4],
+                &src.rgba[static_cast<std::size_t>(y) * src.width * 4],
+                static_cast<std::size_t>(src.width) * 4);
+  }
+}
+
+}  // namespace
+
+Image render_filmstrip(const FlightRecording& r, const FilmstripOptions& o, std::string* gl_renderer) {
+  if (o.every < 1 || o.count < 1 || o.start < 0) {
+    throw InputError("--every, --count must be at least 1 and --start at least 0");
+  }
+  const int last = o.start + (o.count - 1) * o.every;
+  if (last >= r.frame_count()) {
+    throw InputError("the strip needs frames up to " + std::to_string(last) +
+                     " but the recording has " + std::to_string(r.frame_count()) +
+                     " (lower --every, --count or --start)");
+  }
+  const int columns = o.columns > 0 ? std::min(o.columns, o.count) : o.count;
+  const int rows = (o.count + columns - 1) / columns;
+  const int gap = 4;
+  GlContext context(o.panel_width, o.panel_height, o.threads);
+  if (gl_renderer != nullptr) *gl_renderer = context.renderer();
+  Renderer renderer(o.panel_width, o.panel_height, o.aa, default_font_path());
+
+  Image strip;
+  strip.width = columns * o.panel_width + (columns - 1) * gap;
+  strip.height = rows * o.panel_height + (rows - 1) * gap;
+  strip.rgba.assign(static_cast<std::size_t>(strip.width) * strip.height * 4, 255);
+
+  // The wingtip's path over the whole strip, drawn in every panel.
+  ScenePolyline path{{}, Rgba(0.84f, 0.15f, 0.12f, 0.95f), 2.0f};
+  ScenePolyline com_path{{}, Rgba(0.1f, 0.1f, 0.1f, 0.7f), 1.5f};
+  for (int k = o.start; k <= last; ++k) {
+    path.points.push_back(r.point(k, r.right_tip).cast<float>());
+    com_path.points.push_back(r.com_at(k).cast<float>());
+  }
+  SceneOptions so;
+  so.trail_seconds = 0.0;
+  so.hud = false;
+  so.width = o.panel_width;
+  so.height = o.panel_height;
+  Image panel;
+  for (int i = 0; i < o.count; ++i) {
+    const int k = o.start + i * o.every;
+    CameraRig rig(o.camera, r.morphometrics.half_span_m, r.com_at(0));
+    const CameraPose pose = rig.update(r.com_at(k), r.com_velocity_at(k), 0.0);
+    Scene s = build_scene(r, k, pose, so);
+    s.lines.push_back(path);
+    s.lines.push_back(com_path);
+    if (o.labels) {
+      char label[64];
+      std::snprintf(label, sizeof label, "t = %.2f s", r.time[k]);
+      const float size = std::max(11.0f, o.panel_height * 0.055f);
+      s.texts.push_back({label, size * 0.5f, size * 0.4f, size, Rgba(1, 1, 1, 1)});
+    }
+    renderer.render(s, panel);
+    blit(strip, panel, (i % columns) * (o.panel_width + gap), (i / columns) * (o.panel_height + gap));
+  }
+  return strip;
+}
+
+Image render_lineup(const std::vector<FlightRecording>& creatures, const LineupOptions& o,
+                    std::string* gl_renderer) {
+  if (creatures.empty()) throw InputError("no creatures to line up");
+  GlContext context(o.width, o.height, o.threads);
+  if (gl_renderer != nullptr) *gl_renderer = context.renderer();
+  Renderer renderer(o.width, o.height, o.aa, default_font_path());
+  // Spaced by the widest span, all at the same height, seen from ahead, above and aside.
+  double span = 0.0;
+  for (const auto& c : creatures) span = std::max(span, c.morphometrics.half_span_m);
+  const double spacing = 2.3 * span;
+  const int n = static_cast<int>(creatures.size());
+  const double row = (n - 1) * spacing;
+  Scene s;
+  s.camera.target = Vec3(0.0, 0.0, 0.0);
+  const double d = std::max(row, 2.5 * span) * 1.15 + 2.0 * span;
+  s.camera.eye = Vec3(0.85 * d, 0.0, 0.75 * d);
+  s.camera.fov_deg = 35.0;
+  s.near = 0.01 * d;
+  s.far = 100.0 * d;
+  s.grid_spacing = grid_spacing_for(span);
+  SceneOptions so;
+  so.trail_seconds = 0.0;
+  so.hud = false;
+  so.shadow = true;
+  const float size = std::max(12.0f, o.height * 0.035f);
+  const Eigen::Matrix4f vp =
+      projection_matrix(s.camera.fov_deg, double(o.width) / o.height, s.near, s.far) *
+      view_matrix(s.camera);
+  FontAtlas font(default_font_path(), size);
+  for (int i = 0; i < n; ++i) {
+    // Creatures were recorded at the origin: shift each into its place along the row (y).
+    FlightRecording c = creatures[i];
+    const double y = -0.5 * row + i * spacing;
+    const float lift = static_cast<float>(1.0 * span);
+    for (std::size_t k = 0; k < c.poses.size(); k += 7) {
+      c.poses[k + 1] += static_cast<float>(y);
+      c.poses[k + 2] += lift;
+    }
+    for (std::size_t k = 0; k < c.membranes.size(); k += 3) {
+      c.membranes[k + 1] += static_cast<float>(y);
+      c.membranes[k + 2] += lift;
+    }
+    for (std::size_t k = 0; k < c.tail.size(); k += 3) {
+      c.tail[k + 1] += static_cast<float>(y);
+      c.tail[k + 2] += lift;
+    }
+    c.com[1] += y;
+    c.com[2] += lift;
+    add_creature(s, c, 0, so);
+    // The label under the creature, centred on its projected position.
+    const Eigen::Vector4f p = vp * Eigen::Vector4f(float(c.com[0] + 0.3 * span), float(c.com[1]),
+                                                    float(c.com[2] - 0.9 * span), 1.0f);
+    char label[160];
+    std::snprintf(label, sizeof label, "%s (%s) span %.2f m", c.name.empty() ? "creature" : c.name.c_str(),
+                  c.species.c_str(), 2.0 * c.morphometrics.half_span_m);
+    const float px = (p.x() / p.w() * 0.5f + 0.5f) * o.width;
+    const float py = (0.5f - p.y() / p.w() * 0.5f) * o.height;
+    s.texts.push_back({label, px - 0.5f * font.width(label), py, size, Rgba(1, 1, 1, 1)});
+  }
+  // A scale bar: one grid spacing in metres.
+  char scale[64];
+  std::snprintf(scale, sizeof scale, "grid %g m", s.grid_spacing);
+  s.texts.push_back({scale, size * 0.6f, size * 0.5f, size, Rgba(1, 1, 1, 1)});
+  Image img;
+  renderer.render(s, img);
+  return img;
+}
+
+}  // namespace flyer

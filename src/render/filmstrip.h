@@ -1,0 +1,42 @@
+// Consecutive images of a flight side by side with the wingtip trajectory drawn over them
+// (the article's Figures 24-26), and line-ups of creatures to scale (Figure 16).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "recording.h"
+#include "renderer.h"
+
+namespace flyer {
+
+struct FilmstripOptions {
+  int every = 10;           ///< Recorded steps between panels.
+  int count = 8;            ///< Panels.
+  int start = 0;            ///< First recorded step.
+  int panel_width = 320;
+  int panel_height = 320;
+  int columns = 0;          ///< Panels per row (0: all in one row).
+  CameraMode camera = CameraMode::kSide;
+  AntiAliasing aa = AntiAliasing::kMsaa;
+  bool labels = true;       ///< "t = ... s" in each panel.
+  int threads = 0;
+};
+
+/// The strip; throws InputError if the panels run past the recording.
+Image render_filmstrip(const FlightRecording& r, const FilmstripOptions& o,
+                       std::string* gl_renderer = nullptr);
+
+struct LineupOptions {
+  int width = 1600;
+  int height = 600;
+  AntiAliasing aa = AntiAliasing::kMsaa;
+  int threads = 0;
+};
+
+/// Several creatures at their neutral pose, side by side to scale and labelled with their
+/// name, species and span. `creatures` are one-frame recordings (neutral_recording).
+Image render_lineup(const std::vector<FlightRecording>& creatures, const LineupOptions& o,
+                    std::string* gl_renderer = nullptr);
+
+}  // namespace flyer

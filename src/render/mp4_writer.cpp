@@ -1,0 +1,154 @@
+#include "mp4_writer.h"
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libavutil/opt.h>
+#include <libswscale/swscale.h>
+}
+
+#include <cstdlib>
+#include <cstring>
+
+#include "error.h"
+
+namespace flyer {
+namespace {
+
+std::string av_message(int code) {
+  char buf[AV_ERROR_MAX_STRING_SIZE] = {0};
+  av_strerror(code, buf, sizeof buf);
+  return buf;
+}
+
+}  // namespace
+
+struct Mp4Writer::Av {
+  AVFormatContext* format = nullptr;
+  AVCodecContext* codec = nullptr;
+  AVStream* stream = nullptr;
+  AVFrame* frame = nullptr;
+  AVPacket* packet = nullptr;
+  SwsContext* sws = nullptr;
+
+  ~Av() {
+    sws_freeContext(sws);
+    av_packet_free(&packet);
+    av_frame_free(&frame);
+    avcodec_free_context(&codec);
+    if (format != nullptr) {
+      if (format->pb != nullptr) avio_closep(&format->pb);
+      avformat_free_context(format);
+    }
+  }
+};
+
+Mp4Writer::Mp4Writer(const std::filesystem::path& path, int width, int height,
+                     const Mp4Options& o)
+    : file_(path), width_(width), height_(height), av_(std::make_unique<Av>()) {
+  const std::string where = path.string() + ": ";
+  if (width <= 0 || height <= 0 || width % 2 || height % 2) {
+    throw InputError(where + "H.264 needs even, positive dimensions");
+  }
+  Av& a = *av_;
+  av_log_set_level(AV_LOG_ERROR);
+  const std::string temp = file_.temp_path().string();
+  if (avformat_alloc_output_context2(&a.format, nullptr, "mp4", temp.c_str()) < 0) {
+    throw InputError(where + "cannot create an MP4 container");
+  }
+  const AVCodec* codec = avcodec_find_encoder_by_name("libx264");
+  if (codec == nullptr) throw InputError(where + "libavcodec has no libx264 encoder");
+  a.stream = avformat_new_stream(a.format, nullptr);
+  a.codec = avcodec_alloc_context3(codec);
+  a.codec->width = width;
+  a.codec->height = height;
+  a.codec->time_base = AVRational{1, o.fps};
+  a.codec->framerate = AVRational{o.fps, 1};
+  a.codec->pix_fmt = AV_PIX_FMT_YUV420P;
+  a.codec->gop_size = 2 * o.fps;
+  a.codec->thread_count = o.threads;
+  a.codec->color_range = AVCOL_RANGE_MPEG;
+  a.codec->colorspace = AVCOL_SPC_SMPTE170M;  // swscale's default matrix (BT.601)
+  a.codec->color_primaries = AVCOL_PRI_SMPTE170M;
+  a.codec->color_trc = AVCOL_TRC_SMPTE170M;
+  if (a.format->oformat->flags & AVFMT_GLOBALHEADER) a.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+  av_opt_set(a.codec->priv_data, "preset", o.preset.c_str(), 0);
+  av_opt_set(a.codec->priv_data, "crf", std::to_string(o.crf).c_str(), 0);
+  int err = avcodec_open2(a.codec, codec, nullptr);
+  if (err < 0) throw InputError(where + "cannot open libx264: " + av_message(err));
+  avcodec_parameters_from_context(a.stream->codecpar, a.codec);
+  a.stream->time_base = a.codec->time_base;
+  err = avio_open(&a.format->pb, temp.c_str(), AVIO_FLAG_WRITE);
+  if (err < 0) throw InputError(where + "cannot write: " + av_message(err));
+  AVDictionary* opts = nullptr;
+  av_dict_set(&opts, "movflags", "+faststart", 0);
+  err = avformat_write_header(a.format, &opts);
+  av_dict_free(&opts);
+  if (err < 0) throw InputError(where + "cannot write the MP4 header: " + av_message(err));
+  // The muxer may change the stream's time base in write_header: packets are rescaled to it.
+  a.frame = av_frame_alloc();
+  a.frame->format = AV_PIX_FMT_YUV420P;
+  a.frame->width = width;
+  a.frame->height = height;
+  if (av_frame_get_buffer(a.frame, 0) < 0) throw InputError(where + "out of memory for a frame");
+  a.packet = av_packet_alloc();
+  a.sws = sws_getContext(width, height, AV_PIX_FMT_RGBA, width, height, AV_PIX_FMT_YUV420P,
+                         SWS_FAST_BILINEAR, nullptr, nullptr, nullptr);
+  if (a.sws == nullptr) throw InputError(where + "cannot convert RGBA to yuv420p");
+}
+
+Mp4Writer::~Mp4Writer() = default;  // without finish() the PendingFile removes the temporary
+
+void Mp4Writer::drain(bool flush) {
+  Av& a = *av_;
+  for (;;) {
+    const int r = avcodec_receive_packet(a.codec, a.packet);
+    if (r == AVERROR(EAGAIN) || r == AVERROR_EOF) return;
+    if (r < 0) throw InputError(file_.path().string() + ": encoding failed: " + av_message(r));
+    // Every frame lasts 1/fps. Packets the encoder flushes at the end carry no duration; the
+    // muxer would then give the last sample none and players would drop that frame.
+    if (a.packet->duration == 0) a.packet->duration = 1;
+    av_packet_rescale_ts(a.packet, a.codec->time_base, a.stream->time_base);
+    a.packet->stream_index = a.stream->index;
+    const int w = av_interleaved_write_frame(a.format, a.packet);
+    if (w < 0) throw InputError(file_.path().string() + ": cannot write: " + av_message(w));
+  }
+  (void)flush;
+}
+
+void Mp4Writer::add(const Image& img) {
+  Av& a = *av_;
+  if (img.width != width_ || img.height != height_) {
+    throw InputError(file_.path().string() + ": frame size differs from the movie's");
+  }
+  if (av_frame_make_writable(a.frame) < 0) throw InputError("out of memory for a frame");
+  // A bottom-up image is read from its last row with a negative stride.
+  const int row = width_ * 4;
+  const uint8_t* src[1] = {img.bottom_up ? img.rgba.data() + static_cast<std::size_t>(height_ - 1) * row
+                                         : img.rgba.data()};
+  const int stride[1] = {img.bottom_up ? -row : row};
+  sws_scale(a.sws, src, stride, 0, height_, a.frame->data, a.frame->linesize);
+  send();
+}
+
+void Mp4Writer::send() {
+  Av& a = *av_;
+  a.frame->pts = frames_++;
+  const int r = avcodec_send_frame(a.codec, a.frame);
+  if (r < 0) throw InputError(file_.path().string() + ": encoding failed: " + av_message(r));
+  drain(false);
+}
+
+void Mp4Writer::finish() {
+  if (finished_) return;
+  Av& a = *av_;
+  avcodec_send_frame(a.codec, nullptr);  // flush: the encoder holds frames back
+  drain(true);
+  const int r = av_write_trailer(a.format);
+  if (r < 0) throw InputError(file_.path().string() + ": cannot write the trailer: " + av_message(r));
+  avio_closep(&a.format->pb);
+  file_.commit();
+  finished_ = true;
+}
+
+}  // namespace flyer

@@ -1,0 +1,198 @@
+#include "render_job.h"
+
+#include <malloc.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <thread>
+
+#include "error.h"
+#include "font.h"
+#include "frame_queue.h"
+#include "gl_context.h"
+#include "png_writer.h"
+
+namespace flyer {
+
+int movie_frames(const FlightRecording& r, const RenderOptions& o) {
+  if (r.frame_count() == 0) throw InputError("the recording has no frames (a creature that never flew)");
+  const double duration = r.time.back();
+  const double seconds = o.seconds > 0.0 ? o.seconds : duration;
+  if (seconds > duration + 1e-9) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "--seconds: %.3f s is past the end of the recording (%.3f s)",
+                  seconds, duration);
+    throw InputError(buf);
+  }
+  return std::max(1, static_cast<int>(std::lround(seconds * o.fps)));
+}
+
+namespace {
+
+struct Rig {
+  Rig(const FlightRecording& r, const RenderOptions& o)
+      : rig(o.camera, r.morphometrics.half_span_m, r.com_at(0)) {}
+  CameraRig rig;
+};
+
+SceneOptions scene_options(const RenderOptions& o) {
+  SceneOptions s;
+  s.trail_seconds = o.trail_seconds;
+  s.hud = o.hud;
+  s.width = o.width;
+  s.height = o.height;
+  return s;
+}
+
+}  // namespace
+
+CameraPose camera_at(const FlightRecording& r, const RenderOptions& o, int frame) {
+  CameraRig rig(o.camera, r.morphometrics.half_span_m, r.com_at(0));
+  CameraPose pose;
+  for (int i = 0; i <= frame; ++i) {
+    const int k = frame_at(r, static_cast<double>(i) / o.fps);
+    pose = rig.update(r.com_at(k), r.com_velocity_at(k), i == 0 ? 0.0 : 1.0 / o.fps);
+  }
+  return pose;
+}
+
+Image render_still(const FlightRecording& r, const RenderOptions& o, double t,
+                   std::string* gl_renderer) {
+  if (r.frame_count() == 0) throw InputError("the recording has no frames");
+  if (t < 0.0 || t > r.time.back() + 1e-9) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "--at: %.3f s is outside the recording (0 to %.3f s)", t,
+                  r.time.back());
+    throw InputError(buf);
+  }
+  GlContext context(o.width, o.height, o.threads);
+  if (gl_renderer != nullptr) *gl_renderer = context.renderer();
+  Renderer renderer(o.width, o.height, o.aa, default_font_path());
+  const int movie_frame = static_cast<int>(std::lround(t * o.fps));
+  const CameraPose pose = camera_at(r, o, movie_frame);
+  Image img;
+  renderer.render(build_scene(r, frame_at(r, t), pose, scene_options(o)), img);
+  return img;
+}
+
+RenderResult render_movie(const FlightRecording& r, const RenderOptions& o,
+                          const std::filesystem::path& mp4, const std::filesystem::path& frames_dir,
+                          const RenderProgress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const int total = movie_frames(r, o);
+  // llvmpipe allocates large per-frame bins; above glibc's default mmap threshold every frame
+  // would map and zero fresh pages (measured: 5% of a 720p movie's time).
+  mallopt(M_MMAP_THRESHOLD, 128 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  RenderResult result;
+  GlContext context(o.width, o.height, o.threads);
+  result.gl_renderer = context.renderer();
+  Renderer renderer(o.width, o.height, o.aa, default_font_path());
+
+  // PNG frames go to a temporary sibling folder, renamed into place when complete.
+  std::filesystem::path frames_tmp;
+  if (!frames_dir.empty()) {
+    std::error_code ec;
+    if (std::filesystem::exists(frames_dir, ec) && !std::filesystem::is_empty(frames_dir, ec)) {
+      throw InputError("--frames: " + frames_dir.string() + " is not empty");
+    }
+    frames_tmp = frames_dir.parent_path() /
+                 ("." + frames_dir.filename().string() + ".tmp." + std::to_string(::getpid()));
+    std::filesystem::remove_all(frames_tmp, ec);
+    std::filesystem::create_directories(frames_tmp, ec);
+    if (ec) throw InputError("--frames: cannot create " + frames_dir.string() + ": " + ec.message());
+  }
+  struct TempDir {
+    std::filesystem::path path;
+    bool keep = false;
+    ~TempDir() {
+      std::error_code ec;
+      if (!path.empty() && !keep) std::filesystem::remove_all(path, ec);
+    }
+  } temp_guard{frames_tmp};
+
+  std::unique_ptr<Mp4Writer> writer;
+  if (!mp4.empty()) {
+    Mp4Options m = o.mp4;
+    m.fps = o.fps;
+    writer = std::make_unique<Mp4Writer>(mp4, o.width, o.height, m);
+  }
+
+  // Writers run beside the rasterizer; the pool bounds how many frames are in flight.
+  FramePool pool(4);
+  BlockingQueue<std::shared_ptr<Image>> to_mp4, to_png;
+  // Without PNG frames the encoder takes GL's bottom-up rows as they are.
+  const bool bottom_up = frames_tmp.empty();
+  std::exception_ptr mp4_error, png_error;
+  std::thread mp4_thread, png_thread;
+  if (writer) {
+    mp4_thread = std::thread([&] {
+      while (auto f = to_mp4.pop()) {
+        if (mp4_error) continue;
+        try {
+          writer->add(**f);
+        } catch (...) {
+          mp4_error = std::current_exception();
+        }
+      }
+    });
+  }
+  int png_index = 0;
+  if (!frames_tmp.empty()) {
+    png_thread = std::thread([&] {
+      while (auto f = to_png.pop()) {
+        if (png_error) continue;
+        try {
+          char name[32];
+          std::snprintf(name, sizeof name, "frame_%05d.png", png_index++);
+          write_png(frames_tmp / name, **f);
+        } catch (...) {
+          png_error = std::current_exception();
+        }
+      }
+    });
+  }
+  auto join = [&] {
+    to_mp4.close();
+    to_png.close();
+    if (mp4_thread.joinable()) mp4_thread.join();
+    if (png_thread.joinable()) png_thread.join();
+  };
+
+  try {
+    CameraRig rig(o.camera, r.morphometrics.half_span_m, r.com_at(0));
+    const SceneOptions so = scene_options(o);
+    for (int i = 0; i < total; ++i) {
+      if (mp4_error || png_error) break;
+      const int k = frame_at(r, static_cast<double>(i) / o.fps);
+      const CameraPose pose =
+          rig.update(r.com_at(k), r.com_velocity_at(k), i == 0 ? 0.0 : 1.0 / o.fps);
+      std::shared_ptr<Image> img = pool.acquire();
+      renderer.render(build_scene(r, k, pose, so), *img, bottom_up);
+      if (writer) to_mp4.push(img);
+      if (!frames_tmp.empty()) to_png.push(img);
+      result.frames = i + 1;
+      if (progress) progress(i + 1, total);
+    }
+  } catch (...) {
+    join();
+    throw;
+  }
+  join();
+  if (mp4_error) std::rethrow_exception(mp4_error);
+  if (png_error) std::rethrow_exception(png_error);
+  if (writer) writer->finish();
+  if (!frames_tmp.empty()) {
+    std::error_code ec;
+    if (std::filesystem::exists(frames_dir, ec)) std::filesystem::remove(frames_dir, ec);
+    std::filesystem::rename(frames_tmp, frames_dir, ec);
+    if (ec) throw InputError("--frames: cannot move the frames into " + frames_dir.string());
+    temp_guard.keep = true;
+  }
+  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace flyer

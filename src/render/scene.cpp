@@ -1,0 +1,126 @@
+#include "scene.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace flyer {
+namespace {
+
+const Rgba kBody(0.20f, 0.24f, 0.30f, 1.0f);
+const Rgba kBone(0.55f, 0.30f, 0.16f, 1.0f);
+const Rgba kMembrane(0.95f, 0.62f, 0.22f, 0.62f);
+const Rgba kTail(0.80f, 0.50f, 0.20f, 0.70f);
+const Rgba kRightTrail(0.84f, 0.15f, 0.12f, 0.9f);
+const Rgba kLeftTrail(0.12f, 0.35f, 0.85f, 0.9f);
+const Rgba kComTrail(0.10f, 0.10f, 0.10f, 0.8f);
+const Rgba kDrop(0.2f, 0.2f, 0.2f, 0.35f);
+const Rgba kMarker(0.85f, 0.0f, 0.75f, 1.0f);
+
+Vec3f f(const Vec3& v) { return v.cast<float>(); }
+
+}  // namespace
+
+double grid_spacing_for(double half_span) {
+  return std::pow(10.0, std::round(std::log10(std::max(1e-3, 2.0 * half_span))));
+}
+
+int frame_at(const FlightRecording& r, double t) {
+  if (r.frame_count() == 0) return 0;
+  const int k = static_cast<int>(std::lround(t / r.time_step_s));
+  return std::clamp(k, 0, r.frame_count() - 1);
+}
+
+bool disturbance_active(const FlightRecording& r, int frame) {
+  int depth = 0;
+  for (const RecordedEvent& e : r.events) {
+    if (e.step > frame) break;
+    if (e.kind == "impulse_start") ++depth;
+    if (e.kind == "impulse_end") --depth;
+  }
+  return depth > 0;
+}
+
+void add_creature(Scene& s, const FlightRecording& r, int frame, const SceneOptions& o) {
+  for (int b = 0; b < r.body_count(); ++b) {
+    const Vec3 p = r.position(frame, b);
+    const Quat q = r.orientation(frame, b);
+    for (const Capsule& c : r.bodies[b].capsules) {
+      s.capsules.push_back({f(p + q * c.start), f(p + q * c.end), static_cast<float>(c.radius),
+                            b == 0 ? kBody : kBone});
+    }
+  }
+  for (int m = 0; m < r.membrane_count(); ++m) {
+    SceneTriangle t;
+    for (int k = 0; k < 3; ++k) t.v[k] = f(r.membrane_vertex(frame, m, k));
+    t.color = kMembrane;
+    s.triangles.push_back(t);
+  }
+  if (r.has_tail) {
+    SceneTriangle t;
+    for (int k = 0; k < 3; ++k) t.v[k] = f(r.tail_vertex(frame, k));
+    t.color = kTail;
+    s.triangles.push_back(t);
+  }
+  const double b = r.morphometrics.half_span_m;
+  if (o.trail_seconds > 0.0) {
+    const int n = static_cast<int>(std::lround(o.trail_seconds / r.time_step_s));
+    ScenePolyline right{{}, kRightTrail, 2.5f}, left{{}, kLeftTrail, 2.5f}, com{{}, kComTrail, 2.0f};
+    for (int k = std::max(0, frame - n); k <= frame; ++k) {
+      right.points.push_back(f(r.point(k, r.right_tip)));
+      left.points.push_back(f(r.point(k, r.left_tip)));
+      com.points.push_back(f(r.com_at(k)));
+    }
+    s.lines.push_back(right);
+    s.lines.push_back(left);
+    s.lines.push_back(com);
+  }
+  const Vec3 c = r.com_at(frame);
+  if (o.shadow && c.z() > 0.0) {
+    // Softer and fainter the higher the creature flies.
+    const double fade = std::exp(-c.z() / (20.0 * b));
+    s.shadows.push_back({Vec3f(float(c.x()), float(c.y()), 0.0f), float(1.2 * b),
+                         float(0.15 + 0.35 * fade)});
+    s.lines.push_back({{f(c), Vec3f(float(c.x()), float(c.y()), 0.0f)}, kDrop, 1.5f});
+  }
+  if (disturbance_active(r, frame)) {
+    // A ring around the body in the camera's view plane.
+    const Vec3 view = (s.camera.eye - c).normalized();
+    Vec3 u = view.cross(Vec3::UnitZ());
+    if (u.norm() < 1e-6) u = Vec3::UnitX();
+    u.normalize();
+    const Vec3 v = view.cross(u).normalized();
+    ScenePolyline ring{{}, kMarker, 3.0f};
+    for (int i = 0; i <= 48; ++i) {
+      const double a = 2.0 * kPi * i / 48.0;
+      ring.points.push_back(f(c + 1.3 * b * (std::cos(a) * u + std::sin(a) * v)));
+    }
+    s.lines.push_back(ring);
+  }
+  if (o.hud) {
+    const Vec3 v = r.com_velocity_at(frame);
+    const double vmp = r.morphometrics.v_mp_m_s;
+    char text[256];
+    std::snprintf(text, sizeof text, "%s  %s  t = %.2f s  V = %.2f m/s  V/Vmp = %.2f  h = %.2f m%s",
+                  r.name.empty() ? "creature" : r.name.c_str(), r.species.c_str(), r.time[frame],
+                  v.norm(), vmp > 0 ? v.x() / vmp : 0.0, c.z(),
+                  disturbance_active(r, frame) ? "  DISTURBANCE" : "");
+    // Small enough for the whole line to fit the width.
+    const float size = std::max(9.0f, std::min(o.height * 0.032f, o.width / 52.0f));
+    s.texts.push_back({text, size * 0.6f, size * 0.5f, size, Rgba(1, 1, 1, 1)});
+  }
+}
+
+Scene build_scene(const FlightRecording& r, int frame, const CameraPose& camera,
+                  const SceneOptions& o) {
+  Scene s;
+  s.camera = camera;
+  const double b = r.morphometrics.half_span_m;
+  s.grid_spacing = grid_spacing_for(b);
+  const double d = (camera.eye - camera.target).norm();
+  s.near = std::max(1e-3, 0.02 * d);
+  s.far = std::max(1000.0, 2000.0 * b);
+  add_creature(s, r, frame, o);
+  return s;
+}
+
+}  // namespace flyer

@@ -1,0 +1,169 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include "error.h"
+#include "gl_context.h"
+#include "png_writer.h"
+#include "recording.h"
+#include "render_job.h"
+#include "test_helpers.h"
+
+namespace flyer {
+namespace {
+
+// A fixed recording (1 s of the medium flapper with a pitch impulse at step 50), checked in so
+// that the golden images do not move with the simulation.
+FlightRecording golden_flight() {
+  return read_recording_file(test::data_path("golden_flight.rec"));
+}
+
+RenderOptions small_options(CameraMode camera) {
+  RenderOptions o;
+  o.width = 320;
+  o.height = 240;
+  o.camera = camera;
+  o.aa = AntiAliasing::kMsaa;
+  o.threads = 2;
+  return o;
+}
+
+struct Difference {
+  int max = 0;
+  double mean = 0.0;
+  Image diff;  // |a - b| amplified, for inspection
+};
+
+Difference compare(const Image& a, const Image& b) {
+  Difference d;
+  d.diff = a;
+  double sum = 0.0;
+  for (std::size_t i = 0; i < a.rgba.size(); ++i) {
+    const int e = std::abs(int(a.rgba[i]) - int(b.rgba[i]));
+    d.max = std::max(d.max, e);
+    sum += e;
+    d.diff.rgba[i] = (i % 4 == 3) ? 255 : static_cast<std::uint8_t>(std::min(255, 8 * e));
+  }
+  d.mean = sum / a.rgba.size();
+  return d;
+}
+
+std::filesystem::path output_dir() {
+  const auto dir = std::filesystem::current_path() / "render_test_output";
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+// Golden images: each camera at t = 0.55 s (the impulse ring is showing), against
+// tests/golden/<camera>.png. Thresholds as Magnum's CompareImage: the largest and the mean
+// per-channel difference. FLYER_UPDATE_GOLDEN=1 rewrites the goldens.
+class Golden : public ::testing::TestWithParam<CameraMode> {};
+
+TEST_P(Golden, CameraMatchesGoldenImage) {
+  const FlightRecording r = golden_flight();
+  const std::string name = camera_mode_name(GetParam());
+  const Image img = render_still(r, small_options(GetParam()), 0.55);
+  const auto golden = std::filesystem::path(FLYER_GOLDEN_DIR) / (name + ".png");
+  if (std::getenv("FLYER_UPDATE_GOLDEN") != nullptr) {
+    write_png(golden, img);
+    GTEST_SKIP() << "wrote " << golden;
+  }
+  ASSERT_TRUE(std::filesystem::exists(golden)) << golden;
+  const Image want = read_png(golden);
+  ASSERT_EQ(want.width, img.width);
+  ASSERT_EQ(want.height, img.height);
+  const Difference d = compare(img, want);
+  const bool ok = d.max <= 64 && d.mean <= 0.5;
+  if (!ok) {
+    write_png(output_dir() / (name + ".actual.png"), img);
+    write_png(output_dir() / (name + ".diff.png"), d.diff);
+  }
+  EXPECT_TRUE(ok) << name << ": max difference " << d.max << ", mean " << d.mean
+                  << " (images saved in " << output_dir() << ")";
+}
+
+INSTANTIATE_TEST_SUITE_P(AllCameras, Golden,
+                         ::testing::Values(CameraMode::kChase, CameraMode::kSide, CameraMode::kTop,
+                                           CameraMode::kFront, CameraMode::kFixed),
+                         [](const auto& info) { return std::string(camera_mode_name(info.param)); });
+
+TEST(Render, GoldenComparisonCatchesAChangedImage) {
+  // The thresholds must fail for a different picture: the chase golden against the side one,
+  // and against itself with one small patch painted over.
+  const Image chase = read_png(std::filesystem::path(FLYER_GOLDEN_DIR) / "chase.png");
+  const Image side = read_png(std::filesystem::path(FLYER_GOLDEN_DIR) / "side.png");
+  const Difference d = compare(chase, side);
+  EXPECT_TRUE(d.max > 64 || d.mean > 0.5);
+  Image patched = chase;
+  for (int y = 100; y < 120; ++y) {
+    for (int x = 150; x < 170; ++x) patched.rgba[(y * chase.width + x) * 4] ^= 0xff;
+  }
+  EXPECT_GT(compare(chase, patched).max, 64);
+}
+
+TEST(Render, ContextIsLlvmpipe) {
+  GlContext context(64, 64);
+  EXPECT_NE(context.renderer().find("llvmpipe"), std::string::npos)
+      << "a silent fall-back to another rasterizer: " << context.renderer();
+}
+
+TEST(Render, CreatureIsVisibleAndMoves) {
+  FlightRecording r = golden_flight();
+  RenderOptions o = small_options(CameraMode::kFixed);
+  o.hud = false;
+  o.trail_seconds = 0.0;
+  const Image with = render_still(r, o, 0.0);
+  const Image later = render_still(r, o, 1.0);
+  // The same view with no creature: remove its bodies, membranes and tail from the recording.
+  FlightRecording empty = r;
+  for (auto& b : empty.bodies) b.capsules.clear();
+  empty.membrane_owner.clear();
+  empty.membranes.clear();
+  empty.has_tail = false;
+  empty.tail.clear();
+  const Image without = render_still(empty, o, 0.0);
+  auto changed = [](const Image& a, const Image& b) {
+    int n = 0;
+    for (std::size_t p = 0; p < a.rgba.size(); p += 4) {
+      int e = 0;
+      for (int c = 0; c < 3; ++c) e = std::max(e, std::abs(int(a.rgba[p + c]) - int(b.rgba[p + c])));
+      n += e > 24;
+    }
+    return n;
+  };
+  const int pixels = o.width * o.height;
+  const int creature = changed(with, without);
+  EXPECT_GT(creature, pixels / 1000) << "the creature covers too little of the image";
+  EXPECT_LT(creature, pixels / 3) << "the creature covers too much of the image";
+  // After a second of flight it is elsewhere in the fixed camera's view.
+  EXPECT_GT(changed(with, later), pixels / 1000);
+}
+
+TEST(Render, SameRecordingGivesIdenticalPngBytes) {
+  const FlightRecording r = golden_flight();
+  const RenderOptions o = small_options(CameraMode::kChase);
+  EXPECT_EQ(encode_png(render_still(r, o, 0.3)), encode_png(render_still(r, o, 0.3)));
+}
+
+TEST(Render, StillOutsideTheRecordingIsRefused) {
+  const FlightRecording r = golden_flight();
+  EXPECT_THROW(render_still(r, small_options(CameraMode::kChase), 1.5), InputError);
+  EXPECT_THROW(render_still(r, small_options(CameraMode::kChase), -0.1), InputError);
+}
+
+TEST(Render, MovieFrameCountIsSecondsTimesFps) {
+  const FlightRecording r = golden_flight();
+  RenderOptions o = small_options(CameraMode::kChase);
+  o.fps = 25;
+  o.seconds = 0.8;
+  EXPECT_EQ(movie_frames(r, o), 20);
+  o.seconds = 0.0;  // the whole recording
+  EXPECT_EQ(movie_frames(r, o), 25);
+  o.seconds = 2.0;
+  EXPECT_THROW(movie_frames(r, o), InputError);
+}
+
+}  // namespace
+}  // namespace flyer
