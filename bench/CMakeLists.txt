@@ -5,3 +5,13 @@ add_executable(bench_step bench_step.cpp)
 target_link_libraries(bench_step PRIVATE flyer_sim PkgConfig::ODE benchmark::benchmark)
 target_compile_options(bench_step PRIVATE ${FLYER_WARNINGS})
 target_compile_definitions(bench_step PRIVATE FLYER_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+
+# Frames per second of the renderer alone and with H.264 encoding.
+add_executable(bench_render bench_render.cpp)
+target_link_libraries(bench_render PRIVATE flyer_render)
+target_compile_options(bench_render PRIVATE ${FLYER_WARNINGS})
+
+# Evaluations per second on the thread pool and the GA's bookkeeping share.
+add_executable(bench_evolve bench_evolve.cpp)
+target_link_libraries(bench_evolve PRIVATE flyer_evolve)
+target_compile_options(bench_evolve PRIVATE ${FLYER_WARNINGS})

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "best_creatures.h"
 #include "checkpoint.h"
 #include "error.h"
 #include "evolution.h"
@@ -133,6 +134,30 @@ TEST(Checkpoint, ForeignAndDamagedDocumentsAreRefused) {
   Json bad_rng = good;
   bad_rng["random_state"] = "1 2";
   EXPECT_THROW(checkpoint_from_json(bad_rng, "x"), InputError);
+}
+
+TEST(BestCreatures, FittestFirstAndDistinctDesigns) {
+  EvolutionState s = run(small_run(), 2);
+  // The fittest of the hall of fame and the population, and a copy of it under another id:
+  // the same design, so it must not be picked as a second creature.
+  Individual top = s.best();
+  for (const Individual& h : s.hall_of_fame) {
+    if (h.result.fitness > top.result.fitness) top = h;
+  }
+  Individual twin = top;
+  twin.id = 999999;
+  s.hall_of_fame.push_back(twin);
+  const std::vector<Individual> best = best_distinct(s, 4);
+  ASSERT_EQ(best.size(), 4u);
+  for (std::size_t i = 1; i < best.size(); ++i) {
+    EXPECT_GE(best[i - 1].result.fitness, best[i].result.fitness);
+  }
+  EXPECT_EQ(best[0].id, top.id);
+  for (const Individual& b : best) EXPECT_NE(b.id, 999999u);
+  // With no tolerance every genome counts, the twin among them.
+  bool twin_found = false;
+  for (const Individual& b : best_distinct(s, 1000, 0.0)) twin_found = twin_found || b.id == 999999u;
+  EXPECT_TRUE(twin_found);
 }
 
 TEST(Evolution, AShortRealRunImproves) {

@@ -1,6 +1,7 @@
 # flyer_evolve: fitness, the genetic algorithm, evaluators and checkpoints. Uses flyer_sim,
 # never the renderer.
 add_library(flyer_evolve STATIC
+  best_creatures.cpp
   checkpoint.cpp
   evaluation.cpp
   evaluator.cpp

@@ -131,6 +131,48 @@ void Mp4Writer::add(const Image& img) {
   send();
 }
 
+void Mp4Writer::add(const YuvImage& img) {
+  Av& a = *av_;
+  if (img.width != width_ || img.height != height_) {
+    throw InputError(file_.path().string() + ": frame size differs from the movie's");
+  }
+  if (av_frame_make_writable(a.frame) < 0) throw InputError("out of memory for a frame");
+  const std::vector<std::uint8_t>* planes[3] = {&img.y, &img.u, &img.v};
+  for (int p = 0; p < 3; ++p) {
+    const int w = p == 0 ? width_ : width_ / 2, h = p == 0 ? height_ : height_ / 2;
+    for (int y = 0; y < h; ++y) {
+      std::memcpy(a.frame->data[p] + static_cast<std::ptrdiff_t>(y) * a.frame->linesize[p],
+                  planes[p]->data() + static_cast<std::size_t>(y) * w, w);
+    }
+  }
+  send();
+}
+
+YuvConverter::YuvConverter(int width, int height)
+    : width_(width),
+      height_(height),
+      sws_(sws_getContext(width, height, AV_PIX_FMT_RGBA, width, height, AV_PIX_FMT_YUV420P,
+                          SWS_FAST_BILINEAR, nullptr, nullptr, nullptr)) {
+  if (sws_ == nullptr) throw InputError("cannot convert RGBA to yuv420p");
+}
+
+YuvConverter::~YuvConverter() { sws_freeContext(static_cast<SwsContext*>(sws_)); }
+
+void YuvConverter::convert(const Image& img, YuvImage& out) {
+  out.width = width_;
+  out.height = height_;
+  out.y.resize(static_cast<std::size_t>(width_) * height_);
+  out.u.resize(static_cast<std::size_t>(width_ / 2) * (height_ / 2));
+  out.v.resize(out.u.size());
+  const int row = width_ * 4;
+  const uint8_t* src[1] = {img.bottom_up ? img.rgba.data() + static_cast<std::size_t>(height_ - 1) * row
+                                         : img.rgba.data()};
+  const int stride[1] = {img.bottom_up ? -row : row};
+  uint8_t* dst[3] = {out.y.data(), out.u.data(), out.v.data()};
+  const int dst_stride[3] = {width_, width_ / 2, width_ / 2};
+  sws_scale(static_cast<SwsContext*>(sws_), src, stride, 0, height_, dst, dst_stride);
+}
+
 void Mp4Writer::send() {
   Av& a = *av_;
   a.frame->pts = frames_++;

@@ -14,9 +14,25 @@ namespace flyer {
 /// Encoder settings.
 struct Mp4Options {
   int fps = 30;
-  int crf = 20;                     ///< libx264 quality (lower is better, 18-23 typical).
-  std::string preset = "veryfast";  ///< libx264 speed preset.
+  int crf = 23;                      ///< libx264 quality (lower is better, 18-23 typical).
+  std::string preset = "ultrafast";  ///< libx264 speed preset (docs/PERFORMANCE.md: the
+                                     ///< fastest keeps up with the rasterizer on two cores).
   int threads = 0;                  ///< Encoder threads (0: libx264 decides).
+};
+
+/// Converts RGBA frames to yuv420p (BT.601, limited range) with swscale. One per thread: a
+/// movie converts on its own thread, beside the rasterizer and the encoder.
+class YuvConverter {
+ public:
+  YuvConverter(int width, int height);
+  ~YuvConverter();
+  YuvConverter(const YuvConverter&) = delete;
+  YuvConverter& operator=(const YuvConverter&) = delete;
+  void convert(const Image& rgba, YuvImage& out);
+
+ private:
+  int width_, height_;
+  void* sws_;
 };
 
 /// Writes frames of one size to an MP4 file: H.264 (libx264), yuv420p, a constant frame rate
@@ -33,6 +49,8 @@ class Mp4Writer {
 
   /// Encodes one frame (RGBA, the writer's size; either row order).
   void add(const Image& frame);
+  /// Encodes one frame already converted by a YuvConverter.
+  void add(const YuvImage& frame);
   /// Flushes the encoder, writes the trailer and moves the file into place.
   void finish();
 

@@ -6,6 +6,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <condition_variable>
+#include <mutex>
 #include <thread>
 
 #include "error.h"
@@ -120,16 +122,43 @@ RenderResult render_movie(const FlightRecording& r, const RenderOptions& o,
     writer = std::make_unique<Mp4Writer>(mp4, o.width, o.height, m);
   }
 
-  // Writers run beside the rasterizer; the pool bounds how many frames are in flight.
+  // Writers run beside the rasterizer: a converter thread turns RGBA into yuv420p and an
+  // encoder thread compresses it, so the three stages overlap. The pools bound how many frames
+  // are in flight, whatever the movie's length.
   FramePool pool(4);
-  BlockingQueue<std::shared_ptr<Image>> to_mp4, to_png;
-  // Without PNG frames the encoder takes GL's bottom-up rows as they are.
-  const bool bottom_up = frames_tmp.empty();
+  BlockingQueue<std::shared_ptr<Image>> to_convert, to_png;
+  BlockingQueue<std::shared_ptr<YuvImage>> to_encode;
   std::exception_ptr mp4_error, png_error;
-  std::thread mp4_thread, png_thread;
+  std::thread convert_thread, encode_thread, png_thread;
+  // Without PNG frames the converter takes GL's bottom-up rows as they are.
+  const bool bottom_up = frames_tmp.empty();
+  std::mutex yuv_mutex;
+  std::condition_variable yuv_back;
+  std::vector<std::unique_ptr<YuvImage>> yuv_free;
+  for (int i = 0; i < 3; ++i) yuv_free.push_back(std::make_unique<YuvImage>());
   if (writer) {
-    mp4_thread = std::thread([&] {
-      while (auto f = to_mp4.pop()) {
+    convert_thread = std::thread([&] {
+      YuvConverter converter(o.width, o.height);
+      while (auto f = to_convert.pop()) {
+        std::unique_ptr<YuvImage> yuv;
+        {
+          std::unique_lock lock(yuv_mutex);
+          yuv_back.wait(lock, [&] { return !yuv_free.empty(); });
+          yuv = std::move(yuv_free.back());
+          yuv_free.pop_back();
+        }
+        converter.convert(**f, *yuv);
+        f->reset();
+        to_encode.push(std::shared_ptr<YuvImage>(yuv.release(), [&](YuvImage* y) {
+          std::lock_guard lock(yuv_mutex);
+          yuv_free.emplace_back(y);
+          yuv_back.notify_all();
+        }));
+      }
+      to_encode.close();
+    });
+    encode_thread = std::thread([&] {
+      while (auto f = to_encode.pop()) {
         if (mp4_error) continue;
         try {
           writer->add(**f);
@@ -155,9 +184,10 @@ RenderResult render_movie(const FlightRecording& r, const RenderOptions& o,
     });
   }
   auto join = [&] {
-    to_mp4.close();
+    to_convert.close();
     to_png.close();
-    if (mp4_thread.joinable()) mp4_thread.join();
+    if (convert_thread.joinable()) convert_thread.join();
+    if (encode_thread.joinable()) encode_thread.join();
     if (png_thread.joinable()) png_thread.join();
   };
 
@@ -171,7 +201,7 @@ RenderResult render_movie(const FlightRecording& r, const RenderOptions& o,
           rig.update(r.com_at(k), r.com_velocity_at(k), i == 0 ? 0.0 : 1.0 / o.fps);
       std::shared_ptr<Image> img = pool.acquire();
       renderer.render(build_scene(r, k, pose, so), *img, bottom_up);
-      if (writer) to_mp4.push(img);
+      if (writer) to_convert.push(img);
       if (!frames_tmp.empty()) to_png.push(img);
       result.frames = i + 1;
       if (progress) progress(i + 1, total);

@@ -72,7 +72,9 @@ struct Renderer::Gl {
   GLsizei capsule_vertices = 0;
   GLuint triangle_vao, triangle_vbo, line_vao, line_vbo, text_vao, text_vbo;
   GLuint scene_fbo, scene_color = 0, scene_color_rb = 0, scene_depth;
-  GLuint final_fbo, final_color;
+  GLuint final_fbo = 0, final_color = 0;  // MSAA resolves here
+  GLuint fxaa_source = 0;                  // the creature's box, copied out for FXAA to read
+  GLuint output_fbo = 0;                   // where text is drawn and pixels are read
   std::map<int, GLuint> font_textures;
   std::vector<std::uint8_t> readback;
 };
@@ -194,11 +196,17 @@ Renderer::Renderer(int width, int height, AntiAliasing aa, const std::string& fo
   }
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, g.scene_depth);
   check_fbo("scene");
-  glGenFramebuffers(1, &g.final_fbo);
-  glBindFramebuffer(GL_FRAMEBUFFER, g.final_fbo);
-  g.final_color = texture_rgba(width, height);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, g.final_color, 0);
-  check_fbo("final");
+  if (aa_ == AntiAliasing::kMsaa) {
+    glGenFramebuffers(1, &g.final_fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, g.final_fbo);
+    g.final_color = texture_rgba(width, height);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, g.final_color, 0);
+    check_fbo("resolve");
+    g.output_fbo = g.final_fbo;
+  } else {
+    g.output_fbo = g.scene_fbo;
+  }
+  if (aa_ == AntiAliasing::kFxaa) g.fxaa_source = texture_rgba(width, height);
   gl::check("renderer set-up");
 }
 
@@ -431,29 +439,37 @@ void Renderer::draw_frame(const Scene& s) {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   draw_world(s, view, proj);
 
-  // Anti-alias into the final framebuffer. The ground grid and the lines are anti-aliased in
-  // their shaders and the sky has no edges, so FXAA only runs over the creature's part of the
-  // image: on llvmpipe a full-screen FXAA pass would cost more than the whole scene.
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, g.scene_fbo);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, g.final_fbo);
-  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_FRAMEBUFFER, g.final_fbo);
-  if (aa_ == AntiAliasing::kFxaa) {
+  // Anti-alias. MSAA resolves in a blit. The ground grid and the lines are anti-aliased in
+  // their shaders and the sky has no edges, so FXAA runs only over the creature's part of the
+  // image, read from a copy of that part: on llvmpipe a full-screen pass (or even a full-screen
+  // copy) costs more than the whole scene.
+  if (aa_ == AntiAliasing::kMsaa) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, g.scene_fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, g.final_fbo);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  } else if (aa_ == AntiAliasing::kFxaa) {
     const auto box = creature_box(s, proj * view, proj(1, 1));
-    if (box[2] > box[0] && box[3] > box[1]) {
+    const int bw = box[2] - box[0], bh = box[3] - box[1];
+    if (bw > 0 && bh > 0) {
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, g.scene_fbo);
+      glActiveTexture(GL_TEXTURE0);
+      glBindTexture(GL_TEXTURE_2D, g.fxaa_source);
+      glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, box[0], box[1], bw, bh);
+      glBindFramebuffer(GL_FRAMEBUFFER, g.scene_fbo);
       glEnable(GL_SCISSOR_TEST);
-      glScissor(box[0], box[1], box[2] - box[0], box[3] - box[1]);
+      glScissor(box[0], box[1], bw, bh);
       glDisable(GL_DEPTH_TEST);
       glUseProgram(g.fxaa);
-      glActiveTexture(GL_TEXTURE0);
-      glBindTexture(GL_TEXTURE_2D, g.scene_color);
       glUniform1i(loc(g.fxaa, "image"), 0);
       glUniform2f(loc(g.fxaa, "texel"), 1.0f / width_, 1.0f / height_);
+      glUniform2i(loc(g.fxaa, "origin"), box[0], box[1]);
+      glUniform2i(loc(g.fxaa, "last"), bw - 1, bh - 1);
       glBindVertexArray(g.empty_vao);
       glDrawArrays(GL_TRIANGLES, 0, 3);
       glDisable(GL_SCISSOR_TEST);
     }
   }
+  glBindFramebuffer(GL_FRAMEBUFFER, g.output_fbo);
   glDisable(GL_DEPTH_TEST);
   draw_texts(s);
 
@@ -466,6 +482,7 @@ void Renderer::render(const Scene& s, Image& out, bool bottom_up) {
   const std::size_t row = static_cast<std::size_t>(width_) * 4;
   g.readback.resize(row * height_);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, g.output_fbo);
   glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, g.readback.data());
   gl::check("render");
   out.width = width_;

@@ -28,6 +28,12 @@ struct Image {
   bool bottom_up = false;
 };
 
+/// A frame in yuv420p (planes top to bottom): what the H.264 encoder takes.
+struct YuvImage {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> y, u, v;  ///< width x height, and half that each way
+};
+
 class Renderer {
  public:
   /// A renderer for `width` x `height` images in the current context.

@@ -1,5 +1,6 @@
 #include "scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -118,7 +119,8 @@ Scene build_scene(const FlightRecording& r, int frame, const CameraPose& camera,
   s.grid_spacing = grid_spacing_for(b);
   const double d = (camera.eye - camera.target).norm();
   s.near = std::max(1e-3, 0.02 * d);
-  s.far = std::max(1000.0, 2000.0 * b);
+  // Far enough for the ground under a high flight, and for the horizon.
+  s.far = std::max({1000.0, 2000.0 * b, 4.0 * std::abs(camera.eye.z())});
   add_creature(s, r, frame, o);
   return s;
 }

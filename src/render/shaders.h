@@ -212,13 +212,19 @@ void main() {
 // The five neighbourhood samples are unfiltered texel fetches and the filtered ones are taken
 // only on edges: on llvmpipe filtered fetches are what a full-screen pass costs.
 inline const char* kFxaaFragment = R"(#version 330 core
-uniform sampler2D image;
+uniform sampler2D image;  // the box, copied to its corner (0, 0)
 uniform vec2 texel;
+uniform ivec2 origin;     // the box's lower-left pixel in the image
+uniform ivec2 last;       // the box's last texel in `image`
 out vec4 color;
 float luma(vec3 c) { return dot(c, vec3(0.299, 0.587, 0.114)); }
+// A filtered fetch that never reads beyond the copied box (stale texels of another frame).
+vec3 inside(vec2 uv) {
+  return texture(image, clamp(uv, 0.5 * texel, (vec2(last) + 0.5) * texel)).rgb;
+}
 void main() {
-  ivec2 p = ivec2(gl_FragCoord.xy);
-  ivec2 top = textureSize(image, 0) - 1;
+  ivec2 p = ivec2(gl_FragCoord.xy) - origin;
+  ivec2 top = last;
   vec3 m  = texelFetch(image, p, 0).rgb;
   float lnw = luma(texelFetch(image, clamp(p + ivec2(-1, -1), ivec2(0), top), 0).rgb);
   float lne = luma(texelFetch(image, clamp(p + ivec2( 1, -1), ivec2(0), top), 0).rgb);
@@ -228,14 +234,13 @@ void main() {
   float lmin = min(lm, min(min(lnw, lne), min(lsw, lse)));
   float lmax = max(lm, max(max(lnw, lne), max(lsw, lse)));
   if (lmax - lmin < max(0.0312, lmax * 0.125)) { color = vec4(m, 1.0); return; }
-  vec2 uv = gl_FragCoord.xy * texel;
+  vec2 uv = (gl_FragCoord.xy - vec2(origin)) * texel;
   vec2 dir = vec2(-((lnw + lne) - (lsw + lse)), (lnw + lsw) - (lne + lse));
   float reduce = max((lnw + lne + lsw + lse) * (0.25 / 8.0), 1.0 / 128.0);
   float rcp = 1.0 / (min(abs(dir.x), abs(dir.y)) + reduce);
   dir = clamp(dir * rcp, vec2(-8.0), vec2(8.0)) * texel;
-  vec3 a = 0.5 * (texture(image, uv + dir * (1.0 / 3.0 - 0.5)).rgb +
-                  texture(image, uv + dir * (2.0 / 3.0 - 0.5)).rgb);
-  vec3 b = a * 0.5 + 0.25 * (texture(image, uv - dir * 0.5).rgb + texture(image, uv + dir * 0.5).rgb);
+  vec3 a = 0.5 * (inside(uv + dir * (1.0 / 3.0 - 0.5)) + inside(uv + dir * (2.0 / 3.0 - 0.5)));
+  vec3 b = a * 0.5 + 0.25 * (inside(uv - dir * 0.5) + inside(uv + dir * 0.5));
   float lb = luma(b);
   color = vec4((lb < lmin || lb > lmax) ? a : b, 1.0);
 })";

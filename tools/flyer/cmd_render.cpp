@@ -49,8 +49,9 @@ int run_render(int argc, char** argv) {
       "fps", "Frames per second", cxxopts::value<int>()->default_value("30"))(
       "seconds", "Movie length (s); default: the whole recording (10 s simulated from a genome)",
       cxxopts::value<double>())(
-      "crf", "H.264 quality (0-51, lower is better)", cxxopts::value<int>()->default_value("20"))(
-      "preset", "libx264 preset", cxxopts::value<std::string>()->default_value("veryfast"));
+      "crf", "H.264 quality (0-51, lower is better)", cxxopts::value<int>()->default_value("23"))(
+      "preset", "libx264 preset (veryfast: half the file size, two thirds of the speed)",
+      cxxopts::value<std::string>()->default_value("ultrafast"));
   add_picture_options(options);
   add_sim_options(options);
   const auto r = parse(options, argc, argv);

@@ -12,6 +12,7 @@ const std::vector<Command>& commands() {
       {"power-curve", "minimum-power and maximum-range speeds", run_power_curve},
       {"coefficients", "lift and drag coefficient curves", run_coefficients},
       {"evolve", "evolve a population (resumable)", run_evolve},
+      {"best", "the best distinct creatures of a run", run_best},
       {"render", "render a flight to MP4, PNG frames or a still", run_render},
       {"filmstrip", "consecutive images of a flight with the wingtip path", run_filmstrip},
       {"lineup", "creatures side by side, to scale", run_lineup},

@@ -10,6 +10,7 @@ int run_simulate(int argc, char** argv);
 int run_export(int argc, char** argv);
 int run_power_curve(int argc, char** argv);
 int run_evolve(int argc, char** argv);
+int run_best(int argc, char** argv);
 int run_render(int argc, char** argv);
 int run_filmstrip(int argc, char** argv);
 int run_lineup(int argc, char** argv);

@@ -1,0 +1,20 @@
+// Picking a run's best creatures: the fittest individuals of its hall of fame and final
+// population that differ visibly from one another.
+#pragma once
+
+#include <vector>
+
+#include "evolution.h"
+
+namespace flyer {
+
+/// Two creatures are the same design when their mass, half span, wing area and wingbeat
+/// frequency all differ by less than this fraction (and they have as many segments).
+inline constexpr double kDistinctDifference = 0.02;
+
+/// Up to `n` individuals of the hall of fame and the final population, fittest first (ties by
+/// id), each a viable design distinct from those before it.
+std::vector<Individual> best_distinct(const EvolutionState& state, int n,
+                                      double min_difference = kDistinctDifference);
+
+}  // namespace flyer

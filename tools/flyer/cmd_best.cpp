@@ -1,0 +1,75 @@
+#include <cstdio>
+#include <iostream>
+
+#include "atomic_file.h"
+#include "best_creatures.h"
+#include "checkpoint.h"
+#include "cli.h"
+#include "commands.h"
+#include "development.h"
+#include "error.h"
+#include "run_dir.h"
+
+namespace flyer::cli {
+
+int run_best(int argc, char** argv) {
+  auto options = make_options(
+      "best", "RUN_DIR [--top N] [--out DIR --prefix P] [--json]",
+      "The best distinct creatures of an evolution run (hall of fame and final population; "
+      "designs differing by under 2% in mass, span, wing area and frequency count once). "
+      "--out writes them as genome files P1.json ... PN.json.");
+  options.add_options()("top", "How many", cxxopts::value<int>()->default_value("4"))(
+      "out", "Folder for the genome files", cxxopts::value<std::string>())(
+      "prefix", "File and creature name prefix (default: S, M or H by species)",
+      cxxopts::value<std::string>())("json", "Print a JSON array");
+  const auto r = parse(options, argc, argv);
+  const auto args = positionals(r, 1, 1, "RUN_DIR (a flyer evolve run directory)");
+  const int top = r["top"].as<int>();
+  require_range("top", top, 1, 1000);
+  const EvolutionState state = read_checkpoint(args[0]);
+  const std::string species = state.config.species.name;
+  const std::string prefix =
+      r.count("prefix") ? r["prefix"].as<std::string>()
+                        : std::string(1, static_cast<char>(std::toupper(species.empty() ? 'c' : species[0])));
+  std::filesystem::path out;
+  if (r.count("out")) {
+    out = r["out"].as<std::string>();
+    std::error_code ec;
+    std::filesystem::create_directories(out, ec);
+    if (ec || !std::filesystem::is_directory(out)) {
+      throw InputError("--out: cannot create the folder " + out.string());
+    }
+  }
+  const std::vector<Individual> best = best_distinct(state, top);
+  Json list = Json::array();
+  if (!r.count("json")) {
+    std::printf("%s: generation %d, %zu distinct creatures\n", args[0].c_str(), state.generation,
+                best.size());
+    std::printf("%-5s %7s %6s %8s %8s %7s %9s %8s %9s %7s\n", "name", "id", "born", "fitness",
+                "flight_s", "V/Vmp", "mass_kg", "span_m", "WL_g/cm2", "AR");
+  }
+  for (std::size_t k = 0; k < best.size(); ++k) {
+    const Individual& i = best[k];
+    const std::string name = prefix + std::to_string(k + 1);
+    const Morphometrics m = develop(i.genome, state.config.species).morphometrics;
+    if (!out.empty()) {
+      write_file_atomically(out / (name + ".json"), individual_genome_text(i, name));
+    }
+    if (r.count("json")) {
+      Json j = individual_to_json(i);
+      j["name"] = name;
+      j["morphometrics"] = morphometrics_to_json(m);
+      list.push_back(j);
+    } else {
+      std::printf("%-5s %7llu %6d %8.4f %8.2f %7.3f %9.4f %8.3f %9.3f %7.2f\n", name.c_str(),
+                  static_cast<unsigned long long>(i.id), i.born, i.result.fitness,
+                  i.result.flight_time_s, i.result.speed_ratio, m.mass_kg, 2 * m.half_span_m,
+                  m.wing_loading_g_cm2(), m.aspect_ratio);
+    }
+  }
+  if (r.count("json")) std::cout << list.dump(2) << "\n";
+  if (!out.empty() && !r.count("json")) std::printf("wrote %zu genomes to %s\n", best.size(), out.c_str());
+  return 0;
+}
+
+}  // namespace flyer::cli
