@@ -3,7 +3,7 @@
 // Evaluates the first EVALS individuals of the run's final population (real, evolved
 // creatures, so flight lengths are those of a late generation) on THREADS threads; then runs
 // one breeding generation of that population and splits its time into evaluation and the GA's
-// bookkeeping; then one generation of the article's setting (a 20 x 20 grid, 200 matings)
+// bookkeeping (best of three passes for the evaluations); then one generation of the article's setting (a 20 x 20 grid, 200 matings)
 // made of the same creatures tiled four times. Prints one JSON object.
 #include <chrono>
 #include <cstdio>
@@ -56,15 +56,20 @@ int main(int argc, char** argv) {
   std::vector<EvalTask> tasks;
   double flight = 0.0;
   for (int i = 0; i < evals; ++i) tasks.push_back({run.cells[i].genome});
-  auto t0 = Clock::now();
-  const auto results = pool.evaluate(context, tasks);
-  const double eval_s = since(t0);
+  // The best of three passes: the machine's other work only ever slows a pass down.
+  double eval_s = 1e300;
+  std::vector<EvalResult> results;
+  for (int pass = 0; pass < 3; ++pass) {
+    const auto t0 = Clock::now();
+    results = pool.evaluate(context, tasks);
+    eval_s = std::min(eval_s, since(t0));
+  }
   for (const auto& r : results) flight += r.flight_time_s;
 
   // One breeding generation of the run itself.
   EvolutionState state = run;
   TimedEvaluator timed(pool);
-  t0 = Clock::now();
+  auto t0 = Clock::now();
   run_generation(state, timed);
   const double generation_s = since(t0);
 

@@ -214,6 +214,28 @@ TEST_P(ShippedCreatures, FlapperStaysAloftTenSeconds) {
 INSTANTIATE_TEST_SUITE_P(AllSpecies, ShippedCreatures,
                          ::testing::Values("small", "medium", "heavy"));
 
+// The evolved creatures shipped in assets/creatures (docs/RESULTS.md): each flies the whole
+// 45 s evaluation at 0.8 V_mp or more, with its wing loading and aspect ratio in range.
+class EvolvedCreatures : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EvolvedCreatures, FliesTheFullEvaluationNearVmp) {
+  const std::string name = GetParam();
+  const std::string species = name[0] == 'S' ? "small" : name[0] == 'M' ? "medium" : "heavy";
+  const CreatureModel m = shipped_creature(species, name);
+  ASSERT_TRUE(m.viable);
+  SimOptions o;
+  o.seconds = 45.0;
+  const FlightSummary s = simulate_flight(m, o);
+  EXPECT_EQ(s.end_reason, EndReason::kCompleted) << s.detail;
+  EXPECT_GE(s.mean_speed_m_s, 0.8 * m.morphometrics.v_mp_m_s);
+  EXPECT_TRUE(m.species.wing_loading_g_cm2.contains(m.morphometrics.wing_loading_g_cm2()));
+  EXPECT_TRUE(m.species.aspect_ratio.contains(m.morphometrics.aspect_ratio));
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, EvolvedCreatures,
+                         ::testing::Values("S1", "S2", "S3", "S4", "M1", "M2", "M3", "M4", "H1",
+                                           "H2", "H3", "H4"));
+
 std::string flight_bytes(const CreatureModel& m, double seconds) {
   SimOptions o;
   o.seconds = seconds;

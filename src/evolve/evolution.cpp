@@ -34,12 +34,19 @@ std::uint64_t genome_key(const Genome& g) {
 
 void add_to_hall(EvolutionState& s, const std::vector<Individual>& candidates) {
   auto& hall = s.hall_of_fame;
+  // Keys once per genome: serialising is the costly part of this bookkeeping.
+  std::vector<std::uint64_t> keys;
+  keys.reserve(hall.size() + candidates.size());
+  for (const Individual& h : hall) keys.push_back(genome_key(h.genome));
+  // The list is sorted: when full, a candidate below its last entry can never make it.
+  const bool full = static_cast<int>(hall.size()) >= s.config.hall_of_fame_size;
+  const double worst = full ? hall.back().result.fitness : 0.0;
   for (const Individual& c : candidates) {
-    if (!c.result.viable) continue;
+    if (!c.result.viable || (full && c.result.fitness < worst)) continue;
     const std::uint64_t key = genome_key(c.genome);
-    bool seen = false;
-    for (const Individual& h : hall) seen = seen || genome_key(h.genome) == key;
-    if (!seen) hall.push_back(c);
+    if (std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
+    keys.push_back(key);
+    hall.push_back(c);
   }
   std::stable_sort(hall.begin(), hall.end(), [](const Individual& a, const Individual& b) {
     if (a.result.fitness != b.result.fitness) return a.result.fitness > b.result.fitness;

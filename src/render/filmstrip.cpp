@@ -82,17 +82,21 @@ Image render_lineup(const std::vector<FlightRecording>& creatures, const LineupO
   GlContext context(o.width, o.height, o.threads);
   if (gl_renderer != nullptr) *gl_renderer = context.renderer();
   Renderer renderer(o.width, o.height, o.aa, default_font_path());
-  // Spaced by the widest span, all at the same height, seen from ahead, above and aside.
+  // Spaced by the widest span, all at the same height, seen from ahead and above; the camera
+  // backs off until the whole row fills nine tenths of the width.
   double span = 0.0;
   for (const auto& c : creatures) span = std::max(span, c.morphometrics.half_span_m);
-  const double spacing = 2.3 * span;
+  const double spacing = 2.5 * span;
   const int n = static_cast<int>(creatures.size());
   const double row = (n - 1) * spacing;
   Scene s;
-  s.camera.target = Vec3(0.0, 0.0, 0.0);
-  const double d = std::max(row, 2.5 * span) * 1.15 + 2.0 * span;
-  s.camera.eye = Vec3(0.85 * d, 0.0, 0.75 * d);
-  s.camera.fov_deg = 35.0;
+  s.camera.fov_deg = 30.0;
+  const double aspect = double(o.width) / o.height;
+  const double half_view = std::tan(deg_to_rad(s.camera.fov_deg) / 2.0) * aspect;
+  const double d = (row + 2.4 * span) / (2.0 * half_view * 0.9);
+  const Vec3 view_dir = Vec3(0.82, 0.0, 0.57).normalized();
+  s.camera.target = Vec3(0.0, 0.0, 0.6 * span);
+  s.camera.eye = s.camera.target + d * view_dir;
   s.near = 0.01 * d;
   s.far = 100.0 * d;
   s.grid_spacing = grid_spacing_for(span);
@@ -100,7 +104,7 @@ Image render_lineup(const std::vector<FlightRecording>& creatures, const LineupO
   so.trail_seconds = 0.0;
   so.hud = false;
   so.shadow = true;
-  const float size = std::max(12.0f, o.height * 0.035f);
+  const float size = std::max(11.0f, std::min(o.height * 0.032f, float(o.width) / (9.0f * n + 6.0f) / 2.2f));
   const Eigen::Matrix4f vp =
       projection_matrix(s.camera.fov_deg, double(o.width) / o.height, s.near, s.far) *
       view_matrix(s.camera);
@@ -125,15 +129,18 @@ Image render_lineup(const std::vector<FlightRecording>& creatures, const LineupO
     c.com[1] += y;
     c.com[2] += lift;
     add_creature(s, c, 0, so);
-    // The label under the creature, centred on its projected position.
-    const Eigen::Vector4f p = vp * Eigen::Vector4f(float(c.com[0] + 0.3 * span), float(c.com[1]),
-                                                    float(c.com[2] - 0.9 * span), 1.0f);
-    char label[160];
-    std::snprintf(label, sizeof label, "%s (%s) span %.2f m", c.name.empty() ? "creature" : c.name.c_str(),
-                  c.species.c_str(), 2.0 * c.morphometrics.half_span_m);
+    // Two label lines under the creature, centred on its projected position.
+    const Eigen::Vector4f p = vp * Eigen::Vector4f(float(c.com[0]), float(c.com[1]),
+                                                    float(c.com[2] - 0.8 * span), 1.0f);
     const float px = (p.x() / p.w() * 0.5f + 0.5f) * o.width;
     const float py = (0.5f - p.y() / p.w() * 0.5f) * o.height;
-    s.texts.push_back({label, px - 0.5f * font.width(label), py, size, Rgba(1, 1, 1, 1)});
+    char line1[96], line2[96];
+    std::snprintf(line1, sizeof line1, "%s (%s)", c.name.empty() ? "creature" : c.name.c_str(),
+                  c.species.c_str());
+    std::snprintf(line2, sizeof line2, "span %.2f m, %.3g kg", 2.0 * c.morphometrics.half_span_m,
+                  c.morphometrics.mass_kg);
+    s.texts.push_back({line1, px - 0.5f * font.width(line1), py, size, Rgba(1, 1, 1, 1)});
+    s.texts.push_back({line2, px - 0.5f * font.width(line2), py + 1.6f * size, size, Rgba(1, 1, 1, 1)});
   }
   // A scale bar: one grid spacing in metres.
   char scale[64];
