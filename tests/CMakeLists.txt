@@ -5,6 +5,7 @@ add_executable(flyer_tests
   test_controller.cpp
   test_development.cpp
   test_evolution.cpp
+  test_experiments.cpp
   test_fitness.cpp
   test_genetics.cpp
   test_flight.cpp
@@ -14,7 +15,7 @@ add_executable(flyer_tests
   test_render.cpp
   test_helpers.cpp
 )
-target_link_libraries(flyer_tests PRIVATE flyer_evolve flyer_render GTest::gtest_main)
+target_link_libraries(flyer_tests PRIVATE flyer_evolve flyer_render flyer_experiments GTest::gtest_main)
 target_compile_options(flyer_tests PRIVATE ${FLYER_WARNINGS})
 target_compile_definitions(flyer_tests PRIVATE
   FLYER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -4,6 +4,7 @@ add_executable(flyer
   commands.cpp
   cmd_best.cpp
   cmd_coefficients.cpp
+  cmd_disturb.cpp
   cmd_evolve.cpp
   cmd_export.cpp
   cmd_filmstrip.cpp
@@ -12,9 +13,11 @@ add_executable(flyer
   cmd_power_curve.cpp
   cmd_render.cpp
   cmd_simulate.cpp
+  cmd_strouhal.cpp
+  cmd_table.cpp
   cmd_validate.cpp
   progress.cpp
 )
-target_link_libraries(flyer PRIVATE flyer_evolve flyer_render cxxopts::cxxopts)
+target_link_libraries(flyer PRIVATE flyer_evolve flyer_render flyer_experiments cxxopts::cxxopts)
 target_compile_options(flyer PRIVATE ${FLYER_WARNINGS})
 target_compile_definitions(flyer PRIVATE FLYER_VERSION="${PROJECT_VERSION}")

@@ -16,6 +16,9 @@ const std::vector<Command>& commands() {
       {"render", "render a flight to MP4, PNG frames or a still", run_render},
       {"filmstrip", "consecutive images of a flight with the wingtip path", run_filmstrip},
       {"lineup", "creatures side by side, to scale", run_lineup},
+      {"disturb", "pitch and roll disturbance experiments", run_disturb},
+      {"strouhal", "Strouhal number of a flight", run_strouhal},
+      {"table", "the article's Tables 2 and 3 for a run's best", run_table},
   };
   return all;
 }

@@ -14,5 +14,8 @@ int run_best(int argc, char** argv);
 int run_render(int argc, char** argv);
 int run_filmstrip(int argc, char** argv);
 int run_lineup(int argc, char** argv);
+int run_strouhal(int argc, char** argv);
+int run_table(int argc, char** argv);
+int run_disturb(int argc, char** argv);
 
 }  // namespace flyer::cli

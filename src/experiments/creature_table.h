@@ -1,0 +1,40 @@
+// Tables like the article's Table 2 (morphology and speed) and Table 3 (Strouhal numbers).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "creature_model.h"
+#include "flight_summary.h"
+#include "genome.h"
+#include "recording.h"
+#include "species.h"
+#include "strouhal.h"
+
+namespace flyer {
+
+/// One creature measured: its morphometrics, a 45 s flight and the flight's Strouhal number.
+struct CreatureRow {
+  std::string name;
+  std::string species;
+  std::string source;          ///< Run directory or genome file it came from.
+  double fitness = 0.0;        ///< From the run (0 for a plain genome).
+  Morphometrics morphometrics;
+  FlightSummary flight;
+  std::optional<StrouhalResult> strouhal;  ///< Missing when the flight was too short.
+};
+
+/// Develops the genome, flies it for `seconds` and measures it. With `recording`, the flight
+/// is kept there.
+CreatureRow measure_creature(const Genome& genome, const Species& species, const std::string& name,
+                             double seconds = 45.0, FlightRecording* recording = nullptr);
+
+/// CSV with the columns of both tables: name, species, mass_kg, wing_area_m2, half_span_m,
+/// wing_loading_g_cm2, aspect_ratio, frequency_hz, average_speed_m_s, v_mp_m_s, then
+/// strouhal_frequency_hz, amplitude_m, speed_m_s, st, and flight_time_s, end_reason, fitness.
+std::string creature_table_csv(const std::vector<CreatureRow>& rows);
+/// The same as two Markdown tables (Table 2, Table 3).
+std::string creature_table_markdown(const std::vector<CreatureRow>& rows);
+
+}  // namespace flyer

@@ -1,0 +1,61 @@
+// The disturbance experiments of SPEC section 11: a pitch or roll torque impulse on the central
+// body during steady flight, against the same flight undisturbed.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "creature_model.h"
+#include "json_fields.h"
+#include "recording.h"
+
+namespace flyer {
+
+enum class DisturbanceAxis { kPitchUp, kPitchDown, kRoll };
+
+struct DisturbanceSpec {
+  DisturbanceAxis axis = DisturbanceAxis::kPitchUp;
+  double torque = 10.0;      ///< N m, about the body's lateral axis (pitch) or forward axis (roll).
+  int steps = 10;            ///< How many steps it acts.
+  double settle_s = 2.0;     ///< Steady flight before the impulse (s).
+  int after_steps = 2000;    ///< Steps recorded after the impulse starts.
+  bool gravity = true;
+};
+
+/// One profile row: the disturbed and the undisturbed flight at the same step.
+struct ProfileRow {
+  int step = 0;  ///< From the impulse's first step.
+  double time_s = 0.0;
+  /// The disturbed body's rotation away from the undisturbed one about the disturbed axis
+  /// (pitch: nose up positive; roll: right wing down positive), degrees.
+  double deviation_deg = 0.0;
+  struct State {
+    double altitude_m, pitch_deg, roll_deg, yaw_deg, speed_m_s;
+    Vec3 com, tip_right, tip_left;
+  } disturbed, undisturbed;
+};
+
+struct DisturbanceResult {
+  DisturbanceSpec spec;
+  FlightRecording disturbed;
+  FlightRecording undisturbed;
+  std::vector<ProfileRow> profile;
+  /// deviation_at_release_deg (when the torque stops), peak_deviation_deg and peak_step over
+  /// the window, return_within_10pct_s (from the impulse until the deviation stays within 10%
+  /// of its peak; null if never), altitude_lost_m (undisturbed minus disturbed at the end),
+  /// crashed, and for a roll heading_change_deg and path (flat_spiral, falling_spiral, crash).
+  Json metrics;
+};
+
+/// The torque vector in the body frame: pitch up turns the nose up (about -l), roll turns the
+/// right wing down (about +f).
+Vec3 disturbance_torque(const DisturbanceSpec& spec);
+
+/// Flies the creature twice, with and without the impulse, and measures the response.
+DisturbanceResult run_disturbance(const CreatureModel& model, const DisturbanceSpec& spec);
+
+/// profile.csv: step, time and the two flights' altitude, pitch, roll, yaw, speed, centre of
+/// mass and wingtips.
+std::string profile_csv(const DisturbanceResult& result);
+
+}  // namespace flyer
