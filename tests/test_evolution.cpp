@@ -154,10 +154,16 @@ TEST(BestCreatures, FittestFirstAndDistinctDesigns) {
   }
   EXPECT_EQ(best[0].id, top.id);
   for (const Individual& b : best) EXPECT_NE(b.id, 999999u);
-  // With no tolerance every genome counts, the twin among them.
-  bool twin_found = false;
-  for (const Individual& b : best_distinct(s, 1000, 0.0)) twin_found = twin_found || b.id == 999999u;
-  EXPECT_TRUE(twin_found);
+  // Never the same genome twice, whatever the tolerance.
+  const std::vector<Individual> many = best_distinct(s, 1000, 0.0);
+  for (std::size_t i = 0; i < many.size(); ++i) {
+    EXPECT_NE(many[i].id, 999999u);
+    for (std::size_t j = i + 1; j < many.size(); ++j) {
+      Genome a = many[i].genome, b = many[j].genome;
+      a.mutation_rate = b.mutation_rate = 0.0;
+      EXPECT_FALSE(a == b) << many[i].id << " and " << many[j].id;
+    }
+  }
 }
 
 TEST(Evolution, AShortRealRunImproves) {

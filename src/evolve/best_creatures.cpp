@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 
 #include "development.h"
 
@@ -19,30 +20,58 @@ std::vector<Individual> best_distinct(const EvolutionState& state, int n, double
     std::array<double, 4> numbers;
     std::size_t segments;
   };
-  std::vector<Design> chosen_designs;
-  std::vector<Individual> chosen;
-  std::vector<std::uint64_t> seen;  // the hall of fame and the population share individuals
-  for (const Individual& c : candidates) {
-    if (static_cast<int>(chosen.size()) >= n) break;
-    if (!c.result.viable || std::find(seen.begin(), seen.end(), c.id) != seen.end()) continue;
-    seen.push_back(c.id);
+  auto design_of = [&](const Individual& c) -> std::optional<Design> {
+    if (!c.result.viable) return std::nullopt;
     const CreatureModel m = develop(c.genome, state.config.species);
-    if (!m.viable) continue;
+    if (!m.viable) return std::nullopt;
     const Morphometrics& mm = m.morphometrics;
-    const Design d{{mm.mass_kg, mm.half_span_m, mm.wing_area_m2, mm.frequency_hz},
-                   c.genome.segments.size()};
-    bool same = false;
-    for (const Design& e : chosen_designs) {
-      double largest = 0.0;
-      for (int k = 0; k < 4; ++k) {
-        largest = std::max(largest, std::abs(d.numbers[k] - e.numbers[k]) / std::abs(e.numbers[k]));
-      }
-      same = same || (largest < min_difference && d.segments == e.segments);
+    return Design{{mm.mass_kg, mm.half_span_m, mm.wing_area_m2, mm.frequency_hz},
+                  c.genome.segments.size()};
+  };
+  auto same_design = [&](const Design& d, const Design& e) {
+    double largest = 0.0;
+    for (int k = 0; k < 4; ++k) {
+      largest = std::max(largest, std::abs(d.numbers[k] - e.numbers[k]) / std::abs(e.numbers[k]));
     }
-    if (same) continue;
-    chosen_designs.push_back(d);
+    return largest < min_difference && d.segments == e.segments;
+  };
+  auto same_genome = [](const Genome& a, const Genome& b) {
+    Genome x = a, y = b;
+    x.name = y.name = "";
+    x.mutation_rate = y.mutation_rate = 0.0;
+    return x == y;
+  };
+  std::vector<Individual> chosen;
+  std::vector<Design> designs;
+  auto taken = [&](const Individual& c) {
+    for (const Individual& i : chosen) {
+      if (i.id == c.id || same_genome(i.genome, c.genome)) return true;
+    }
+    return false;
+  };
+  // First the fittest of each design among creatures nearly as fit as the best; a converged
+  // population may hold fewer than n such designs, so then the fittest remaining genomes.
+  const double good = candidates.empty() ? 0.0 : 0.95 * candidates.front().result.fitness;
+  for (const Individual& c : candidates) {
+    if (static_cast<int>(chosen.size()) >= n || c.result.fitness < good) break;
+    if (taken(c)) continue;
+    const auto d = design_of(c);
+    if (!d) continue;
+    bool seen = false;
+    for (const Design& e : designs) seen = seen || same_design(*d, e);
+    if (seen) continue;
+    designs.push_back(*d);
     chosen.push_back(c);
   }
+  for (const Individual& c : candidates) {
+    if (static_cast<int>(chosen.size()) >= n) break;
+    if (taken(c) || !design_of(c)) continue;
+    chosen.push_back(c);
+  }
+  std::stable_sort(chosen.begin(), chosen.end(), [](const Individual& a, const Individual& b) {
+    if (a.result.fitness != b.result.fitness) return a.result.fitness > b.result.fitness;
+    return a.id < b.id;
+  });
   return chosen;
 }
 

@@ -13,7 +13,8 @@ namespace flyer {
 inline constexpr double kDistinctDifference = 0.02;
 
 /// Up to `n` individuals of the hall of fame and the final population, fittest first (ties by
-/// id), each a viable design distinct from those before it.
+/// id): first one of each distinct design among those within 5% of the best fitness; if a
+/// converged population has fewer designs than that, the fittest remaining distinct genomes.
 std::vector<Individual> best_distinct(const EvolutionState& state, int n,
                                       double min_difference = kDistinctDifference);
 

@@ -151,4 +151,21 @@ Image render_lineup(const std::vector<FlightRecording>& creatures, const LineupO
   return img;
 }
 
+Image stack_vertically(const std::vector<Image>& images, int gap) {
+  Image out;
+  for (const Image& i : images) {
+    out.width = std::max(out.width, i.width);
+    out.height += i.height;
+  }
+  if (images.empty()) return out;
+  out.height += gap * (static_cast<int>(images.size()) - 1);
+  out.rgba.assign(static_cast<std::size_t>(out.width) * out.height * 4, 255);
+  int y = 0;
+  for (const Image& i : images) {
+    blit(out, i, (out.width - i.width) / 2, y);
+    y += i.height + gap;
+  }
+  return out;
+}
+
 }  // namespace flyer

@@ -39,4 +39,7 @@ struct LineupOptions {
 Image render_lineup(const std::vector<FlightRecording>& creatures, const LineupOptions& o,
                     std::string* gl_renderer = nullptr);
 
+/// Images one above the other (centred, white between), for multi-row figures.
+Image stack_vertically(const std::vector<Image>& images, int gap = 6);
+
 }  // namespace flyer

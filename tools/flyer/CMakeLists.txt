@@ -7,6 +7,7 @@ add_executable(flyer
   cmd_disturb.cpp
   cmd_evolve.cpp
   cmd_export.cpp
+  cmd_figures.cpp
   cmd_filmstrip.cpp
   cmd_lineup.cpp
   cmd_info.cpp
@@ -20,4 +21,5 @@ add_executable(flyer
 )
 target_link_libraries(flyer PRIVATE flyer_evolve flyer_render flyer_experiments cxxopts::cxxopts)
 target_compile_options(flyer PRIVATE ${FLYER_WARNINGS})
-target_compile_definitions(flyer PRIVATE FLYER_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(flyer PRIVATE FLYER_VERSION="${PROJECT_VERSION}"
+  FLYER_SOURCE_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")

@@ -19,6 +19,7 @@ const std::vector<Command>& commands() {
       {"disturb", "pitch and roll disturbance experiments", run_disturb},
       {"strouhal", "Strouhal number of a flight", run_strouhal},
       {"table", "the article's Tables 2 and 3 for a run's best", run_table},
+      {"figures", "every figure of the paper, PNG and PDF", run_figures},
   };
   return all;
 }
