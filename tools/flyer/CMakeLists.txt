@@ -2,6 +2,7 @@ add_executable(flyer
   main.cpp
   cli.cpp
   commands.cpp
+  cmd_batch_render.cpp
   cmd_best.cpp
   cmd_coefficients.cpp
   cmd_disturb.cpp

@@ -20,6 +20,7 @@ const std::vector<Command>& commands() {
       {"strouhal", "Strouhal number of a flight", run_strouhal},
       {"table", "the article's Tables 2 and 3 for a run's best", run_table},
       {"figures", "every figure of the paper, PNG and PDF", run_figures},
+      {"batch-render", "movies, stills and strips of every run's best", run_batch_render},
   };
   return all;
 }

@@ -18,5 +18,6 @@ int run_strouhal(int argc, char** argv);
 int run_table(int argc, char** argv);
 int run_disturb(int argc, char** argv);
 int run_figures(int argc, char** argv);
+int run_batch_render(int argc, char** argv);
 
 }  // namespace flyer::cli
