@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds flyer, then simulates the shipped glider and flapper of each
-# species for 10 s: recordings and trajectory CSVs go to out/demo/.
+# Installs what is missing, builds flyer, then runs the main job end to end on a small default
+# (about two minutes on two cores): the shipped creatures simulated, a small medium-species
+# population evolved, its best creature's flight rendered to an MP4, a still and a film strip,
+# and its table row written. Everything goes to out/demo/.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -12,13 +14,13 @@ flyer="$build/tools/flyer/flyer"
 out="out/demo"
 mkdir -p "$out"
 
+echo "== the shipped creatures, 10 s each"
 printf '%-8s %-8s %-10s %8s %9s %9s %16s\n' species creature end flight_s speed_m_s v_mp_m_s "altitude_m"
 for species in small medium heavy; do
   for kind in glider flapper; do
-    genome="assets/creatures/$species/$kind.json"
     name="$species-$kind"
-    "$flyer" simulate "$genome" --seconds 10 --out "$out/$name.rec" --csv "$out/$name.csv" \
-      --json >"$out/$name.json"
+    "$flyer" simulate "assets/creatures/$species/$kind.json" --seconds 10 --out "$out/$name.rec" \
+      --csv "$out/$name.csv" --json >"$out/$name.json"
     python3 - "$out/$name.json" "$species" "$kind" <<'PY'
 import json, sys
 j = json.load(open(sys.argv[1]))
@@ -28,10 +30,32 @@ print(f"{sys.argv[2]:<8} {sys.argv[3]:<8} {j['end_reason']:<10} {j['flight_time_
 PY
   done
 done
-echo
 echo "(gliders glide down from the eq. (14) launch height and reach the ground: end \"crashed\")"
+
+echo
+echo "== evolving 36 medium creatures for ${FLYER_DEMO_GENERATIONS:-40} generations (20 s evaluations)"
+rm -rf "$out/run"
+"$flyer" evolve --species medium --grid 6x6 --generations "${FLYER_DEMO_GENERATIONS:-40}" \
+  --eval-seconds 20 --seed 7 --out "$out/run" 2>"$out/evolve.log"
+"$flyer" best "$out/run" --top 1 --out "$out" --prefix best | tail -n 2
+
+echo
+echo "== rendering the best creature's flight"
+"$flyer" simulate "$out/best1.json" --seconds 10 --out "$out/best.rec" --json >"$out/best.json"
+"$flyer" render "$out/best.rec" --out "$out/best.mp4" | tail -n 1
+# A creature that crashes early is still shown: the still mid-flight, the strip over what it flew.
+flown=$(python3 -c "import json; print(json.load(open('$out/best.json'))['steps'])")
+"$flyer" render "$out/best.rec" --still "$out/best.png" \
+  --at "$(python3 -c "print(min(5.0, 0.5 * $(python3 -c "import json; print(json.load(open('$out/best.json'))['flight_time_s'])")))")" | tail -n 1
+"$flyer" filmstrip "$out/best.rec" --every $(( flown / 8 > 10 ? 10 : (flown / 8 > 0 ? flown / 8 : 1) )) \
+  --count 8 --out "$out/best_strip.png" | tail -n 1
+"$flyer" table "$out/run" --top 1 --markdown "$out/table.md" --csv "$out/table.csv"
+cat "$out/table.md"
+
 echo
 echo "outputs in $out/:"
-echo "  *.rec   flight recordings (docs/FORMATS.md)"
-echo "  *.csv   trajectories: centre of mass, wingtips, attitude, joint angles and torques"
-echo "  *.json  flight summaries"
+echo "  *.rec, *.csv, *.json   recordings, trajectories and summaries of the shipped creatures"
+echo "  run/                   the evolution: stats.csv, best/, hall_of_fame.json, checkpoint.json"
+echo "  best1.json             the best evolved genome"
+echo "  best.mp4 best.png best_strip.png   its flight: movie, still and film strip"
+echo "  table.md table.csv     its row of the article's Tables 2 and 3"
