@@ -7,7 +7,8 @@ packages=(
   libode-dev libeigen3-dev nlohmann-json3-dev libcxxopts-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libstb-dev
-  ffmpeg python3
+  ffmpeg python3 python3-matplotlib python3-numpy
+  libopenmpi-dev openmpi-bin
 )
 
 missing=()

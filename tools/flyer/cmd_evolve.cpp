@@ -14,8 +14,14 @@
 #include "run_dir.h"
 #include "species.h"
 #include "thread_pool_evaluator.h"
+#ifdef FLYER_HAVE_MPI
+#include "mpi_evaluator.h"
+#endif
 
 namespace flyer::cli {
+
+int evolve_with(const cxxopts::ParseResult& r, Evaluator& evaluator, int threads);
+
 namespace {
 
 int parse_count(const cxxopts::ParseResult& r, const char* name, int lo, int hi) {
@@ -87,26 +93,80 @@ int run_evolve(int argc, char** argv) {
       "the SPEC's choice; see docs/RESULTS.md)",
       cxxopts::value<std::string>()->default_value("evaluation"))(
       "stepper", "ODE stepper: world or quick", cxxopts::value<std::string>()->default_value("world"))(
+      "evaluator", "Where evaluations run: threads, or mpi (under mpirun or srun)",
+      cxxopts::value<std::string>()->default_value("threads"))(
       "out", "New run directory", cxxopts::value<std::string>())(
       "resume", "Continue the run in this directory", cxxopts::value<std::string>());
   const auto r = parse(options, argc, argv);
   positionals(r, 0, 0, "no arguments");
+  const std::string backend = r["evaluator"].as<std::string>();
+  if (backend != "threads" && backend != "mpi") {
+    throw InputError("--evaluator: \"" + backend + "\" is not threads or mpi");
+  }
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  const int threads = r.count("threads") ? parse_count(r, "threads", 1, 4096) : static_cast<int>(hw);
+  // Under MPI every rank is a process of its own: one thread each unless asked.
+  const int threads = r.count("threads") ? parse_count(r, "threads", 1, 4096)
+                      : backend == "mpi"  ? 1
+                                          : static_cast<int>(hw);
+#ifdef FLYER_HAVE_MPI
+  // Declared first, so destroyed last: the evaluator tells the workers to stop before
+  // MPI_Finalize.
+  std::unique_ptr<MpiSession> mpi;
+#endif
+  std::unique_ptr<Evaluator> evaluator_ptr;
+#ifdef FLYER_HAVE_MPI
+  if (backend == "mpi") {
+    mpi = std::make_unique<MpiSession>(&argc, &argv);
+    if (mpi->size() < 2) {
+      throw InputError("--evaluator mpi needs at least 2 ranks, a master and a worker: start it "
+                       "with mpirun -np N (N >= 2) or srun");
+    }
+    if (!mpi->master()) {
+      try {
+        return run_mpi_worker(*mpi, threads);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "flyer evolve: rank %d: %s\n", mpi->rank(), e.what());
+        mpi->abort(1);
+      }
+    }
+    evaluator_ptr = std::make_unique<MpiEvaluator>(*mpi);
+  }
+#else
+  if (backend == "mpi") {
+    throw InputError("--evaluator mpi: this flyer was built without MPI (configure with "
+                     "-DFLYER_WITH_MPI=ON and OpenMPI installed)");
+  }
+#endif
+  if (!evaluator_ptr) evaluator_ptr = std::make_unique<ThreadPoolEvaluator>(threads);
+  try {
+    return evolve_with(r, *evaluator_ptr, threads);
+  } catch (const std::exception& e) {
+#ifdef FLYER_HAVE_MPI
+    if (mpi) {
+      // The workers wait for work that will not come: end them all.
+      std::fprintf(stderr, "flyer evolve: %s\n", e.what());
+      mpi->abort(dynamic_cast<const InputError*>(&e) != nullptr ? 2 : 1);
+    }
+#endif
+    throw;
+  }
+}
+
+int evolve_with(const cxxopts::ParseResult& r, Evaluator& evaluator, int threads) {
 
   std::filesystem::path dir;
   EvolutionState state;
   Json config_file;
-  ThreadPoolEvaluator evaluator(threads);
   Progress progress;
   const bool resume = r.count("resume") > 0;
   if (resume) {
     for (const char* k : {"species", "population", "grid", "eval-seconds", "seed", "matings",
                           "morph-penalty", "target", "fitness-mean", "stepper", "out"}) {
+      // --evaluator may change on resume, like --threads.
       if (r.count(k)) {
         throw InputError(std::string("--") + k +
                          ": not allowed with --resume (the run keeps its settings; only "
-                         "--generations and --threads may change)");
+                         "--generations, --threads and --evaluator may change)");
       }
     }
     dir = r["resume"].as<std::string>();
@@ -205,8 +265,10 @@ int run_evolve(int argc, char** argv) {
     save_generation(dir, state);
     config_file["generations"] = state.config.generations;
     config_file["threads"] = threads;
+    config_file["evaluator"] = evaluator.describe();
     if (!config_file.contains("resumed")) config_file["resumed"] = Json::array();
-    config_file["resumed"].push_back({{"at_generation", state.generation}, {"threads", threads}});
+    config_file["resumed"].push_back(
+        {{"at_generation", state.generation}, {"evaluator", evaluator.describe()}});
     write_file_atomically(dir / "config.json", config_file.dump(2) + "\n");
   }
 

@@ -1,0 +1,60 @@
+source "$(dirname "$0")/lib.sh"
+# The MPI evaluator on loopback: one master and two workers.
+if ! "$FLYER" evolve --help | grep -q -- "--evaluator"; then fail "no --evaluator option"; fi
+command -v mpirun >/dev/null || fail "mpirun is missing (tools/bootstrap.sh installs openmpi-bin)"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+args=(--species medium --population 25 --generations 5 --eval-seconds 6 --seed 11)
+
+digest() {
+  cut -d, -f1-13,15- "$1/stats.csv" >"$1.stats"
+  $PY - "$1" <<'PY' >"$1.state"
+import json, sys
+print(json.dumps(json.load(open(sys.argv[1] + "/checkpoint.json"))["population"], sort_keys=True))
+print(json.dumps(json.load(open(sys.argv[1] + "/hall_of_fame.json")), sort_keys=True))
+PY
+}
+expect_status 0 timeout 300 mpirun -np 3 "$FLYER" evolve "${args[@]}" --evaluator mpi --out mpi
+expect_status 0 "$FLYER" evolve "${args[@]}" --threads 2 --out t2
+expect_status 0 "$FLYER" evolve "${args[@]}" --threads 1 --out t1
+for d in mpi t2 t1; do digest $d; done
+cmp -s mpi.stats t2.stats || fail "stats differ between mpirun -np 3 and --threads 2"
+cmp -s mpi.stats t1.stats || fail "stats differ between mpirun -np 3 and --threads 1"
+cmp -s mpi.state t2.state || fail "population or hall of fame differ (mpi, threads 2)"
+cmp -s mpi.state t1.state || fail "population or hall of fame differ (mpi, threads 1)"
+grep -q '"evaluator": "mpi:3 ranks"' mpi/config.json || fail "config.json does not name the evaluator"
+
+# A worker killed mid-run ends the run within seconds, non-zero; resuming finishes it as the
+# uninterrupted run did.
+long=(--species medium --population 25 --generations 12 --eval-seconds 10 --seed 5)
+expect_status 0 "$FLYER" evolve "${long[@]}" --threads 2 --out whole
+start=$(date +%s)
+timeout 120 mpirun -np 3 "$FLYER" evolve "${long[@]}" --evaluator mpi --out killed >killed.log 2>&1 &
+job=$!
+victim=""
+for i in $(seq 1 100); do
+  for p in $(pgrep -f -- "--out killed" || true); do
+    if tr '\0' '\n' <"/proc/$p/environ" 2>/dev/null | grep -qx 'OMPI_COMM_WORLD_RANK=1'; then victim=$p; fi
+  done
+  [ -n "$victim" ] && [ -s killed/stats.csv ] && break
+  sleep 0.1
+done
+[ -n "$victim" ] || fail "found no worker to kill"
+kill -9 "$victim"
+wait "$job"
+code=$?
+elapsed=$(( $(date +%s) - start ))
+[ "$code" -ne 0 ] || fail "the run exited 0 after losing a worker"
+[ "$code" -ne 124 ] || fail "the run hung after losing a worker"
+[ "$elapsed" -lt 60 ] || fail "the run took $elapsed s to notice the lost worker"
+expect_status 0 "$FLYER" evolve --resume killed --threads 2
+digest whole
+digest killed
+cmp -s whole.stats killed.stats || fail "the resumed run's stats differ from the uninterrupted run's"
+cmp -s whole.state killed.state || fail "the resumed run's population or hall of fame differ"
+
+# Bad input: MPI without mpirun.
+expect_one_line_error "$FLYER" evolve "${args[@]}" --evaluator mpi --out alone
+contains err.txt "mpirun"
+[ -e alone ] && fail "a refused run left a directory"
+expect_one_line_error "$FLYER" evolve "${args[@]}" --evaluator cloud --out x
+echo ok
