@@ -15,3 +15,10 @@ target_compile_options(bench_render PRIVATE ${FLYER_WARNINGS})
 add_executable(bench_evolve bench_evolve.cpp)
 target_link_libraries(bench_evolve PRIVATE flyer_evolve)
 target_compile_options(bench_evolve PRIVATE ${FLYER_WARNINGS})
+
+if(FLYER_WITH_MPI)
+  # The MPI evaluator's rate and the spread of evaluation times (bench/mpi_bench.sh).
+  add_executable(bench_mpi bench_mpi.cpp)
+  target_link_libraries(bench_mpi PRIVATE flyer_mpi)
+  target_compile_options(bench_mpi PRIVATE ${FLYER_WARNINGS})
+endif()

@@ -91,9 +91,9 @@ int main(int argc, char** argv) {
       "{\"species\": \"%s\", \"generation\": %d, \"threads\": %d, \"evals\": %d, "
       "\"evals_per_s\": %.3f, \"mean_flight_s\": %.2f, \"generation_s\": %.3f, "
       "\"generation_eval_s\": %.3f, \"bookkeeping_fraction\": %.5f, \"article_generation_s\": %.3f, "
-      "\"article_generation_evals\": %d}\n",
+      "\"article_generation_evals\": %d, \"article_ga_s\": %.5f}\n",
       run.config.species.name.c_str(), run.generation, threads, evals, evals / eval_s,
       flight / evals, generation_s, timed.seconds, (generation_s - timed.seconds) / generation_s,
-      big_s, big.stats.back().generation_evaluations);
+      big_s, big.stats.back().generation_evaluations, big_s - big_timed.seconds);
   return 0;
 }

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <ctime>
 #include <stdexcept>
 #include <thread>
 
@@ -56,6 +57,26 @@ bool wait_for(int tag, double timeout, MPI_Status& status) {
   }
 }
 
+// A worker's wait for the master: OpenMPI's blocking probe spins on the core, which on a
+// shared or oversubscribed node takes it from the master and the other workers.
+MPI_Status wait_for_master() {
+  MPI_Status status;
+  for (int spin = 0;; ++spin) {
+    int ready = 0;
+    check(MPI_Iprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &ready, &status), "lost contact with the master");
+    if (ready) return status;
+    if (spin > 100) std::this_thread::sleep_for(std::chrono::microseconds(100));
+  }
+}
+
+// The master's own work is counted in CPU time of its thread: on a shared node, wall time
+// would count the moments the scheduler gave its core to a worker.
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 double timeout_seconds() {
   const char* t = std::getenv("FLYER_MPI_TIMEOUT");
   return t != nullptr ? std::max(1.0, std::atof(t)) : 900.0;
@@ -101,6 +122,7 @@ double MpiEvaluator::master_seconds_per_evaluation() const {
 
 void MpiEvaluator::greet() {
   slots_.assign(session_.size(), 0);
+  sent_context_.assign(session_.size(), std::string());
   for (int k = 1; k < session_.size(); ++k) {
     MPI_Status status;
     const Json hello = Json::parse(receive(MPI_ANY_SOURCE, kHello, &status));
@@ -114,20 +136,27 @@ std::vector<EvalResult> MpiEvaluator::evaluate(const EvalContext& context,
                                                const EvalProgress& progress) {
   if (!greeted_) greet();
   std::vector<EvalResult> results(tasks.size());
-  const Json context_json = eval_context_to_json(context);
+  const double t_context = cpu_seconds();
+  const std::string context_text = eval_context_to_json(context).dump();
+  master_seconds_ += cpu_seconds() - t_context;
   std::size_t next = 0, done = 0;
   int busy = 0;
   auto hand_out = [&](int worker) {
-    const auto t0 = Clock::now();
-    Json message = {{"context", context_json}, {"tasks", Json::array()}};
+    const double t0 = cpu_seconds();
+    Json batch = Json::array();
     for (int s = 0; s < slots_[worker] && next < tasks.size(); ++s, ++next) {
-      message["tasks"].push_back({{"index", next}, {"task", eval_task_to_json(tasks[next])}});
+      batch.push_back({{"index", next}, {"task", eval_task_to_json(tasks[next])}});
       ++handed_out_;
     }
-    if (message["tasks"].empty()) return;
-    send(message.dump(), worker, kWork);
+    if (batch.empty()) return;
+    // The context (species and options) travels only when the worker lacks it: it is most
+    // of a message, and the same for a whole run.
+    const bool fresh = sent_context_[worker] != context_text;
+    send("{\"context\":" + (fresh ? context_text : std::string("null")) + ",\"tasks\":" + batch.dump() + "}",
+         worker, kWork);
+    if (fresh) sent_context_[worker] = context_text;
     ++busy;
-    master_seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
+    master_seconds_ += cpu_seconds() - t0;
   };
   for (int w = 1; w < session_.size(); ++w) hand_out(w);
   const double timeout = timeout_seconds();
@@ -137,8 +166,8 @@ std::vector<EvalResult> MpiEvaluator::evaluate(const EvalContext& context,
       throw std::runtime_error("MPI: no result from any worker for " + std::to_string(int(timeout)) +
                                " s (a worker was lost?)");
     }
+    const double t0 = cpu_seconds();
     const std::string text = receive(status.MPI_SOURCE, kResults);
-    const auto t0 = Clock::now();
     --busy;
     const Json reply = Json::parse(text);
     for (const Json& r : reply["results"]) {
@@ -146,7 +175,7 @@ std::vector<EvalResult> MpiEvaluator::evaluate(const EvalContext& context,
       results[i] = eval_result_from_json(r["result"], "rank " + std::to_string(status.MPI_SOURCE));
       ++done;
     }
-    master_seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
+    master_seconds_ += cpu_seconds() - t0;
     if (progress) progress(static_cast<int>(done), static_cast<int>(tasks.size()));
     hand_out(status.MPI_SOURCE);
   }
@@ -157,21 +186,20 @@ int run_mpi_worker(MpiSession& session, int threads) {
   (void)session;
   send(Json{{"threads", threads}, {"pid", static_cast<long long>(::getpid())}}.dump(), 0, kHello);
   ThreadPoolEvaluator pool(threads);
-  std::string cached_context;
+  bool have_context = false;
   EvalContext context;
   for (;;) {
-    MPI_Status status;
-    check(MPI_Probe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &status), "lost contact with the master");
+    const MPI_Status status = wait_for_master();
     if (status.MPI_TAG == kStop) {
       MPI_Recv(nullptr, 0, MPI_CHAR, 0, kStop, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
       return 0;
     }
     const Json message = Json::parse(receive(0, kWork));
-    const std::string context_text = message["context"].dump();
-    if (context_text != cached_context) {
+    if (!message["context"].is_null()) {
       context = eval_context_from_json(message["context"], "the master's context");
-      cached_context = context_text;
+      have_context = true;
     }
+    if (!have_context) throw std::runtime_error("MPI: the master sent work without its context");
     std::vector<EvalTask> tasks;
     std::vector<std::size_t> indices;
     for (const Json& t : message["tasks"]) {

@@ -42,13 +42,14 @@ class MpiEvaluator : public Evaluator {
   std::string describe() const override;
 
   /// Seconds of the master's own work per evaluation handed out (serialising, sending,
-  /// receiving, parsing), measured over every batch so far.
+  /// receiving, parsing), in CPU time of the master thread, over every batch so far.
   double master_seconds_per_evaluation() const;
 
  private:
   void greet();
   MpiSession& session_;
   std::vector<int> slots_;  // threads of each worker (index: rank)
+  std::vector<std::string> sent_context_;  // the context each worker holds (index: rank)
   bool greeted_ = false;
   double master_seconds_ = 0.0;
   long long handed_out_ = 0;
