@@ -3,8 +3,9 @@
 // Evaluates the first EVALS individuals of the run's final population (real, evolved
 // creatures, so flight lengths are those of a late generation) on THREADS threads; then runs
 // one breeding generation of that population and splits its time into evaluation and the GA's
-// bookkeeping (best of three passes for the evaluations); then one generation of the article's setting (a 20 x 20 grid, 200 matings)
-// made of the same creatures tiled four times. Prints one JSON object.
+// bookkeeping (best of three passes for the evaluations); then one generation of the article's
+// setting (a 20 x 20 grid, 200 matings) made of the same creatures tiled four times. Prints one
+// JSON object.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -90,7 +91,8 @@ int main(int argc, char** argv) {
   std::printf(
       "{\"species\": \"%s\", \"generation\": %d, \"threads\": %d, \"evals\": %d, "
       "\"evals_per_s\": %.3f, \"mean_flight_s\": %.2f, \"generation_s\": %.3f, "
-      "\"generation_eval_s\": %.3f, \"bookkeeping_fraction\": %.5f, \"article_generation_s\": %.3f, "
+      "\"generation_eval_s\": %.3f, \"bookkeeping_fraction\": %.5f, \"article_generation_s\": "
+      "%.3f, "
       "\"article_generation_evals\": %d, \"article_ga_s\": %.5f}\n",
       run.config.species.name.c_str(), run.generation, threads, evals, evals / eval_s,
       flight / evals, generation_s, timed.seconds, (generation_s - timed.seconds) / generation_s,

@@ -34,10 +34,11 @@ int main(int argc, char** argv) {
       mpi.evaluate(context, tasks);
       best = std::min(best, std::chrono::duration<double>(Clock::now() - t0).count());
     }
-    std::printf("{\"species\": \"%s\", \"ranks\": %d, \"evals\": %d, \"evals_per_s\": %.3f, "
-                "\"master_s_per_eval\": %.3e, \"durations_s\": [",
-                run.config.species.name.c_str(), session.size(), evals, evals / best,
-                mpi.master_seconds_per_evaluation());
+    std::printf(
+        "{\"species\": \"%s\", \"ranks\": %d, \"evals\": %d, \"evals_per_s\": %.3f, "
+        "\"master_s_per_eval\": %.3e, \"durations_s\": [",
+        run.config.species.name.c_str(), session.size(), evals, evals / best,
+        mpi.master_seconds_per_evaluation());
   }
   // Every individual of the population evaluated alone, on the master (the workers are idle).
   for (std::size_t i = 0; i < run.cells.size(); ++i) {

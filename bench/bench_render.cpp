@@ -43,22 +43,25 @@ int main(int argc, char** argv) {
     so.height = o.height;
     Image img;
     // One frame first: shader compilation is not what is measured.
-    renderer.render(build_scene(r, 0, rig.update(r.com_at(0), r.com_velocity_at(0), 0.0), so), img, true);
+    renderer.render(build_scene(r, 0, rig.update(r.com_at(0), r.com_velocity_at(0), 0.0), so), img,
+                    true);
     const auto t0 = std::chrono::steady_clock::now();
     for (int i = 0; i < frames; ++i) {
       const int k = frame_at(r, double(i) / o.fps);
       const CameraPose pose = rig.update(r.com_at(k), r.com_velocity_at(k), 1.0 / o.fps);
       renderer.render(build_scene(r, k, pose, so), img, true);
     }
-    render_fps = frames / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    render_fps =
+        frames / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   // Rendering and encoding, as flyer render does it.
   const auto out = std::filesystem::temp_directory_path() / "flyer_bench_render.mp4";
   const RenderResult res = render_movie(r, o, out, {});
   std::filesystem::remove(out);
-  std::printf("{\"width\": %d, \"height\": %d, \"aa\": \"%s\", \"preset\": \"%s\", \"frames\": %d, "
-              "\"render_fps\": %.1f, \"render_encode_fps\": %.1f, \"gl_renderer\": \"%s\"}\n",
-              o.width, o.height, argv[4], o.mp4.preset.c_str(), frames, render_fps,
-              res.frames / res.wall_s, gl_renderer.c_str());
+  std::printf(
+      "{\"width\": %d, \"height\": %d, \"aa\": \"%s\", \"preset\": \"%s\", \"frames\": %d, "
+      "\"render_fps\": %.1f, \"render_encode_fps\": %.1f, \"gl_renderer\": \"%s\"}\n",
+      o.width, o.height, argv[4], o.mp4.preset.c_str(), frames, render_fps, res.frames / res.wall_s,
+      gl_renderer.c_str());
   return 0;
 }

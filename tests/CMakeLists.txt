@@ -32,3 +32,16 @@ foreach(script ${FLYER_CLI_TESTS})
            COMMAND bash ${script} $<TARGET_FILE:flyer> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.${name} PROPERTIES TIMEOUT 600)
 endforeach()
+
+# Our sources follow the checked-in .clang-format (tools/bootstrap.sh installs clang-format).
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  file(GLOB_RECURSE FLYER_SOURCES CONFIGURE_DEPENDS
+       ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/src/*.h
+       ${PROJECT_SOURCE_DIR}/tools/*.cpp ${PROJECT_SOURCE_DIR}/tools/*.h
+       ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.h
+       ${PROJECT_SOURCE_DIR}/bench/*.cpp ${PROJECT_SOURCE_DIR}/bench/*.h)
+  add_test(NAME SourcesAreClangFormatted
+           COMMAND ${CLANG_FORMAT} --dry-run --Werror ${FLYER_SOURCES}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()

@@ -34,7 +34,9 @@ Genome hand_genome() {
   return g;
 }
 
-Vec3 along(double angle, double len) { return len * Vec3(std::cos(angle), std::sin(angle), 0); }
+Vec3 along(double angle, double len) {
+  return len * Vec3(std::cos(angle), std::sin(angle), 0);
+}
 
 TEST(Development, MorphometricsMatchHandComputation) {
   const Species medium = load_species("medium");
@@ -123,8 +125,8 @@ Genome with_planform(std::initializer_list<std::array<double, 3>> planform) {
 TEST(Viability, IntersectingSegmentsAreNotViable) {
   // A zigzag whose fourth segment fans back across the first (found by a search; 13 mm apart,
   // under the 20 mm sum of radii).
-  const Genome g = with_planform({{1, 1.45, 0.46}, {1, 0.69, 0.45}, {1, 1.04, 0.34},
-                                  {0, 1.01, 0.48}});
+  const Genome g =
+      with_planform({{1, 1.45, 0.46}, {1, 0.69, 0.45}, {1, 1.04, 0.34}, {0, 1.01, 0.48}});
   const CreatureModel m = develop(g, load_species("medium"));
   EXPECT_FALSE(m.viable);
   ASSERT_EQ(m.problems.size(), 1u);
@@ -144,8 +146,8 @@ TEST(Viability, MassOutsideSpeciesRangeIsNotViable) {
 TEST(Viability, WingsCrossingThePlaneOfSymmetryAreNotViable) {
   // The second segment runs back inward from a short first one, over the body to the other
   // side.
-  const Genome g = with_planform({{0, 1.44, 0.11}, {1, 0.53, 0.28}, {1, 0.43, 0.17},
-                                  {1, 1.3, 0.21}});
+  const Genome g =
+      with_planform({{0, 1.44, 0.11}, {1, 0.53, 0.28}, {1, 0.43, 0.17}, {1, 1.3, 0.21}});
   const CreatureModel m = develop(g, load_species("medium"));
   EXPECT_FALSE(m.viable);
   ASSERT_EQ(m.problems.size(), 1u);

@@ -3,8 +3,8 @@
 #include <cmath>
 
 #include "development.h"
-#include "error.h"
 #include "disturbance.h"
+#include "error.h"
 #include "flight.h"
 #include "recording_start.h"
 #include "strouhal.h"
@@ -82,7 +82,8 @@ TEST(Disturbance, PitchUpWithoutGravityTurnsTheNoseUpAndTheTwinIsUntouched) {
   const ProfileRow& peak = r.profile[peak_step];
   EXPECT_NEAR(r.metrics["peak_deviation_deg"].get<double>(), peak.deviation_deg, 1e-12);
   for (const ProfileRow& p : r.profile) {
-    EXPECT_LE(std::abs(p.deviation_deg), std::abs(r.metrics["peak_deviation_deg"].get<double>()) + 1e-9);
+    EXPECT_LE(std::abs(p.deviation_deg),
+              std::abs(r.metrics["peak_deviation_deg"].get<double>()) + 1e-9);
   }
   EXPECT_NEAR(r.profile[0].deviation_deg, 0.0, 1e-9);  // the state before the impulse acts
   EXPECT_EQ(r.metrics["crashed"].get<bool>(), false);

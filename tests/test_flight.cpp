@@ -97,8 +97,7 @@ TEST(Motors, FeedbackTorqueEqualsStaticLoad) {
       const BodyModel& body = m.bodies[b];
       load += j.dihedral_axis.dot((body.com - j.anchor).cross(Vec3(0, 0, -body.mass * kGravity)));
     }
-    EXPECT_NEAR(s.dof_torques()[d], -load, 1e-6 * std::max(1.0, std::abs(load)))
-        << m.dofs[d].name;
+    EXPECT_NEAR(s.dof_torques()[d], -load, 1e-6 * std::max(1.0, std::abs(load))) << m.dofs[d].name;
     EXPECT_GT(std::abs(load), 1e-3);  // a real load, not a trivially zero one
   }
 }

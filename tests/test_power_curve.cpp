@@ -9,7 +9,9 @@
 namespace flyer {
 namespace {
 
-TEST(PowerCurve, ConstantKIs3Point0246) { EXPECT_NEAR(power_curve_constant(), 3.0246, 5e-5); }
+TEST(PowerCurve, ConstantKIs3Point0246) {
+  EXPECT_NEAR(power_curve_constant(), 3.0246, 5e-5);
+}
 
 TEST(PowerCurve, EveryBirdOfPennycuickWithinOnePercent) {
   std::ifstream in(FLYER_TEST_DATA "/birds_pennycuick.csv");

@@ -59,8 +59,8 @@ TEST(Recording, HoldsTheImpulseAndEndEvents) {
 
 TEST(Recording, TruncatedFilesAreRejected) {
   const std::string bytes = encode_recording(short_flight());
-  for (std::size_t keep : {std::size_t{0}, std::size_t{7}, std::size_t{39}, bytes.size() / 2,
-                           bytes.size() - 1}) {
+  for (std::size_t keep :
+       {std::size_t{0}, std::size_t{7}, std::size_t{39}, bytes.size() / 2, bytes.size() - 1}) {
     EXPECT_THROW(decode_recording(bytes.substr(0, keep), "cut"), InputError) << keep;
   }
   try {

@@ -87,7 +87,9 @@ TEST_P(Golden, CameraMatchesGoldenImage) {
 INSTANTIATE_TEST_SUITE_P(AllCameras, Golden,
                          ::testing::Values(CameraMode::kChase, CameraMode::kSide, CameraMode::kTop,
                                            CameraMode::kFront, CameraMode::kFixed),
-                         [](const auto& info) { return std::string(camera_mode_name(info.param)); });
+                         [](const auto& info) {
+                           return std::string(camera_mode_name(info.param));
+                         });
 
 TEST(Render, GoldenComparisonCatchesAChangedImage) {
   // The thresholds must fail for a different picture: the chase golden against the side one,
@@ -128,7 +130,8 @@ TEST(Render, CreatureIsVisibleAndMoves) {
     int n = 0;
     for (std::size_t p = 0; p < a.rgba.size(); p += 4) {
       int e = 0;
-      for (int c = 0; c < 3; ++c) e = std::max(e, std::abs(int(a.rgba[p + c]) - int(b.rgba[p + c])));
+      for (int c = 0; c < 3; ++c)
+        e = std::max(e, std::abs(int(a.rgba[p + c]) - int(b.rgba[p + c])));
       n += e > 24;
     }
     return n;

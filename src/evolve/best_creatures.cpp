@@ -12,10 +12,12 @@ namespace flyer {
 std::vector<Individual> best_distinct(const EvolutionState& state, int n, double min_difference) {
   std::vector<Individual> candidates = state.hall_of_fame;
   candidates.insert(candidates.end(), state.cells.begin(), state.cells.end());
-  std::stable_sort(candidates.begin(), candidates.end(), [](const Individual& a, const Individual& b) {
-    if (a.result.fitness != b.result.fitness) return a.result.fitness > b.result.fitness;
-    return a.id < b.id;
-  });
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Individual& a, const Individual& b) {
+                     if (a.result.fitness != b.result.fitness)
+                       return a.result.fitness > b.result.fitness;
+                     return a.id < b.id;
+                   });
   struct Design {
     std::array<double, 4> numbers;
     std::size_t segments;

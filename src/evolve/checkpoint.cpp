@@ -46,7 +46,8 @@ EvolutionState checkpoint_from_json(const Json& j, const std::string& source) {
                                std::pair{"stats", stats}}) {
     if (v != nullptr && !v->is_array()) r.problem(key, "expected an array");
   }
-  if (next_id != nullptr && !next_id->is_number_unsigned()) r.problem("next_id", "expected an integer");
+  if (next_id != nullptr && !next_id->is_number_unsigned())
+    r.problem("next_id", "expected an integer");
   if (rng && !s.rng.set_state(*rng)) r.problem("random_state", "expected four 64-bit words");
   r.throw_if_problems();
   s.config = evolution_config_from_json(*config, source + " (config)");

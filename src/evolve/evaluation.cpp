@@ -78,8 +78,8 @@ EvalResult eval_result_from_json(const Json& j, const std::string& source) {
   return r;
 }
 
-EvalResult evaluate_genome(const Genome& genome, const Species& species,
-                           const EvalOptions& options, double early_threshold) {
+EvalResult evaluate_genome(const Genome& genome, const Species& species, const EvalOptions& options,
+                           double early_threshold) {
   const CreatureModel model = develop(genome, species);
   EvalResult r;
   r.viable = model.viable;
@@ -96,13 +96,13 @@ EvalResult evaluate_genome(const Genome& genome, const Species& species,
   const int decision_step = static_cast<int>(std::llround(p.eval_seconds * p.early_fraction / dt));
   FitnessAccumulator acc(p, mm.mass_kg, r.target_speed_m_s, dt);
   double mean_speed_sum = 0.0;
-  const FlightSummary summary = simulate_flight(
-      model, sim, nullptr, [&](const FlightState& state, const StepSample& sample) {
+  const FlightSummary summary =
+      simulate_flight(model, sim, nullptr, [&](const FlightState& state, const StepSample& sample) {
         acc.add(sample);
         mean_speed_sum += sample.forward_speed;
         if (state.step() == decision_step && !state.ended()) {
-          const double interim = total_fitness(acc.flight_fitness(state.time()), acc.clapped(),
-                                               r.morph_error, p);
+          const double interim =
+              total_fitness(acc.flight_fitness(state.time()), acc.clapped(), r.morph_error, p);
           if (interim < early_threshold) {
             r.early_terminated = true;
             return false;

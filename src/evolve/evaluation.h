@@ -27,19 +27,19 @@ EvalOptions eval_options_from_json(const Json& j, const std::string& source);
 /// The fitness of one creature and its sub-scores (SPEC section 9).
 struct EvalResult {
   double fitness = 0.0;
-  bool viable = false;             ///< Developed into a viable creature.
+  bool viable = false;  ///< Developed into a viable creature.
   EndReason end_reason = EndReason::kNonviable;
-  double flight_time_s = 0.0;      ///< t_b
-  double speed_term = 0.0;         ///< Mean of zeta(V / V_target) over flown steps.
-  double equilibrium_term = 0.0;   ///< Mean of 1 / (1 + R(a_v)).
-  double moment_term = 0.0;        ///< Mean of 1 / (1 + |alpha|).
-  double torque_term = 0.0;        ///< Mean of 1 / (1 + sum |Gamma| dt / m).
-  double speed_ratio = 0.0;        ///< Mean of V / V_target.
-  double mean_speed_m_s = 0.0;     ///< Mean forward speed.
-  double target_speed_m_s = 0.0;   ///< V_mp (or V_obs).
-  double morph_error = 0.0;        ///< Relative deviation from the wing-loading and AR ranges.
-  bool clapping = false;           ///< The wings crossed the plane of symmetry (f halved).
-  bool early_terminated = false;   ///< Stopped after T_eval/4 below the threshold.
+  double flight_time_s = 0.0;     ///< t_b
+  double speed_term = 0.0;        ///< Mean of zeta(V / V_target) over flown steps.
+  double equilibrium_term = 0.0;  ///< Mean of 1 / (1 + R(a_v)).
+  double moment_term = 0.0;       ///< Mean of 1 / (1 + |alpha|).
+  double torque_term = 0.0;       ///< Mean of 1 / (1 + sum |Gamma| dt / m).
+  double speed_ratio = 0.0;       ///< Mean of V / V_target.
+  double mean_speed_m_s = 0.0;    ///< Mean forward speed.
+  double target_speed_m_s = 0.0;  ///< V_mp (or V_obs).
+  double morph_error = 0.0;       ///< Relative deviation from the wing-loading and AR ranges.
+  bool clapping = false;          ///< The wings crossed the plane of symmetry (f halved).
+  bool early_terminated = false;  ///< Stopped after T_eval/4 below the threshold.
 
   bool operator==(const EvalResult&) const = default;
 };
@@ -49,8 +49,7 @@ EvalResult eval_result_from_json(const Json& j, const std::string& source);
 
 /// Evaluates a genome. `early_threshold`: a creature whose interim fitness after
 /// T_eval * early_fraction is below it stops there and keeps that fitness (-infinity: never).
-EvalResult evaluate_genome(const Genome& genome, const Species& species,
-                           const EvalOptions& options,
+EvalResult evaluate_genome(const Genome& genome, const Species& species, const EvalOptions& options,
                            double early_threshold = -std::numeric_limits<double>::infinity());
 
 }  // namespace flyer

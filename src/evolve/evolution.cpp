@@ -174,8 +174,8 @@ void run_generation(EvolutionState& s, Evaluator& evaluator, const EvalProgress&
     const Mating& m = matings[k];
     const double delta =
         children[k].result.fitness > kRateThreshold * m.parents_mean ? kRateStep : -kRateStep;
-    for (auto [cell, id] : {std::pair{m.cells.parent1, m.parent1_id},
-                            std::pair{m.cells.parent2, m.parent2_id}}) {
+    for (auto [cell, id] :
+         {std::pair{m.cells.parent1, m.parent1_id}, std::pair{m.cells.parent2, m.parent2_id}}) {
       Individual& p = s.cells[cell];
       if (p.id == id) p.genome.mutation_rate = std::clamp(p.genome.mutation_rate + delta, 0.0, 1.0);
     }
@@ -222,7 +222,9 @@ EvolutionConfig evolution_config_from_json(const Json& j, const std::string& sou
 }
 
 Json individual_to_json(const Individual& i) {
-  return {{"id", i.id}, {"born", i.born}, {"result", eval_result_to_json(i.result)},
+  return {{"id", i.id},
+          {"born", i.born},
+          {"result", eval_result_to_json(i.result)},
           {"genome", genome_to_json(i.genome)}};
 }
 

@@ -18,11 +18,11 @@ namespace flyer {
 /// Everything that decides a run's result (the thread count does not).
 struct EvolutionConfig {
   Species species;
-  int width = 20;                ///< Grid columns.
-  int height = 20;               ///< Grid rows.
-  int generations = 100;         ///< Breeding generations after the initial population.
+  int width = 20;         ///< Grid columns.
+  int height = 20;        ///< Grid rows.
+  int generations = 100;  ///< Breeding generations after the initial population.
   std::uint64_t seed = 1;
-  int matings = 0;               ///< Per generation; 0 means population / 2 (ours).
+  int matings = 0;  ///< Per generation; 0 means population / 2 (ours).
   EvalOptions eval;
   int hall_of_fame_size = 20;
 
@@ -48,20 +48,20 @@ Individual individual_from_json(const Json& j, const Species& species, const std
 /// One row of stats.csv.
 struct GenerationStats {
   int generation = 0;
-  long long evaluations = 0;       ///< Evaluations so far in the run (cumulative).
-  double best_fitness = 0.0;       ///< Of the population after the generation.
+  long long evaluations = 0;  ///< Evaluations so far in the run (cumulative).
+  double best_fitness = 0.0;  ///< Of the population after the generation.
   double mean_fitness = 0.0;
-  double best_flight_time_s = 0.0; ///< Flight time of the best individual.
+  double best_flight_time_s = 0.0;  ///< Flight time of the best individual.
   double mean_flight_time_s = 0.0;
-  double mean_speed_ratio = 0.0;   ///< Population means of the sub-scores.
+  double mean_speed_ratio = 0.0;  ///< Population means of the sub-scores.
   double mean_equilibrium = 0.0;
   double mean_moment = 0.0;
   double mean_torque = 0.0;
-  int morph_errors = 0;            ///< Among this generation's evaluations.
+  int morph_errors = 0;  ///< Among this generation's evaluations.
   int clapping = 0;
   int early_terminated = 0;
-  double wall_s = 0.0;             ///< Wall time of the generation (machine-dependent).
-  double best_speed_ratio = 0.0;   ///< Of the best individual.
+  double wall_s = 0.0;            ///< Wall time of the generation (machine-dependent).
+  double best_speed_ratio = 0.0;  ///< Of the best individual.
   double mean_mutation_rate = 0.0;
   int nonviable_replaced = 0;      ///< Children redrawn at random because not viable.
   int generation_evaluations = 0;  ///< Evaluations in this generation.
@@ -76,9 +76,9 @@ GenerationStats generation_stats_from_json(const Json& j, const std::string& sou
 /// The whole state of a run: what a checkpoint holds.
 struct EvolutionState {
   EvolutionConfig config;
-  int generation = -1;               ///< Last completed generation; -1 before the first.
-  std::vector<Individual> cells;     ///< The grid, row by row.
-  Random rng;                        ///< The run's random stream.
+  int generation = -1;            ///< Last completed generation; -1 before the first.
+  std::vector<Individual> cells;  ///< The grid, row by row.
+  Random rng;                     ///< The run's random stream.
   std::uint64_t next_id = 0;
   long long evaluations = 0;
   std::vector<GenerationStats> stats;

@@ -20,17 +20,18 @@ enum class FitnessMean {
 
 /// Weights and constants of the fitness.
 struct FitnessParams {
-  double eval_seconds = 45.0;   ///< T_eval (s); ours: 45.
-  double kb = 0.9;              ///< Weight of the flight-time term.
-  double k1 = 1.2;              ///< Speed term.
-  double k2 = 1.2;              ///< Equilibrium (vertical acceleration) term.
-  double k3 = 1.2;              ///< Moment (angular acceleration) term.
-  double k4 = 1.0;              ///< Torque term.
-  double morph_penalty = 1.0;   ///< Penalty per unit of relative deviation from the ranges (ours).
+  double eval_seconds = 45.0;  ///< T_eval (s); ours: 45.
+  double kb = 0.9;             ///< Weight of the flight-time term.
+  double k1 = 1.2;             ///< Speed term.
+  double k2 = 1.2;             ///< Equilibrium (vertical acceleration) term.
+  double k3 = 1.2;             ///< Moment (angular acceleration) term.
+  double k4 = 1.0;             ///< Torque term.
+  double morph_penalty = 1.0;  ///< Penalty per unit of relative deviation from the ranges (ours).
   TargetSpeed target = TargetSpeed::kMinimumPower;
   FitnessMean mean_over = FitnessMean::kEvaluationSteps;
-  double early_fraction = 0.25; ///< Early termination is decided after this fraction of T_eval.
-  double early_ratio = 0.2;     ///< ... against this fraction of the previous generation's least fitness.
+  double early_fraction = 0.25;  ///< Early termination is decided after this fraction of T_eval.
+  double early_ratio =
+      0.2;  ///< ... against this fraction of the previous generation's least fitness.
 };
 
 /// Json of FitnessParams (every field) and back; throws InputError naming `source`.
@@ -38,9 +39,13 @@ Json fitness_params_to_json(const FitnessParams& p);
 FitnessParams fitness_params_from_json(const Json& j, const std::string& source);
 
 /// zeta(x) = x below 1, else 1: no reward above the target speed.
-inline double zeta(double x) { return x < 1.0 ? x : 1.0; }
+inline double zeta(double x) {
+  return x < 1.0 ? x : 1.0;
+}
 /// R(x) = -2x for x < 0, else x: falling costs double.
-inline double fall_cost(double x) { return x < 0.0 ? -2.0 * x : x; }
+inline double fall_cost(double x) {
+  return x < 0.0 ? -2.0 * x : x;
+}
 
 /// The morphological error: the relative deviations of wing loading and aspect ratio outside
 /// the species' ranges, added up (0 inside them).

@@ -9,7 +9,9 @@
 namespace flyer {
 namespace {
 
-Range scaled(Range r, double k) { return {r.lo * k, r.hi * k}; }
+Range scaled(Range r, double k) {
+  return {r.lo * k, r.hi * k};
+}
 
 double perturb(double x, Range r, Random& rng) {
   return r.clamp(x + rng.normal() * kMutationScale * r.width());
@@ -47,7 +49,7 @@ double wrap_phase(double ph) {
 // Step (4): add or delete a point, then move each point within range keeping the spacing.
 void mutate_controller(ControlPoints& pts, const Species& s, Random& rng) {
   const int n = static_cast<int>(pts.size());
-  const bool can_add = n < s.max_control_points, can_delete = n > s.min_control_points;
+  const bool can_add = n<s.max_control_points, can_delete = n> s.min_control_points;
   if (can_add && (!can_delete || rng.chance(0.5))) {
     double ph;
     if (free_phase(pts, rng, ph)) pts.push_back({rng.uniform(-1.0, 1.0), ph});
@@ -226,19 +228,33 @@ void mutate(Genome& g, const Species& s, Random& rng) {
   if (rng.chance(p)) {
     const double R = g.body_radius();
     switch (rng.below(7)) {
-      case 0: g.cycle_period = perturb(g.cycle_period, s.cycle_period_s(), rng); break;
-      case 1: g.root_length = perturb(g.root_length, scaled(s.wing_root_length_ratio, L), rng); break;
-      case 2: g.root_height = perturb(g.root_height, scaled(s.wing_root_height_ratio, R), rng); break;
-      case 3: g.root_forward = perturb(g.root_forward, scaled(s.wing_root_forward_ratio, L), rng); break;
-      case 4: g.tail_radius = perturb(g.tail_radius, scaled(s.tail_radius_ratio, L), rng); break;
-      case 5: g.body_length = perturb(g.body_length, s.body_length_m, rng); break;
-      default: g.body_radius_ratio = perturb(g.body_radius_ratio, s.body_radius_ratio, rng); break;
+      case 0:
+        g.cycle_period = perturb(g.cycle_period, s.cycle_period_s(), rng);
+        break;
+      case 1:
+        g.root_length = perturb(g.root_length, scaled(s.wing_root_length_ratio, L), rng);
+        break;
+      case 2:
+        g.root_height = perturb(g.root_height, scaled(s.wing_root_height_ratio, R), rng);
+        break;
+      case 3:
+        g.root_forward = perturb(g.root_forward, scaled(s.wing_root_forward_ratio, L), rng);
+        break;
+      case 4:
+        g.tail_radius = perturb(g.tail_radius, scaled(s.tail_radius_ratio, L), rng);
+        break;
+      case 5:
+        g.body_length = perturb(g.body_length, s.body_length_m, rng);
+        break;
+      default:
+        g.body_radius_ratio = perturb(g.body_radius_ratio, s.body_radius_ratio, rng);
+        break;
     }
   }
   // (2) Add or delete a segment node (never the body or the wing root).
   if (rng.chance(p)) {
     const int n = static_cast<int>(g.segments.size());
-    const bool can_add = n < s.max_segments, can_delete = n > s.min_segments;
+    const bool can_add = n<s.max_segments, can_delete = n> s.min_segments;
     if (can_add && (!can_delete || rng.chance(0.5))) {
       const auto at = static_cast<long>(rng.below(static_cast<std::uint64_t>(n + 1)));
       g.segments.insert(g.segments.begin() + at, random_segment(s, rng));
@@ -263,9 +279,10 @@ void mutate(Genome& g, const Species& s, Random& rng) {
   }
   // (4) Its controllers: add or delete a point, then move the points.
   if (rng.chance(p) || joint_changed) {
-    ControlPoints& pts = node.joint == JointType::kBoth ? (rng.chance(0.5) ? node.dihedral : node.sweep)
-                         : node.has_dihedral()          ? node.dihedral
-                                                        : node.sweep;
+    ControlPoints& pts = node.joint == JointType::kBoth
+                             ? (rng.chance(0.5) ? node.dihedral : node.sweep)
+                         : node.has_dihedral() ? node.dihedral
+                                               : node.sweep;
     mutate_controller(pts, s, rng);
   }
   // (5) The connection parameters: where the node attaches (ap) and psi.
@@ -295,7 +312,8 @@ Genome crossover(const Genome& a, const Genome& b, const Species& s, Random& rng
 
 Genome graft(const Genome& a, const Genome& b, const Species& s, Random& rng) {
   const Nodes na = nodes_of(a), nb = nodes_of(b);
-  const int la = static_cast<int>(a.segments.size()) + 2, lb = static_cast<int>(b.segments.size()) + 2;
+  const int la = static_cast<int>(a.segments.size()) + 2,
+            lb = static_cast<int>(b.segments.size()) + 2;
   for (int tries = 0; tries < 32; ++tries) {
     // Keep a's nodes [0, cut_a), then b's from cut_b on, node kinds in place: a cut after the
     // body takes b's wing root too, a cut after the wing root takes b's segments only.

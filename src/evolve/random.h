@@ -22,7 +22,9 @@ class Random {
   /// Uniform integer in [0, n) (n > 0), without modulo bias.
   std::uint64_t below(std::uint64_t n);
   /// Uniform integer in [lo, hi].
-  int between(int lo, int hi) { return lo + static_cast<int>(below(static_cast<std::uint64_t>(hi - lo + 1))); }
+  int between(int lo, int hi) {
+    return lo + static_cast<int>(below(static_cast<std::uint64_t>(hi - lo + 1)));
+  }
   /// True with probability p.
   bool chance(double p) { return uniform() < p; }
   /// Standard normal (Box-Muller, one value per call).

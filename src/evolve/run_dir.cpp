@@ -28,7 +28,9 @@ void create_run_dir(const std::filesystem::path& dir, const Json& config) {
 std::string individual_genome_text(const Individual& i, const std::string& name) {
   Genome g = i.genome;
   g.name = name;
-  Json meta = {{"id", i.id}, {"born", i.born}, {"fitness", i.result.fitness},
+  Json meta = {{"id", i.id},
+               {"born", i.born},
+               {"fitness", i.result.fitness},
                {"scores", eval_result_to_json(i.result)}};
   return genome_to_text(g, meta);
 }

@@ -59,11 +59,13 @@ std::string creature_table_csv(const std::vector<CreatureRow>& rows) {
 std::string creature_table_markdown(const std::vector<CreatureRow>& rows) {
   std::string out =
       "| name | mass (kg) | wing area (m²) | half span (m) | wing loading (g/cm²) | AR | "
-      "frequency (Hz) | average speed (m/s) | V_mp (m/s) |\n|---|---|---|---|---|---|---|---|---|\n";
+      "frequency (Hz) | average speed (m/s) | V_mp (m/s) "
+      "|\n|---|---|---|---|---|---|---|---|---|\n";
   char buf[512];
   for (const CreatureRow& r : rows) {
     const Morphometrics& m = r.morphometrics;
-    std::snprintf(buf, sizeof buf, "| %s | %.3f | %.4f | %.3f | %.3f | %.2f | %.3f | %.2f | %.2f |\n",
+    std::snprintf(buf, sizeof buf,
+                  "| %s | %.3f | %.4f | %.3f | %.3f | %.2f | %.3f | %.2f | %.2f |\n",
                   r.name.c_str(), m.mass_kg, m.wing_area_m2, m.half_span_m, m.wing_loading_g_cm2(),
                   m.aspect_ratio, m.frequency_hz, r.flight.mean_speed_m_s, m.v_mp_m_s);
     out += buf;

@@ -18,8 +18,8 @@ namespace flyer {
 struct CreatureRow {
   std::string name;
   std::string species;
-  std::string source;          ///< Run directory or genome file it came from.
-  double fitness = 0.0;        ///< From the run (0 for a plain genome).
+  std::string source;    ///< Run directory or genome file it came from.
+  double fitness = 0.0;  ///< From the run (0 for a plain genome).
   Morphometrics morphometrics;
   FlightSummary flight;
   std::optional<StrouhalResult> strouhal;  ///< Missing when the flight was too short.

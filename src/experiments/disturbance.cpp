@@ -11,9 +11,12 @@ namespace flyer {
 
 Vec3 disturbance_torque(const DisturbanceSpec& s) {
   switch (s.axis) {
-    case DisturbanceAxis::kPitchUp: return Vec3(0, -s.torque, 0);
-    case DisturbanceAxis::kPitchDown: return Vec3(0, s.torque, 0);
-    case DisturbanceAxis::kRoll: return Vec3(s.torque, 0, 0);
+    case DisturbanceAxis::kPitchUp:
+      return Vec3(0, -s.torque, 0);
+    case DisturbanceAxis::kPitchDown:
+      return Vec3(0, s.torque, 0);
+    case DisturbanceAxis::kRoll:
+      return Vec3(s.torque, 0, 0);
   }
   return Vec3::Zero();
 }
@@ -24,8 +27,14 @@ ProfileRow::State state_at(const FlightRecording& r, int frame) {
   const int f = std::min(frame, r.frame_count() - 1);
   const Attitude a = attitude_of(r.orientation(f, 0));
   const Vec3 c = r.com_at(f);
-  return {c.z(), rad_to_deg(a.pitch), rad_to_deg(a.roll), rad_to_deg(a.yaw),
-          r.com_velocity_at(f).norm(), c, r.point(f, r.right_tip), r.point(f, r.left_tip)};
+  return {c.z(),
+          rad_to_deg(a.pitch),
+          rad_to_deg(a.roll),
+          rad_to_deg(a.yaw),
+          r.com_velocity_at(f).norm(),
+          c,
+          r.point(f, r.right_tip),
+          r.point(f, r.left_tip)};
 }
 
 // The disturbed body's rotation away from the undisturbed one, in the undisturbed body's
@@ -122,7 +131,7 @@ DisturbanceResult run_disturbance(const CreatureModel& model, const DisturbanceS
     }
     const double start_altitude = out.profile.front().disturbed.altitude_m;
     m["heading_change_deg"] = turned;
-    m["path"] = crashed ? "crash"
+    m["path"] = crashed                                 ? "crash"
                 : altitude_lost > 0.25 * start_altitude ? "falling_spiral"
                                                         : "flat_spiral";
   }
@@ -149,8 +158,7 @@ std::string profile_csv(const DisturbanceResult& r) {
     std::snprintf(buf, sizeof buf, "%d,%.9g,%.9g", row.step, row.time_s, row.deviation_deg);
     out += buf;
     for (const ProfileRow::State* s : {&row.disturbed, &row.undisturbed}) {
-      for (double x : {s->altitude_m, s->pitch_deg, s->roll_deg, s->yaw_deg, s->speed_m_s})
-        add(x);
+      for (double x : {s->altitude_m, s->pitch_deg, s->roll_deg, s->yaw_deg, s->speed_m_s}) add(x);
       for (const Vec3* v : {&s->com, &s->tip_right, &s->tip_left}) {
         add(v->x());
         add(v->y());

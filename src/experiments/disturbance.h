@@ -15,10 +15,10 @@ enum class DisturbanceAxis { kPitchUp, kPitchDown, kRoll };
 
 struct DisturbanceSpec {
   DisturbanceAxis axis = DisturbanceAxis::kPitchUp;
-  double torque = 10.0;      ///< N m, about the body's lateral axis (pitch) or forward axis (roll).
-  int steps = 10;            ///< How many steps it acts.
-  double settle_s = 2.0;     ///< Steady flight before the impulse (s).
-  int after_steps = 2000;    ///< Steps recorded after the impulse starts.
+  double torque = 10.0;    ///< N m, about the body's lateral axis (pitch) or forward axis (roll).
+  int steps = 10;          ///< How many steps it acts.
+  double settle_s = 2.0;   ///< Steady flight before the impulse (s).
+  int after_steps = 2000;  ///< Steps recorded after the impulse starts.
   bool gravity = true;
 };
 

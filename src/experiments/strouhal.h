@@ -13,7 +13,7 @@ struct StrouhalResult {
   double st = 0.0;            ///< f A / U.
   double from_s = 0.0;        ///< The steady-cruise window measured.
   double to_s = 0.0;
-  int cycles = 0;             ///< Whole wingbeat cycles in the window.
+  int cycles = 0;  ///< Whole wingbeat cycles in the window.
 };
 
 /// Measures St over the recording from `skip_s` seconds on (to skip the launch transient; the

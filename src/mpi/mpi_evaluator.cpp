@@ -34,11 +34,13 @@ void send(const std::string& text, int to, int tag) {
 
 std::string receive(int from, int tag, MPI_Status* status_out = nullptr) {
   MPI_Status status;
-  check(MPI_Probe(from, tag, MPI_COMM_WORLD, &status), "lost contact with rank " + std::to_string(from));
+  check(MPI_Probe(from, tag, MPI_COMM_WORLD, &status),
+        "lost contact with rank " + std::to_string(from));
   int n = 0;
   MPI_Get_count(&status, MPI_CHAR, &n);
   std::string text(static_cast<std::size_t>(n), '\0');
-  check(MPI_Recv(text.data(), n, MPI_CHAR, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE),
+  check(MPI_Recv(text.data(), n, MPI_CHAR, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD,
+                 MPI_STATUS_IGNORE),
         "lost contact with rank " + std::to_string(status.MPI_SOURCE));
   if (status_out != nullptr) *status_out = status;
   return text;
@@ -63,7 +65,8 @@ MPI_Status wait_for_master() {
   MPI_Status status;
   for (int spin = 0;; ++spin) {
     int ready = 0;
-    check(MPI_Iprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &ready, &status), "lost contact with the master");
+    check(MPI_Iprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &ready, &status),
+          "lost contact with the master");
     if (ready) return status;
     if (spin > 100) std::this_thread::sleep_for(std::chrono::microseconds(100));
   }
@@ -92,7 +95,9 @@ MpiSession::MpiSession(int* argc, char*** argv) {
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
 }
 
-MpiSession::~MpiSession() { MPI_Finalize(); }
+MpiSession::~MpiSession() {
+  MPI_Finalize();
+}
 
 void MpiSession::abort(int code) {
   MPI_Abort(MPI_COMM_WORLD, code);
@@ -101,8 +106,9 @@ void MpiSession::abort(int code) {
 
 MpiEvaluator::MpiEvaluator(MpiSession& session) : session_(session) {
   if (session.size() < 2) {
-    throw std::invalid_argument("--evaluator mpi needs at least 2 ranks (a master and a worker): "
-                                "start it with mpirun -np N or srun");
+    throw std::invalid_argument(
+        "--evaluator mpi needs at least 2 ranks (a master and a worker): "
+        "start it with mpirun -np N or srun");
   }
 }
 
@@ -152,7 +158,8 @@ std::vector<EvalResult> MpiEvaluator::evaluate(const EvalContext& context,
     // The context (species and options) travels only when the worker lacks it: it is most
     // of a message, and the same for a whole run.
     const bool fresh = sent_context_[worker] != context_text;
-    send("{\"context\":" + (fresh ? context_text : std::string("null")) + ",\"tasks\":" + batch.dump() + "}",
+    send("{\"context\":" + (fresh ? context_text : std::string("null")) +
+             ",\"tasks\":" + batch.dump() + "}",
          worker, kWork);
     if (fresh) sent_context_[worker] = context_text;
     ++busy;
@@ -163,8 +170,8 @@ std::vector<EvalResult> MpiEvaluator::evaluate(const EvalContext& context,
   while (busy > 0) {
     MPI_Status status;
     if (!wait_for(kResults, timeout, status)) {
-      throw std::runtime_error("MPI: no result from any worker for " + std::to_string(int(timeout)) +
-                               " s (a worker was lost?)");
+      throw std::runtime_error("MPI: no result from any worker for " +
+                               std::to_string(int(timeout)) + " s (a worker was lost?)");
     }
     const double t0 = cpu_seconds();
     const std::string text = receive(status.MPI_SOURCE, kResults);
@@ -209,7 +216,8 @@ int run_mpi_worker(MpiSession& session, int threads) {
     const std::vector<EvalResult> results = pool.evaluate(context, tasks);
     Json reply = {{"results", Json::array()}};
     for (std::size_t k = 0; k < results.size(); ++k) {
-      reply["results"].push_back({{"index", indices[k]}, {"result", eval_result_to_json(results[k])}});
+      reply["results"].push_back(
+          {{"index", indices[k]}, {"result", eval_result_to_json(results[k])}});
     }
     send(reply.dump(), 0, kResults);
   }

@@ -48,7 +48,7 @@ class MpiEvaluator : public Evaluator {
  private:
   void greet();
   MpiSession& session_;
-  std::vector<int> slots_;  // threads of each worker (index: rank)
+  std::vector<int> slots_;                 // threads of each worker (index: rank)
   std::vector<std::string> sent_context_;  // the context each worker holds (index: rank)
   bool greeted_ = false;
   double master_seconds_ = 0.0;

@@ -8,11 +8,16 @@ namespace flyer {
 
 const char* camera_mode_name(CameraMode m) {
   switch (m) {
-    case CameraMode::kChase: return "chase";
-    case CameraMode::kSide: return "side";
-    case CameraMode::kTop: return "top";
-    case CameraMode::kFront: return "front";
-    case CameraMode::kFixed: return "fixed";
+    case CameraMode::kChase:
+      return "chase";
+    case CameraMode::kSide:
+      return "side";
+    case CameraMode::kTop:
+      return "top";
+    case CameraMode::kFront:
+      return "front";
+    case CameraMode::kFixed:
+      return "fixed";
   }
   return "?";
 }

@@ -22,7 +22,8 @@ void blit(Image& dst, const Image& src, int x0, int y0) {
 
 }  // namespace
 
-Image render_filmstrip(const FlightRecording& r, const FilmstripOptions& o, std::string* gl_renderer) {
+Image render_filmstrip(const FlightRecording& r, const FilmstripOptions& o,
+                       std::string* gl_renderer) {
   if (o.every < 1 || o.count < 1 || o.start < 0) {
     throw InputError("--every, --count must be at least 1 and --start at least 0");
   }
@@ -71,7 +72,8 @@ Image render_filmstrip(const FlightRecording& r, const FilmstripOptions& o, std:
       s.texts.push_back({label, size * 0.5f, size * 0.4f, size, Rgba(1, 1, 1, 1)});
     }
     renderer.render(s, panel);
-    blit(strip, panel, (i % columns) * (o.panel_width + gap), (i / columns) * (o.panel_height + gap));
+    blit(strip, panel, (i % columns) * (o.panel_width + gap),
+         (i / columns) * (o.panel_height + gap));
   }
   return strip;
 }
@@ -104,7 +106,8 @@ Image render_lineup(const std::vector<FlightRecording>& creatures, const LineupO
   so.trail_seconds = 0.0;
   so.hud = false;
   so.shadow = true;
-  const float size = std::max(11.0f, std::min(o.height * 0.032f, float(o.width) / (9.0f * n + 6.0f) / 2.2f));
+  const float size =
+      std::max(11.0f, std::min(o.height * 0.032f, float(o.width) / (9.0f * n + 6.0f) / 2.2f));
   const Eigen::Matrix4f vp =
       projection_matrix(s.camera.fov_deg, double(o.width) / o.height, s.near, s.far) *
       view_matrix(s.camera);
@@ -130,8 +133,8 @@ Image render_lineup(const std::vector<FlightRecording>& creatures, const LineupO
     c.com[2] += lift;
     add_creature(s, c, 0, so);
     // Two label lines under the creature, centred on its projected position.
-    const Eigen::Vector4f p = vp * Eigen::Vector4f(float(c.com[0]), float(c.com[1]),
-                                                    float(c.com[2] - 0.8 * span), 1.0f);
+    const Eigen::Vector4f p =
+        vp * Eigen::Vector4f(float(c.com[0]), float(c.com[1]), float(c.com[2] - 0.8 * span), 1.0f);
     const float px = (p.x() / p.w() * 0.5f + 0.5f) * o.width;
     const float py = (0.5f - p.y() / p.w() * 0.5f) * o.height;
     char line1[96], line2[96];
@@ -140,7 +143,8 @@ Image render_lineup(const std::vector<FlightRecording>& creatures, const LineupO
     std::snprintf(line2, sizeof line2, "span %.2f m, %.3g kg", 2.0 * c.morphometrics.half_span_m,
                   c.morphometrics.mass_kg);
     s.texts.push_back({line1, px - 0.5f * font.width(line1), py, size, Rgba(1, 1, 1, 1)});
-    s.texts.push_back({line2, px - 0.5f * font.width(line2), py + 1.6f * size, size, Rgba(1, 1, 1, 1)});
+    s.texts.push_back(
+        {line2, px - 0.5f * font.width(line2), py + 1.6f * size, size, Rgba(1, 1, 1, 1)});
   }
   // A scale bar: one grid spacing in metres.
   char scale[64];

@@ -11,15 +11,15 @@
 namespace flyer {
 
 struct FilmstripOptions {
-  int every = 10;           ///< Recorded steps between panels.
-  int count = 8;            ///< Panels.
-  int start = 0;            ///< First recorded step.
+  int every = 10;  ///< Recorded steps between panels.
+  int count = 8;   ///< Panels.
+  int start = 0;   ///< First recorded step.
   int panel_width = 320;
   int panel_height = 320;
-  int columns = 0;          ///< Panels per row (0: all in one row).
+  int columns = 0;  ///< Panels per row (0: all in one row).
   CameraMode camera = CameraMode::kSide;
   AntiAliasing aa = AntiAliasing::kMsaa;
-  bool labels = true;       ///< "t = ... s" in each panel.
+  bool labels = true;  ///< "t = ... s" in each panel.
   int threads = 0;
 };
 

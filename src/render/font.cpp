@@ -10,7 +10,9 @@
 
 namespace flyer {
 
-std::string default_font_path() { return (asset_dir() / "fonts" / "DejaVuSans.ttf").string(); }
+std::string default_font_path() {
+  return (asset_dir() / "fonts" / "DejaVuSans.ttf").string();
+}
 
 FontAtlas::FontAtlas(const std::string& path, float pixel_height)
     : atlas_(kAtlas * kAtlas), chars_(sizeof(stbtt_bakedchar) * kCount), height_(pixel_height) {
@@ -23,9 +25,9 @@ FontAtlas::FontAtlas(const std::string& path, float pixel_height)
   int ascent = 0, descent = 0, gap = 0;
   stbtt_GetFontVMetrics(&info, &ascent, &descent, &gap);
   ascent_ = ascent * stbtt_ScaleForPixelHeight(&info, pixel_height);
-  const int rows = stbtt_BakeFontBitmap(data, 0, pixel_height, atlas_.data(), kAtlas, kAtlas,
-                                        kFirst, kCount,
-                                        reinterpret_cast<stbtt_bakedchar*>(chars_.data()));
+  const int rows =
+      stbtt_BakeFontBitmap(data, 0, pixel_height, atlas_.data(), kAtlas, kAtlas, kFirst, kCount,
+                           reinterpret_cast<stbtt_bakedchar*>(chars_.data()));
   if (rows <= 0) throw InputError(path + ": the glyphs do not fit the atlas at this size");
 }
 

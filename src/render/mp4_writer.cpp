@@ -43,8 +43,7 @@ struct Mp4Writer::Av {
   }
 };
 
-Mp4Writer::Mp4Writer(const std::filesystem::path& path, int width, int height,
-                     const Mp4Options& o)
+Mp4Writer::Mp4Writer(const std::filesystem::path& path, int width, int height, const Mp4Options& o)
     : file_(path), width_(width), height_(height), av_(std::make_unique<Av>()) {
   const std::string where = path.string() + ": ";
   if (width <= 0 || height <= 0 || width % 2 || height % 2) {
@@ -124,8 +123,9 @@ void Mp4Writer::add(const Image& img) {
   if (av_frame_make_writable(a.frame) < 0) throw InputError("out of memory for a frame");
   // A bottom-up image is read from its last row with a negative stride.
   const int row = width_ * 4;
-  const uint8_t* src[1] = {img.bottom_up ? img.rgba.data() + static_cast<std::size_t>(height_ - 1) * row
-                                         : img.rgba.data()};
+  const uint8_t* src[1] = {img.bottom_up
+                               ? img.rgba.data() + static_cast<std::size_t>(height_ - 1) * row
+                               : img.rgba.data()};
   const int stride[1] = {img.bottom_up ? -row : row};
   sws_scale(a.sws, src, stride, 0, height_, a.frame->data, a.frame->linesize);
   send();
@@ -156,7 +156,9 @@ YuvConverter::YuvConverter(int width, int height)
   if (sws_ == nullptr) throw InputError("cannot convert RGBA to yuv420p");
 }
 
-YuvConverter::~YuvConverter() { sws_freeContext(static_cast<SwsContext*>(sws_)); }
+YuvConverter::~YuvConverter() {
+  sws_freeContext(static_cast<SwsContext*>(sws_));
+}
 
 void YuvConverter::convert(const Image& img, YuvImage& out) {
   out.width = width_;
@@ -165,8 +167,9 @@ void YuvConverter::convert(const Image& img, YuvImage& out) {
   out.u.resize(static_cast<std::size_t>(width_ / 2) * (height_ / 2));
   out.v.resize(out.u.size());
   const int row = width_ * 4;
-  const uint8_t* src[1] = {img.bottom_up ? img.rgba.data() + static_cast<std::size_t>(height_ - 1) * row
-                                         : img.rgba.data()};
+  const uint8_t* src[1] = {img.bottom_up
+                               ? img.rgba.data() + static_cast<std::size_t>(height_ - 1) * row
+                               : img.rgba.data()};
   const int stride[1] = {img.bottom_up ? -row : row};
   uint8_t* dst[3] = {out.y.data(), out.u.data(), out.v.data()};
   const int dst_stride[3] = {width_, width_ / 2, width_ / 2};
@@ -187,7 +190,8 @@ void Mp4Writer::finish() {
   avcodec_send_frame(a.codec, nullptr);  // flush: the encoder holds frames back
   drain(true);
   const int r = av_write_trailer(a.format);
-  if (r < 0) throw InputError(file_.path().string() + ": cannot write the trailer: " + av_message(r));
+  if (r < 0)
+    throw InputError(file_.path().string() + ": cannot write the trailer: " + av_message(r));
   avio_closep(&a.format->pb);
   file_.commit();
   finished_ = true;

@@ -17,7 +17,7 @@ struct Mp4Options {
   int crf = 23;                      ///< libx264 quality (lower is better, 18-23 typical).
   std::string preset = "ultrafast";  ///< libx264 speed preset (docs/PERFORMANCE.md: the
                                      ///< fastest keeps up with the rasterizer on two cores).
-  int threads = 0;                  ///< Encoder threads (0: libx264 decides).
+  int threads = 0;                   ///< Encoder threads (0: libx264 decides).
 };
 
 /// Converts RGBA frames to yuv420p (BT.601, limited range) with swscale. One per thread: a

@@ -5,8 +5,8 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <condition_variable>
+#include <cstdio>
 #include <mutex>
 #include <thread>
 
@@ -19,7 +19,8 @@
 namespace flyer {
 
 int movie_frames(const FlightRecording& r, const RenderOptions& o) {
-  if (r.frame_count() == 0) throw InputError("the recording has no frames (a creature that never flew)");
+  if (r.frame_count() == 0)
+    throw InputError("the recording has no frames (a creature that never flew)");
   const double duration = r.time.back();
   const double seconds = o.seconds > 0.0 ? o.seconds : duration;
   if (seconds > duration + 1e-9) {
@@ -104,7 +105,8 @@ RenderResult render_movie(const FlightRecording& r, const RenderOptions& o,
                  ("." + frames_dir.filename().string() + ".tmp." + std::to_string(::getpid()));
     std::filesystem::remove_all(frames_tmp, ec);
     std::filesystem::create_directories(frames_tmp, ec);
-    if (ec) throw InputError("--frames: cannot create " + frames_dir.string() + ": " + ec.message());
+    if (ec)
+      throw InputError("--frames: cannot create " + frames_dir.string() + ": " + ec.message());
   }
   struct TempDir {
     std::filesystem::path path;

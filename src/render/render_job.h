@@ -24,7 +24,7 @@ struct RenderOptions {
   bool hud = true;
   AntiAliasing aa = AntiAliasing::kFxaa;
   Mp4Options mp4;
-  int threads = 0;       ///< Rasterizer threads (LP_NUM_THREADS); 0: all cores.
+  int threads = 0;  ///< Rasterizer threads (LP_NUM_THREADS); 0: all cores.
 };
 
 /// What came out.

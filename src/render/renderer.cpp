@@ -13,9 +13,12 @@ namespace flyer {
 
 const char* anti_aliasing_name(AntiAliasing aa) {
   switch (aa) {
-    case AntiAliasing::kNone: return "none";
-    case AntiAliasing::kFxaa: return "fxaa";
-    case AntiAliasing::kMsaa: return "msaa";
+    case AntiAliasing::kNone:
+      return "none";
+    case AntiAliasing::kFxaa:
+      return "fxaa";
+    case AntiAliasing::kMsaa:
+      return "msaa";
   }
   return "?";
 }
@@ -73,15 +76,17 @@ struct Renderer::Gl {
   GLuint triangle_vao, triangle_vbo, line_vao, line_vbo, text_vao, text_vbo;
   GLuint scene_fbo, scene_color = 0, scene_color_rb = 0, scene_depth;
   GLuint final_fbo = 0, final_color = 0;  // MSAA resolves here
-  GLuint fxaa_source = 0;                  // the creature's box, copied out for FXAA to read
-  GLuint output_fbo = 0;                   // where text is drawn and pixels are read
+  GLuint fxaa_source = 0;                 // the creature's box, copied out for FXAA to read
+  GLuint output_fbo = 0;                  // where text is drawn and pixels are read
   std::map<int, GLuint> font_textures;
   std::vector<std::uint8_t> readback;
 };
 
 namespace {
 
-GLint loc(GLuint program, const char* name) { return glGetUniformLocation(program, name); }
+GLint loc(GLuint program, const char* name) {
+  return glGetUniformLocation(program, name);
+}
 
 void set_matrix(GLuint program, const char* name, const Eigen::Matrix4f& m) {
   glUniformMatrix4fv(loc(program, name), 1, GL_FALSE, m.data());
@@ -185,9 +190,11 @@ Renderer::Renderer(int width, int height, AntiAliasing aa, const std::string& fo
     glGenRenderbuffers(1, &g.scene_color_rb);
     glBindRenderbuffer(GL_RENDERBUFFER, g.scene_color_rb);
     glRenderbufferStorageMultisample(GL_RENDERBUFFER, kMsaaSamples, GL_RGBA8, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g.scene_color_rb);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                              g.scene_color_rb);
     glBindRenderbuffer(GL_RENDERBUFFER, g.scene_depth);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, kMsaaSamples, GL_DEPTH_COMPONENT24, width, height);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, kMsaaSamples, GL_DEPTH_COMPONENT24, width,
+                                     height);
   } else {
     g.scene_color = texture_rgba(width, height);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, g.scene_color, 0);
@@ -230,7 +237,8 @@ const FontAtlas& Renderer::font(float size) {
   return *slot;
 }
 
-void Renderer::draw_world(const Scene& s, const Eigen::Matrix4f& view, const Eigen::Matrix4f& proj) {
+void Renderer::draw_world(const Scene& s, const Eigen::Matrix4f& view,
+                          const Eigen::Matrix4f& proj) {
   Gl& g = *gl_;
   const Eigen::Matrix4f vp = proj * view;
   const Eigen::Vector3f eye = s.camera.eye.cast<float>();
@@ -384,7 +392,8 @@ void Renderer::draw_texts(const Scene& s) {
       const float corners[6][4] = {{q.x0, q.y0, q.s0, q.t0}, {q.x1, q.y0, q.s1, q.t0},
                                    {q.x1, q.y1, q.s1, q.t1}, {q.x0, q.y0, q.s0, q.t0},
                                    {q.x1, q.y1, q.s1, q.t1}, {q.x0, q.y1, q.s0, q.t1}};
-      for (const auto& k : corners) v.insert(v.end(), {k[0], k[1], k[2], k[3], c[0], c[1], c[2], c[3]});
+      for (const auto& k : corners)
+        v.insert(v.end(), {k[0], k[1], k[2], k[3], c[0], c[1], c[2], c[3]});
     }
     glUniform1i(loc(g.text, "solid"), 0);
     glActiveTexture(GL_TEXTURE0);
@@ -409,7 +418,8 @@ std::array<int, 4> Renderer::creature_box(const Scene& s, const Eigen::Matrix4f&
       x1 = y1 = 1e9f;
       return;
     }
-    const float x = (c.x() / c.w() * 0.5f + 0.5f) * width_, y = (c.y() / c.w() * 0.5f + 0.5f) * height_;
+    const float x = (c.x() / c.w() * 0.5f + 0.5f) * width_,
+                y = (c.y() / c.w() * 0.5f + 0.5f) * height_;
     const float r = std::abs(radius * scale / c.w()) + 10.0f;
     x0 = std::min(x0, x - r);
     y0 = std::min(y0, y - r);
@@ -446,7 +456,8 @@ void Renderer::draw_frame(const Scene& s) {
   if (aa_ == AntiAliasing::kMsaa) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, g.scene_fbo);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, g.final_fbo);
-    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
   } else if (aa_ == AntiAliasing::kFxaa) {
     const auto box = creature_box(s, proj * view, proj(1, 1));
     const int bw = box[2] - box[0], bh = box[3] - box[1];
@@ -472,7 +483,6 @@ void Renderer::draw_frame(const Scene& s) {
   glBindFramebuffer(GL_FRAMEBUFFER, g.output_fbo);
   glDisable(GL_DEPTH_TEST);
   draw_texts(s);
-
 }
 
 void Renderer::render(const Scene& s, Image& out, bool bottom_up) {
@@ -497,6 +507,5 @@ void Renderer::render(const Scene& s, Image& out, bool bottom_up) {
     std::memcpy(&out.rgba[y * row], &g.readback[(height_ - 1 - y) * row], row);
   }
 }
-
 
 }  // namespace flyer

@@ -17,7 +17,9 @@ const Rgba kComTrail(0.10f, 0.10f, 0.10f, 0.8f);
 const Rgba kDrop(0.2f, 0.2f, 0.2f, 0.35f);
 const Rgba kMarker(0.85f, 0.0f, 0.75f, 1.0f);
 
-Vec3f f(const Vec3& v) { return v.cast<float>(); }
+Vec3f f(const Vec3& v) {
+  return v.cast<float>();
+}
 
 }  // namespace
 
@@ -65,7 +67,8 @@ void add_creature(Scene& s, const FlightRecording& r, int frame, const SceneOpti
   const double b = r.morphometrics.half_span_m;
   if (o.trail_seconds > 0.0) {
     const int n = static_cast<int>(std::lround(o.trail_seconds / r.time_step_s));
-    ScenePolyline right{{}, kRightTrail, 2.5f}, left{{}, kLeftTrail, 2.5f}, com{{}, kComTrail, 2.0f};
+    ScenePolyline right{{}, kRightTrail, 2.5f}, left{{}, kLeftTrail, 2.5f},
+        com{{}, kComTrail, 2.0f};
     for (int k = std::max(0, frame - n); k <= frame; ++k) {
       right.points.push_back(f(r.point(k, r.right_tip)));
       left.points.push_back(f(r.point(k, r.left_tip)));
@@ -79,8 +82,8 @@ void add_creature(Scene& s, const FlightRecording& r, int frame, const SceneOpti
   if (o.shadow && c.z() > 0.0) {
     // Softer and fainter the higher the creature flies.
     const double fade = std::exp(-c.z() / (20.0 * b));
-    s.shadows.push_back({Vec3f(float(c.x()), float(c.y()), 0.0f), float(1.2 * b),
-                         float(0.15 + 0.35 * fade)});
+    s.shadows.push_back(
+        {Vec3f(float(c.x()), float(c.y()), 0.0f), float(1.2 * b), float(0.15 + 0.35 * fade)});
     s.lines.push_back({{f(c), Vec3f(float(c.x()), float(c.y()), 0.0f)}, kDrop, 1.5f});
   }
   if (disturbance_active(r, frame)) {

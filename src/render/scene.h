@@ -50,7 +50,7 @@ struct SceneShadow {
 struct Scene {
   CameraPose camera;
   double near = 0.05, far = 5000.0;
-  double grid_spacing = 1.0;     ///< Minor ground-grid spacing (m); major lines every 10.
+  double grid_spacing = 1.0;  ///< Minor ground-grid spacing (m); major lines every 10.
   std::vector<SceneCapsule> capsules;
   std::vector<SceneTriangle> triangles;  ///< Translucent, two-sided, lit.
   std::vector<ScenePolyline> lines;

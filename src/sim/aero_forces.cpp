@@ -4,8 +4,8 @@
 
 namespace flyer {
 
-PatchAero patch_force(const Vec3& air_velocity, const Vec3& normal, const Vec3& chord,
-                      double area, const LiftDragCurves& curves) {
+PatchAero patch_force(const Vec3& air_velocity, const Vec3& normal, const Vec3& chord, double area,
+                      const LiftDragCurves& curves) {
   return patch_force(air_velocity, normal, chord, normal.cross(chord), area, curves);
 }
 

@@ -19,8 +19,8 @@ struct PatchAero {
 /// `air_velocity` (m/s: wind minus the patch's velocity). The spanwise component of the stream
 /// is removed; drag acts along the projected stream, lift perpendicular to it, on the side of
 /// `normal` when C_L > 0.
-PatchAero patch_force(const Vec3& air_velocity, const Vec3& normal, const Vec3& chord,
-                      double area, const LiftDragCurves& curves);
+PatchAero patch_force(const Vec3& air_velocity, const Vec3& normal, const Vec3& chord, double area,
+                      const LiftDragCurves& curves);
 
 /// patch_force with the span axis normal x chord supplied (the same for every patch of a
 /// triangle, so the caller computes it once).

@@ -38,8 +38,8 @@ void PendingFile::commit() {
   std::error_code ec;
   std::filesystem::rename(temp_, path_, ec);
   if (ec) {
-    throw InputError(path_.string() + ": cannot move the finished file into place: " +
-                     ec.message());
+    throw InputError(path_.string() +
+                     ": cannot move the finished file into place: " + ec.message());
   }
   committed_ = true;
 }

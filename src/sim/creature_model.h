@@ -30,7 +30,7 @@ enum class Side { kCentre, kRight, kLeft };
 /// One rigid body. Its frame has its origin at the body's centre of mass and, at the neutral
 /// pose, the axes of the creature frame (f, l, u).
 struct BodyModel {
-  std::string name;               ///< "body", "R1".."R10", "L1".."L10".
+  std::string name;  ///< "body", "R1".."R10", "L1".."L10".
   Side side = Side::kCentre;
   int segment = -1;               ///< Segment index (0-based) for wing segments, else -1.
   double mass = 0.0;              ///< kg
@@ -43,17 +43,17 @@ enum class DofKind { kDihedral, kSweep };
 
 /// One actuated degree of freedom: a joint axis, its controller and its limits.
 struct DofModel {
-  int joint = 0;                    ///< Index into CreatureModel::joints.
+  int joint = 0;  ///< Index into CreatureModel::joints.
   DofKind kind = DofKind::kDihedral;
-  Controller controller;            ///< U(phase) in units of the joint range.
-  Range limits;                     ///< Allowed angle from neutral (rad).
-  std::string name;                 ///< "R1.dihedral", "L3.sweep", ...
+  Controller controller;  ///< U(phase) in units of the joint range.
+  Range limits;           ///< Allowed angle from neutral (rad).
+  std::string name;       ///< "R1.dihedral", "L3.sweep", ...
 };
 
 /// A joint between a parent body and a wing segment, at the segment's start point.
 struct JointModel {
-  int parent = 0;                      ///< Parent body index.
-  int child = 0;                       ///< Segment body index.
+  int parent = 0;  ///< Parent body index.
+  int child = 0;   ///< Segment body index.
   JointType type = JointType::kDihedral;
   Vec3 anchor = Vec3::Zero();          ///< Creature frame, neutral pose.
   Vec3 dihedral_axis = Vec3::UnitX();  ///< Unit; positive rotation raises the segment's tip.
@@ -105,9 +105,9 @@ struct CreatureModel {
   std::vector<PatchShape> patches;  ///< The subdivision of every membrane and the tail.
   LiftDragCurves wing_curves{7.25};
   LiftDragCurves tail_curves{1.0};
-  BodyPoint right_tip;              ///< The right wing's outermost segment end point.
+  BodyPoint right_tip;  ///< The right wing's outermost segment end point.
   BodyPoint left_tip;
-  double motor_max_torque = 0.0;    ///< N m per degree of freedom.
+  double motor_max_torque = 0.0;  ///< N m per degree of freedom.
   Morphometrics morphometrics;
   bool viable = false;
   std::vector<std::string> problems;  ///< Why it is not viable (empty when viable).

@@ -17,7 +17,9 @@ struct WingPart {
   double sense = 1.0;  // Rotation sense about +u that turned the reference direction by psi.
 };
 
-Vec3 mirror(const Vec3& v) { return {v.x(), -v.y(), v.z()}; }
+Vec3 mirror(const Vec3& v) {
+  return {v.x(), -v.y(), v.z()};
+}
 
 // The wing root (index 0) and the right wing's segments (1..n), SPEC section 4.
 std::vector<WingPart> right_wing(const Genome& g) {
@@ -139,8 +141,11 @@ CreatureModel develop(const Genome& genome, const Species& species) {
       const std::string name = m.bodies[j.child].name;
       if (gene.has_dihedral()) {
         j.dihedral_dof = static_cast<int>(m.dofs.size());
-        m.dofs.push_back({joint_index, DofKind::kDihedral, Controller(gene.dihedral),
-                          {-range, range}, name + ".dihedral"});
+        m.dofs.push_back({joint_index,
+                          DofKind::kDihedral,
+                          Controller(gene.dihedral),
+                          {-range, range},
+                          name + ".dihedral"});
       }
       if (gene.has_sweep()) {
         // Ours: the sweep keeps the angle between parent and segment in [10, 90] degrees.
@@ -148,8 +153,8 @@ CreatureModel develop(const Genome& genome, const Species& species) {
                       deg_to_rad(species.sweep_angle_deg.hi)};
         const Range lim{std::max(-range, a.lo - gene.psi), std::min(range, a.hi - gene.psi)};
         j.sweep_dof = static_cast<int>(m.dofs.size());
-        m.dofs.push_back({joint_index, DofKind::kSweep, Controller(gene.sweep), lim,
-                          name + ".sweep"});
+        m.dofs.push_back(
+            {joint_index, DofKind::kSweep, Controller(gene.sweep), lim, name + ".sweep"});
       }
       m.joints.push_back(j);
 
@@ -172,8 +177,7 @@ CreatureModel develop(const Genome& genome, const Species& species) {
     const Vec3 left = apex + tr * Vec3(-std::cos(0.5 * spread), std::sin(0.5 * spread), 0.0);
     const Vec3 right_end = apex + tr * Vec3(-std::cos(0.5 * spread), -std::sin(0.5 * spread), 0.0);
     // (right - apex) x (left - apex) points up.
-    m.tail.vertices = {apex - m.bodies[0].com, right_end - m.bodies[0].com,
-                       left - m.bodies[0].com};
+    m.tail.vertices = {apex - m.bodies[0].com, right_end - m.bodies[0].com, left - m.bodies[0].com};
     m.tail.area = 0.5 * tr * tr * spread;
     const double chord = (left - right_end).norm();
     m.tail.aspect_ratio = chord * chord / m.tail.area;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-
 namespace flyer {
 
 void record_frame(const CreatureModel& model, const FlightState& s, FlightRecording& r) {
@@ -43,8 +42,9 @@ FlightSummary simulate_flight(const CreatureModel& model, const SimOptions& opti
   if (recording != nullptr) {
     *recording = start_recording(model, options);
     for (const Impulse& imp : options.impulses) {
-      const std::string detail = std::string(imp.kind == Impulse::Kind::kTorque ? "torque" : "force") +
-                                 (imp.body_frame ? " (body frame)" : " (world frame)");
+      const std::string detail =
+          std::string(imp.kind == Impulse::Kind::kTorque ? "torque" : "force") +
+          (imp.body_frame ? " (body frame)" : " (world frame)");
       recording->events.push_back({imp.start_step, "impulse_start", imp.value, detail});
       recording->events.push_back({imp.start_step + imp.steps, "impulse_end", imp.value, detail});
     }
@@ -79,11 +79,12 @@ FlightSummary simulate_flight(const CreatureModel& model, const SimOptions& opti
   }
   if (recording != nullptr) {
     recording->summary = summary;
-    recording->events.push_back({summary.steps, end_reason_name(summary.end_reason), Vec3::Zero(),
-                                 summary.detail});
+    recording->events.push_back(
+        {summary.steps, end_reason_name(summary.end_reason), Vec3::Zero(), summary.detail});
     // Events sorted by step keep a renderer's scan simple; stable for equal steps.
-    std::stable_sort(recording->events.begin(), recording->events.end(),
-                     [](const RecordedEvent& a, const RecordedEvent& b) { return a.step < b.step; });
+    std::stable_sort(
+        recording->events.begin(), recording->events.end(),
+        [](const RecordedEvent& a, const RecordedEvent& b) { return a.step < b.step; });
   }
   return summary;
 }

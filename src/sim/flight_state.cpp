@@ -148,12 +148,12 @@ StepSample step_flight(const CreatureModel& model, const SimOptions& options, Fl
     if (model.tail.present) {
       std::array<Vec3, 3> v;
       for (int k = 0; k < 3; ++k) v[k] = body.point(model.tail.vertices[k]);
-      s.aero_forces_[0] += triangle_force(body, v, forward, model.tail.area, model.patches,
-                                          model.tail_curves, options.wind, s.forces_[0],
-                                          s.torques_[0], ok);
+      s.aero_forces_[0] +=
+          triangle_force(body, v, forward, model.tail.area, model.patches, model.tail_curves,
+                         options.wind, s.forces_[0], s.torques_[0], ok);
     }
-    const Vec3 drag = body_drag(body.velocity - options.wind, forward,
-                                model.genome.body_radius(), model.genome.body_length);
+    const Vec3 drag = body_drag(body.velocity - options.wind, forward, model.genome.body_radius(),
+                                model.genome.body_length);
     ok = ok && usable(drag);
     s.forces_[0] += drag;
     s.aero_forces_[0] += drag;
@@ -170,8 +170,7 @@ StepSample step_flight(const CreatureModel& model, const SimOptions& options, Fl
   if (!ok) {
     s.ended_ = true;
     s.end_reason_ = EndReason::kNonviable;
-    s.end_detail_ =
-        "a force became non-finite or too large in step " + std::to_string(s.step_ + 1);
+    s.end_detail_ = "a force became non-finite or too large in step " + std::to_string(s.step_ + 1);
     return sample;
   }
   for (int i = 0; i < ode.body_count(); ++i) {

@@ -14,12 +14,12 @@ namespace flyer {
 
 /// What one step produced: the quantities the fitness of SPEC section 9 is built from.
 struct StepSample {
-  double time = 0.0;                 ///< Time after the step (s).
-  double forward_speed = 0.0;        ///< Centre-of-mass velocity along +x (m/s).
-  double vertical_acceleration = 0.0;///< Of the centre of mass over the step (m/s^2).
-  double angular_acceleration = 0.0; ///< |d omega / dt| of the central body (rad/s^2).
-  double torque_sum = 0.0;           ///< Sum over DOFs of |motor torque| (N m).
-  bool clapping = false;             ///< A wing crossed the body's plane of symmetry.
+  double time = 0.0;                   ///< Time after the step (s).
+  double forward_speed = 0.0;          ///< Centre-of-mass velocity along +x (m/s).
+  double vertical_acceleration = 0.0;  ///< Of the centre of mass over the step (m/s^2).
+  double angular_acceleration = 0.0;   ///< |d omega / dt| of the central body (rad/s^2).
+  double torque_sum = 0.0;             ///< Sum over DOFs of |motor torque| (N m).
+  bool clapping = false;               ///< A wing crossed the body's plane of symmetry.
 };
 
 /// A rigid body's pose.
@@ -30,7 +30,7 @@ struct Pose {
 
 /// A rigid body's state as read from ODE once per step (world frame).
 struct BodyKinematics {
-  Vec3 position = Vec3::Zero();          ///< Centre of mass (m).
+  Vec3 position = Vec3::Zero();  ///< Centre of mass (m).
   Quat orientation = Quat::Identity();
   Mat3 rotation = Mat3::Identity();      ///< Body frame to world frame.
   Vec3 velocity = Vec3::Zero();          ///< m/s
@@ -39,7 +39,9 @@ struct BodyKinematics {
   /// World position of a point given in the body frame.
   Vec3 point(const Vec3& local) const { return position + rotation * local; }
   /// Velocity of the body-fixed point now at world position `p`.
-  Vec3 point_velocity(const Vec3& p) const { return velocity + angular_velocity.cross(p - position); }
+  Vec3 point_velocity(const Vec3& p) const {
+    return velocity + angular_velocity.cross(p - position);
+  }
 };
 
 class OdeWorld;  // ode_world.h: the ODE objects of one flight.

@@ -6,9 +6,12 @@ namespace flyer {
 
 const char* end_reason_name(EndReason reason) {
   switch (reason) {
-    case EndReason::kCompleted: return "completed";
-    case EndReason::kCrashed: return "crashed";
-    case EndReason::kNonviable: return "nonviable";
+    case EndReason::kCompleted:
+      return "completed";
+    case EndReason::kCrashed:
+      return "crashed";
+    case EndReason::kNonviable:
+      return "nonviable";
   }
   return "?";
 }

@@ -22,16 +22,16 @@ EndReason end_reason_from_name(const std::string& name);
 /// A flight's outcome.
 struct FlightSummary {
   EndReason end_reason = EndReason::kCompleted;
-  std::string detail;              ///< Why it ended early, in words (empty when completed).
-  int steps = 0;                   ///< Steps flown.
-  double flight_time_s = 0.0;      ///< steps * dt.
-  double mean_speed_m_s = 0.0;     ///< Mean forward speed (along +x) of the centre of mass.
-  double v_mp_m_s = 0.0;           ///< Minimum-power speed of the creature.
-  double altitude_start_m = 0.0;   ///< Centre-of-mass altitude at launch.
-  double altitude_end_m = 0.0;     ///< At the end.
-  double altitude_min_m = 0.0;     ///< Lowest along the way.
-  double distance_m = 0.0;         ///< Forward distance covered (m).
-  bool clapped = false;            ///< The wings crossed the plane of symmetry at some step.
+  std::string detail;             ///< Why it ended early, in words (empty when completed).
+  int steps = 0;                  ///< Steps flown.
+  double flight_time_s = 0.0;     ///< steps * dt.
+  double mean_speed_m_s = 0.0;    ///< Mean forward speed (along +x) of the centre of mass.
+  double v_mp_m_s = 0.0;          ///< Minimum-power speed of the creature.
+  double altitude_start_m = 0.0;  ///< Centre-of-mass altitude at launch.
+  double altitude_end_m = 0.0;    ///< At the end.
+  double altitude_min_m = 0.0;    ///< Lowest along the way.
+  double distance_m = 0.0;        ///< Forward distance covered (m).
+  bool clapped = false;           ///< The wings crossed the plane of symmetry at some step.
 };
 
 /// The summary as JSON (the object `flyer simulate --json` prints).

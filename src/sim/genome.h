@@ -26,12 +26,12 @@ using ControlPoints = std::vector<ControlPoint>;
 
 /// One wing-segment node.
 struct SegmentGene {
-  double length = 0.1;          ///< Segment length (m).
-  int ap = 1;                   ///< 0: starts at the parent's start point; 1: at its end point.
-  double psi = 0.8;             ///< Neutral angle from the reference direction (rad).
+  double length = 0.1;  ///< Segment length (m).
+  int ap = 1;           ///< 0: starts at the parent's start point; 1: at its end point.
+  double psi = 0.8;     ///< Neutral angle from the reference direction (rad).
   JointType joint = JointType::kDihedral;
-  ControlPoints dihedral;       ///< Controller of the dihedral DOF (empty when the joint lacks it).
-  ControlPoints sweep;          ///< Controller of the sweep DOF (empty when the joint lacks it).
+  ControlPoints dihedral;  ///< Controller of the dihedral DOF (empty when the joint lacks it).
+  ControlPoints sweep;     ///< Controller of the sweep DOF (empty when the joint lacks it).
 
   bool has_dihedral() const { return joint != JointType::kSweep; }
   bool has_sweep() const { return joint != JointType::kDihedral; }

@@ -12,9 +12,12 @@ namespace flyer {
 
 const char* joint_type_name(JointType type) {
   switch (type) {
-    case JointType::kDihedral: return "dihedral";
-    case JointType::kSweep: return "sweep";
-    case JointType::kBoth: return "both";
+    case JointType::kDihedral:
+      return "dihedral";
+    case JointType::kSweep:
+      return "sweep";
+    case JointType::kBoth:
+      return "both";
   }
   return "?";
 }
@@ -91,8 +94,7 @@ std::vector<std::string> genome_problems(const Genome& g, const Species& species
   if (std::isfinite(L) && std::isfinite(R)) {
     c.check("wing_root.length", g.root_length, scaled(species.wing_root_length_ratio, L), " m");
     c.check("wing_root.height", g.root_height, scaled(species.wing_root_height_ratio, R), " m");
-    c.check("wing_root.forward", g.root_forward, scaled(species.wing_root_forward_ratio, L),
-            " m");
+    c.check("wing_root.forward", g.root_forward, scaled(species.wing_root_forward_ratio, L), " m");
     c.check("tail.radius", g.tail_radius, scaled(species.tail_radius_ratio, L), " m");
   }
   c.check("cycle_period", g.cycle_period, species.cycle_period_s(), " s");
@@ -211,8 +213,8 @@ Genome read_structure(const Json& doc, FieldReader& r) {
         const bool needed = joint && ((std::string(key) == "dihedral" && s.has_dihedral()) ||
                                       (std::string(key) == "sweep" && s.has_sweep()));
         if (needed) {
-          r.problem(cp, std::string("missing: a ") + joint_type_name(s.joint) +
-                            " joint needs a " + key + " controller");
+          r.problem(cp, std::string("missing: a ") + joint_type_name(s.joint) + " joint needs a " +
+                            key + " controller");
         }
         return;
       }
@@ -327,8 +329,7 @@ std::string genome_to_text(const Genome& genome, const Json& meta) {
   return genome_to_json(genome, meta).dump(2) + "\n";
 }
 
-void write_genome_file(const std::filesystem::path& path, const Genome& genome,
-                       const Json& meta) {
+void write_genome_file(const std::filesystem::path& path, const Genome& genome, const Json& meta) {
   write_file_atomically(path, genome_to_text(genome, meta));
 }
 

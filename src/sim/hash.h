@@ -32,6 +32,8 @@ inline std::uint64_t fnv1a(const void* data, std::size_t size) {
 }
 
 /// FNV-1a of a string.
-inline std::uint64_t fnv1a(std::string_view text) { return fnv1a(text.data(), text.size()); }
+inline std::uint64_t fnv1a(std::string_view text) {
+  return fnv1a(text.data(), text.size());
+}
 
 }  // namespace flyer

@@ -42,8 +42,7 @@ void FieldReader::throw_if_problems() const {
   throw InputError(all);
 }
 
-const Json* FieldReader::member(const Json& obj, const std::string& path,
-                                const std::string& key) {
+const Json* FieldReader::member(const Json& obj, const std::string& path, const std::string& key) {
   const std::string full = join_path(path, key);
   if (!obj.is_object()) {
     problem(path.empty() ? "(top level)" : path, "expected an object");
@@ -57,8 +56,7 @@ const Json* FieldReader::member(const Json& obj, const std::string& path,
   return &*it;
 }
 
-const Json* FieldReader::object(const Json& obj, const std::string& path,
-                                const std::string& key) {
+const Json* FieldReader::object(const Json& obj, const std::string& path, const std::string& key) {
   const Json* v = member(obj, path, key);
   if (v == nullptr) return nullptr;
   if (!v->is_object()) {

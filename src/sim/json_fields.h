@@ -38,8 +38,8 @@ class FieldReader {
   /// A finite number; nullopt (with a problem) if missing, not a number, NaN or infinite.
   std::optional<double> number(const Json& obj, const std::string& path, const std::string& key);
   /// A finite number inside `range`; out-of-range values are recorded with the allowed range.
-  std::optional<double> number_in(const Json& obj, const std::string& path,
-                                  const std::string& key, Range range);
+  std::optional<double> number_in(const Json& obj, const std::string& path, const std::string& key,
+                                  Range range);
   /// An integer (a JSON number with no fraction).
   std::optional<long long> integer(const Json& obj, const std::string& path,
                                    const std::string& key);

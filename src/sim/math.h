@@ -26,7 +26,11 @@ inline constexpr double kBodyDragCoefficient = 0.1;
 /// Induced-power factor kappa of Pennycuick's power curve, eq. (10).
 inline constexpr double kInducedPowerFactor = 1.2;
 
-inline double deg_to_rad(double deg) { return deg * kPi / 180.0; }
-inline double rad_to_deg(double rad) { return rad * 180.0 / kPi; }
+inline double deg_to_rad(double deg) {
+  return deg * kPi / 180.0;
+}
+inline double rad_to_deg(double rad) {
+  return rad * 180.0 / kPi;
+}
 
 }  // namespace flyer

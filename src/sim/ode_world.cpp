@@ -7,7 +7,9 @@
 namespace flyer {
 namespace {
 
-Vec3 to_vec(const dReal* v) { return {v[0], v[1], v[2]}; }
+Vec3 to_vec(const dReal* v) {
+  return {v[0], v[1], v[2]};
+}
 
 // ODE calls abort() after its error and debug handlers return, so these never return: the
 // exception unwinds through ODE (built as C++ with unwind tables) to the step that failed,
@@ -44,8 +46,8 @@ void add_capsule_mass(dMass& total, const Capsule& c, double density) {
     const Vec3 z = axis / length;
     const Quat q = Quat::FromTwoVectors(Vec3::UnitZ(), z);
     const Mat3 R = q.toRotationMatrix();
-    dMatrix3 Rode = {R(0, 0), R(0, 1), R(0, 2), 0, R(1, 0), R(1, 1), R(1, 2), 0,
-                     R(2, 0), R(2, 1), R(2, 2), 0};
+    dMatrix3 Rode = {R(0, 0), R(0, 1), R(0, 2), 0,       R(1, 0), R(1, 1),
+                     R(1, 2), 0,       R(2, 0), R(2, 1), R(2, 2), 0};
     dMassRotate(&part, Rode);
   }
   const Vec3 centre = 0.5 * (c.start + c.end);
@@ -61,8 +63,8 @@ OdeWorld::OdeWorld(const CreatureModel& model, const SimOptions& options, const 
   ensure_ode_ready();
   world_ = dWorldCreate();
   threading_ = dThreadingAllocateSelfThreadedImplementation();
-  dWorldSetStepThreadingImplementation(
-      world_, dThreadingImplementationGetFunctions(threading_), threading_);
+  dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_),
+                                       threading_);
   dWorldSetGravity(world_, 0, 0, options.gravity ? -kGravity : 0.0);
   dWorldSetQuickStepNumIterations(world_, options.quick_iterations);
   dWorldSetAutoDisableFlag(world_, 0);
@@ -144,7 +146,9 @@ Pose OdeWorld::pose(int body) const {
   return {to_vec(p), Quat(q[0], q[1], q[2], q[3])};
 }
 
-Vec3 OdeWorld::velocity(int body) const { return to_vec(dBodyGetLinearVel(bodies_[body])); }
+Vec3 OdeWorld::velocity(int body) const {
+  return to_vec(dBodyGetLinearVel(bodies_[body]));
+}
 
 Vec3 OdeWorld::angular_velocity(int body) const {
   return to_vec(dBodyGetAngularVel(bodies_[body]));

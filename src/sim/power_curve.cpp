@@ -21,7 +21,9 @@ double maximum_range_speed(double mass, double half_span, double frontal_area) {
   return std::pow(3.0, 0.25) * minimum_power_speed(mass, half_span, frontal_area);
 }
 
-double observed_speed_ratio(double mass) { return 0.9868 - 0.2706 * std::log10(mass); }
+double observed_speed_ratio(double mass) {
+  return 0.9868 - 0.2706 * std::log10(mass);
+}
 
 PowerPoint power_at(double mass, double half_span, double frontal_area, double speed) {
   PowerPoint p;

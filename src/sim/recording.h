@@ -18,7 +18,7 @@ namespace flyer {
 /// Something that happened at a step: "impulse_start", "impulse_end", "crashed",
 /// "nonviable", "completed".
 struct RecordedEvent {
-  int step = 0;               ///< Step index (frame `step` is the state after it).
+  int step = 0;  ///< Step index (frame `step` is the state after it).
   std::string kind;
   Vec3 value = Vec3::Zero();  ///< The impulse's vector (N m or N), else zero.
   std::string detail;         ///< Free text (the impulse's kind and frame, the crash cause).
@@ -35,18 +35,18 @@ struct RecordedBody {
 /// state after step k. Per-frame arrays are flat, frame-major.
 struct FlightRecording {
   // What flew, and how.
-  Json genome;                ///< The genome document (genome_to_json).
-  std::string species_text;   ///< The species file it was developed with.
-  Json options;               ///< The simulation options (sim_options_to_json).
-  std::string name;           ///< The creature's name (may be empty).
-  std::string species;        ///< The species name.
-  double time_step_s = 0.0;   ///< dt between frames (s).
+  Json genome;               ///< The genome document (genome_to_json).
+  std::string species_text;  ///< The species file it was developed with.
+  Json options;              ///< The simulation options (sim_options_to_json).
+  std::string name;          ///< The creature's name (may be empty).
+  std::string species;       ///< The species name.
+  double time_step_s = 0.0;  ///< dt between frames (s).
   double cycle_period_s = 0.0;
   Morphometrics morphometrics;
   std::vector<RecordedBody> bodies;
   std::vector<int> membrane_owner;  ///< Owner body of each membrane.
   bool has_tail = false;
-  BodyPoint right_tip;              ///< Wingtip points (body frame).
+  BodyPoint right_tip;  ///< Wingtip points (body frame).
   BodyPoint left_tip;
   std::vector<std::string> dof_names;
   FlightSummary summary;

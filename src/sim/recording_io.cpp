@@ -29,9 +29,9 @@ struct Sizes {
   std::uint32_t tail_vertices = 0;
 
   std::size_t frame_bytes() const {
-    return 7 * 8 + 4 * (7 * std::size_t{bodies} + 9 * std::size_t{membranes} +
-                        3 * std::size_t{tail_vertices} + 2 * std::size_t{dofs} +
-                        3 * std::size_t{bodies});
+    return 7 * 8 +
+           4 * (7 * std::size_t{bodies} + 9 * std::size_t{membranes} +
+                3 * std::size_t{tail_vertices} + 2 * std::size_t{dofs} + 3 * std::size_t{bodies});
   }
   std::size_t file_bytes() const {
     return kHeaderBytes + metadata_bytes + std::size_t{frames} * frame_bytes() + kChecksumBytes;
@@ -68,7 +68,9 @@ const char* side_name(Side s) {
   return s == Side::kRight ? "right" : s == Side::kLeft ? "left" : "centre";
 }
 
-Json vec_json(const Vec3& v) { return Json::array({v.x(), v.y(), v.z()}); }
+Json vec_json(const Vec3& v) {
+  return Json::array({v.x(), v.y(), v.z()});
+}
 
 Json metadata(const FlightRecording& r) {
   Json j;
@@ -84,7 +86,8 @@ Json metadata(const FlightRecording& r) {
   for (const RecordedBody& b : r.bodies) {
     Json caps = Json::array();
     for (const Capsule& c : b.capsules) {
-      caps.push_back({{"start", vec_json(c.start)}, {"end", vec_json(c.end)}, {"radius", c.radius}});
+      caps.push_back(
+          {{"start", vec_json(c.start)}, {"end", vec_json(c.end)}, {"radius", c.radius}});
     }
     bodies.push_back({{"name", b.name}, {"side", side_name(b.side)}, {"capsules", caps}});
   }
@@ -173,7 +176,8 @@ void read_metadata(const Json& j, FieldReader& fr, FlightRecording& r) {
     for (const char* side : {"right", "left"}) {
       if (const Json* tip = fr.object(*tips, "tips", side)) {
         BodyPoint& bp = std::string(side) == "right" ? r.right_tip : r.left_tip;
-        bp.body = static_cast<int>(fr.integer(*tip, std::string("tips.") + side, "body").value_or(0));
+        bp.body =
+            static_cast<int>(fr.integer(*tip, std::string("tips.") + side, "body").value_or(0));
         bp.local = vec(*tip, std::string("tips.") + side, "point");
       }
     }
@@ -297,7 +301,8 @@ FlightRecording decode_recording(const std::string& in, const std::string& sourc
   s.dofs = get<std::uint32_t>(in, at);
   s.tail_vertices = get<std::uint32_t>(in, at);
   at += 4;
-  if (s.tail_vertices != 0 && s.tail_vertices != 3) return fail("field tail_vertices: expected 0 or 3");
+  if (s.tail_vertices != 0 && s.tail_vertices != 3)
+    return fail("field tail_vertices: expected 0 or 3");
   if (s.bodies == 0 || s.bodies > 10000 || s.membranes > 10000 || s.dofs > 10000) {
     return fail("header sizes are implausible (corrupted header)");
   }
@@ -323,10 +328,12 @@ FlightRecording decode_recording(const std::string& in, const std::string& sourc
   if (r.dof_names.size() != s.dofs) fr.problem("dofs", "count does not match the header");
   if (r.has_tail != (s.tail_vertices == 3)) fr.problem("tail", "does not match the header");
   for (int o : r.membrane_owner) {
-    if (o < 0 || o >= static_cast<int>(s.bodies)) fr.problem("membrane_owners", "index out of range");
+    if (o < 0 || o >= static_cast<int>(s.bodies))
+      fr.problem("membrane_owners", "index out of range");
   }
   for (const BodyPoint* tip : {&r.right_tip, &r.left_tip}) {
-    if (tip->body < 0 || tip->body >= static_cast<int>(s.bodies)) fr.problem("tips", "body out of range");
+    if (tip->body < 0 || tip->body >= static_cast<int>(s.bodies))
+      fr.problem("tips", "body out of range");
   }
   fr.throw_if_problems();
 

@@ -26,8 +26,8 @@ FlightRecording start_recording(const CreatureModel& model, const SimOptions& op
 FlightRecording neutral_recording(const CreatureModel& model, const Vec3& origin) {
   FlightRecording r = start_recording(model, SimOptions{});
   auto push3 = [](std::vector<float>& out, const Vec3& v) {
-    out.insert(out.end(), {static_cast<float>(v.x()), static_cast<float>(v.y()),
-                           static_cast<float>(v.z())});
+    out.insert(out.end(),
+               {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())});
   };
   double mass = 0.0;
   Vec3 com = Vec3::Zero();
@@ -39,7 +39,8 @@ FlightRecording neutral_recording(const CreatureModel& model, const Vec3& origin
     mass += b.mass;
   }
   for (const MembraneModel& m : model.membranes) {
-    for (const BodyPoint& p : m.vertices) push3(r.membranes, origin + model.bodies[p.body].com + p.local);
+    for (const BodyPoint& p : m.vertices)
+      push3(r.membranes, origin + model.bodies[p.body].com + p.local);
   }
   if (model.tail.present) {
     for (const Vec3& t : model.tail.vertices) push3(r.tail, origin + model.bodies[0].com + t);

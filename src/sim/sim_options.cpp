@@ -13,7 +13,9 @@ int SimOptions::step_count(double dt) const {
 
 namespace {
 
-Json vec_json(const Vec3& v) { return Json::array({v.x(), v.y(), v.z()}); }
+Json vec_json(const Vec3& v) {
+  return Json::array({v.x(), v.y(), v.z()});
+}
 
 Vec3 vec_from(FieldReader& r, const Json& obj, const std::string& path, const std::string& key) {
   const Json* v = r.member(obj, path, key);

@@ -22,25 +22,25 @@ enum class Stepper {
 struct Impulse {
   enum class Kind { kTorque, kForce };
   Kind kind = Kind::kTorque;
-  int start_step = 0;        ///< First step (0-based) it acts during.
-  int steps = 1;             ///< How many consecutive steps.
-  Vec3 value = Vec3::Zero(); ///< N m (torque) or N (force).
-  bool body_frame = true;    ///< In the body's frame (f, l, u) rather than the world frame.
+  int start_step = 0;         ///< First step (0-based) it acts during.
+  int steps = 1;              ///< How many consecutive steps.
+  Vec3 value = Vec3::Zero();  ///< N m (torque) or N (force).
+  bool body_frame = true;     ///< In the body's frame (f, l, u) rather than the world frame.
 };
 
 /// Options of a flight.
 struct SimOptions {
-  double seconds = 10.0;                ///< Simulated time (s).
+  double seconds = 10.0;  ///< Simulated time (s).
   Stepper stepper = Stepper::kWorldStep;
-  int quick_iterations = 20;            ///< dWorldQuickStep iterations.
+  int quick_iterations = 20;  ///< dWorldQuickStep iterations.
   bool gravity = true;
-  bool aerodynamics = true;             ///< Membrane, tail and body forces.
-  bool motors = true;                   ///< Controllers drive the joints.
-  Vec3 wind = Vec3::Zero();             ///< Constant wind (m/s), world frame.
-  std::optional<double> start_altitude; ///< Overrides eq. (14) (m).
-  std::optional<double> start_speed;    ///< Overrides V_mp as the launch speed (m/s).
+  bool aerodynamics = true;              ///< Membrane, tail and body forces.
+  bool motors = true;                    ///< Controllers drive the joints.
+  Vec3 wind = Vec3::Zero();              ///< Constant wind (m/s), world frame.
+  std::optional<double> start_altitude;  ///< Overrides eq. (14) (m).
+  std::optional<double> start_speed;     ///< Overrides V_mp as the launch speed (m/s).
   std::vector<Impulse> impulses;
-  double max_speed = 1000.0;            ///< A body faster than this ends the flight (m/s).
+  double max_speed = 1000.0;  ///< A body faster than this ends the flight (m/s).
 
   /// The number of steps for `seconds` at step size `dt`.
   int step_count(double dt) const;

@@ -77,13 +77,33 @@ Species parse_species(const std::string& text, const std::string& source) {
     }
   }
   r.reject_unknown(doc, "",
-                   {"format", "version", "name", "description", "mass_kg", "segments",
-                    "body_length_m", "body_radius_ratio", "segment_length_m", "segment_radius_m",
-                    "psi_rad", "frequency_hz", "control_points", "time_step_s",
-                    "wing_loading_g_cm2", "aspect_ratio", "start_height_m", "tail_radius_ratio",
-                    "wing_root_length_ratio", "wing_root_height_ratio", "wing_root_forward_ratio",
-                    "joint_range_rad", "sweep_angle_deg", "tail_spread_deg", "motor_gain_per_s",
-                    "motor_max_torque_mgb", "patches_per_membrane"});
+                   {"format",
+                    "version",
+                    "name",
+                    "description",
+                    "mass_kg",
+                    "segments",
+                    "body_length_m",
+                    "body_radius_ratio",
+                    "segment_length_m",
+                    "segment_radius_m",
+                    "psi_rad",
+                    "frequency_hz",
+                    "control_points",
+                    "time_step_s",
+                    "wing_loading_g_cm2",
+                    "aspect_ratio",
+                    "start_height_m",
+                    "tail_radius_ratio",
+                    "wing_root_length_ratio",
+                    "wing_root_height_ratio",
+                    "wing_root_forward_ratio",
+                    "joint_range_rad",
+                    "sweep_angle_deg",
+                    "tail_spread_deg",
+                    "motor_gain_per_s",
+                    "motor_max_torque_mgb",
+                    "patches_per_membrane"});
   if (s.frequency_hz.lo <= 0) r.problem("frequency_hz", "expected frequencies above 0");
   if (s.wing_loading_g_cm2.lo <= 0) r.problem("wing_loading_g_cm2", "expected values above 0");
   if (s.min_segments > s.max_segments) r.problem("segments", "expected lo <= hi");
@@ -132,8 +152,7 @@ Species load_species(const std::string& name_or_path) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) {
       std::string known;
-      for (const auto& entry :
-           std::filesystem::directory_iterator(asset_dir() / "species", ec)) {
+      for (const auto& entry : std::filesystem::directory_iterator(asset_dir() / "species", ec)) {
         if (entry.path().extension() == ".json") {
           known += (known.empty() ? "" : ", ") + entry.path().stem().string();
         }

@@ -12,32 +12,32 @@ namespace flyer {
 /// One species' ranges and constants. Ranges given as ratios are relative to the body length L
 /// (or to the body radius R for the wing-root height), as in SPEC section 3.
 struct Species {
-  std::string name;                      ///< "small", "medium", "heavy" or a user's own.
-  Range mass_kg;                         ///< Allowed total mass (kg).
-  int min_segments = 4;                  ///< Fewest wing segments per wing.
-  int max_segments = 10;                 ///< Most wing segments per wing.
-  Range body_length_m;                   ///< Central body length L (m).
-  Range body_radius_ratio;               ///< Body radius R as a fraction of L.
-  Range segment_length_m;                ///< Wing segment length (m).
-  double segment_radius_m = 0.01;        ///< Radius of wing segments and the wing root (m).
-  Range psi_rad;                         ///< Neutral angle psi between parent and child (rad).
-  Range frequency_hz;                    ///< Wingbeat frequency 1/T (Hz).
-  int min_control_points = 1;            ///< Fewest control points per controller.
-  int max_control_points = 4;            ///< Most control points per controller.
-  double time_step_s = 0.01;             ///< Simulation step (s).
-  Range wing_loading_g_cm2;              ///< Wing loading range (g/cm^2), morphological errors.
-  Range aspect_ratio;                    ///< Aspect ratio range, morphological errors.
-  double start_height_m = 10.0;          ///< H of eq. (14) (m).
-  Range tail_radius_ratio;               ///< Tail radius as a fraction of L (ours: 0-1.5).
-  Range wing_root_length_ratio;          ///< Wing-root length as a fraction of L (ours: 0.2-0.9).
-  Range wing_root_height_ratio;          ///< wh as a fraction of R (SPEC: 0-2).
-  Range wing_root_forward_ratio;         ///< wf as a fraction of L (SPEC: -0.4-0.4).
+  std::string name;                ///< "small", "medium", "heavy" or a user's own.
+  Range mass_kg;                   ///< Allowed total mass (kg).
+  int min_segments = 4;            ///< Fewest wing segments per wing.
+  int max_segments = 10;           ///< Most wing segments per wing.
+  Range body_length_m;             ///< Central body length L (m).
+  Range body_radius_ratio;         ///< Body radius R as a fraction of L.
+  Range segment_length_m;          ///< Wing segment length (m).
+  double segment_radius_m = 0.01;  ///< Radius of wing segments and the wing root (m).
+  Range psi_rad;                   ///< Neutral angle psi between parent and child (rad).
+  Range frequency_hz;              ///< Wingbeat frequency 1/T (Hz).
+  int min_control_points = 1;      ///< Fewest control points per controller.
+  int max_control_points = 4;      ///< Most control points per controller.
+  double time_step_s = 0.01;       ///< Simulation step (s).
+  Range wing_loading_g_cm2;        ///< Wing loading range (g/cm^2), morphological errors.
+  Range aspect_ratio;              ///< Aspect ratio range, morphological errors.
+  double start_height_m = 10.0;    ///< H of eq. (14) (m).
+  Range tail_radius_ratio;         ///< Tail radius as a fraction of L (ours: 0-1.5).
+  Range wing_root_length_ratio;    ///< Wing-root length as a fraction of L (ours: 0.2-0.9).
+  Range wing_root_height_ratio;    ///< wh as a fraction of R (SPEC: 0-2).
+  Range wing_root_forward_ratio;   ///< wf as a fraction of L (SPEC: -0.4-0.4).
   double joint_range_rad = 1.5707963267948966;  ///< Controller scale and dihedral limit (rad).
-  Range sweep_angle_deg;                 ///< Allowed angle between parent and segment (deg).
-  double tail_spread_deg = 22.5;         ///< Opening angle of the tail fan (deg).
-  double motor_gain_per_s = 20.0;        ///< Desired velocity per radian of angle error (1/s).
-  double motor_max_torque_mgb = 5.0;     ///< Largest motor torque per joint, in units of m*g*b.
-  int patches_per_membrane = 4;          ///< Aerodynamic patches per triangle (1 or 4^k).
+  Range sweep_angle_deg;                        ///< Allowed angle between parent and segment (deg).
+  double tail_spread_deg = 22.5;                ///< Opening angle of the tail fan (deg).
+  double motor_gain_per_s = 20.0;     ///< Desired velocity per radian of angle error (1/s).
+  double motor_max_torque_mgb = 5.0;  ///< Largest motor torque per joint, in units of m*g*b.
+  int patches_per_membrane = 4;       ///< Aerodynamic patches per triangle (1 or 4^k).
 
   /// The wingbeat period range 1/f (s).
   Range cycle_period_s() const { return {1.0 / frequency_hz.hi, 1.0 / frequency_hz.lo}; }

@@ -23,7 +23,9 @@ bool share_end_point(const Cylinder& p, const Cylinder& q, double tolerance) {
   return false;
 }
 
-bool finite(const Vec3& v) { return v.allFinite(); }
+bool finite(const Vec3& v) {
+  return v.allFinite();
+}
 
 }  // namespace
 
@@ -62,8 +64,8 @@ std::vector<std::string> viability_problems(const CreatureModel& m) {
     std::vector<Cylinder> out{root};
     for (int i = 0; i < n; ++i) {
       const BodyModel& b = m.bodies[first_body + i];
-      out.push_back({b.capsules[0].start + b.com, b.capsules[0].end + b.com,
-                     b.capsules[0].radius, b.name});
+      out.push_back(
+          {b.capsules[0].start + b.com, b.capsules[0].end + b.com, b.capsules[0].radius, b.name});
     }
     return out;
   };
@@ -87,8 +89,8 @@ std::vector<std::string> viability_problems(const CreatureModel& m) {
       if (share_end_point(p, q, tol)) continue;
       const double d = segment_distance(p.a, p.b, q.a, q.b);
       if (d < p.radius + q.radius) {
-        problems.push_back("the wings cross the plane of symmetry (" + p.name + " meets " +
-                           q.name + ")");
+        problems.push_back("the wings cross the plane of symmetry (" + p.name + " meets " + q.name +
+                           ")");
         i = n + 1;  // One line is enough.
         break;
       }

@@ -74,17 +74,16 @@ FlightRecording recording_or_simulation(const std::string& path, const cxxopts::
 }
 
 void add_sim_options(cxxopts::Options& options) {
-  options.add_options("Flight")
-      ("stepper", "ODE stepper: world (dWorldStep) or quick (dWorldQuickStep)",
-       cxxopts::value<std::string>()->default_value("world"))
-      ("no-gravity", "Switch gravity off")
-      ("no-aero", "Switch aerodynamic forces off")
-      ("no-motors", "Leave the joints limp (no controllers)")
-      ("wind", "Constant wind X,Y,Z (m/s)", cxxopts::value<std::string>())
-      ("impulse", "torque|force:STEP:COUNT:X,Y,Z[:body|world] on the central body (repeatable)",
-       cxxopts::value<std::vector<std::string>>())
-      ("altitude", "Launch altitude (m); default eq. (14)", cxxopts::value<double>())
-      ("speed", "Launch speed (m/s); default V_mp", cxxopts::value<double>());
+  options.add_options("Flight")("stepper",
+                                "ODE stepper: world (dWorldStep) or quick (dWorldQuickStep)",
+                                cxxopts::value<std::string>()->default_value("world"))(
+      "no-gravity", "Switch gravity off")("no-aero", "Switch aerodynamic forces off")(
+      "no-motors", "Leave the joints limp (no controllers)")("wind", "Constant wind X,Y,Z (m/s)",
+                                                             cxxopts::value<std::string>())(
+      "impulse", "torque|force:STEP:COUNT:X,Y,Z[:body|world] on the central body (repeatable)",
+      cxxopts::value<std::vector<std::string>>())(
+      "altitude", "Launch altitude (m); default eq. (14)", cxxopts::value<double>())(
+      "speed", "Launch speed (m/s); default V_mp", cxxopts::value<double>());
 }
 
 SimOptions sim_options_from(const cxxopts::ParseResult& r) {

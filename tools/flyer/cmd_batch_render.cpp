@@ -54,7 +54,8 @@ std::pair<int, int> parse_shard(const std::string& text) {
 
 std::string index_markdown(const std::vector<std::vector<std::string>>& rows) {
   std::string md =
-      "| name | species | run | fitness | mass (kg) | wing area (m²) | half span (m) | wing loading "
+      "| name | species | run | fitness | mass (kg) | wing area (m²) | half span (m) | wing "
+      "loading "
       "(g/cm²) | AR | frequency (Hz) | average speed (m/s) | V_mp (m/s) | files |\n"
       "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : rows) {
@@ -63,10 +64,11 @@ std::string index_markdown(const std::vector<std::vector<std::string>>& rows) {
       std::snprintf(b, sizeof b, fmt, std::stod(c[i]));
       return std::string(b);
     };
-    md += "| " + c[2] + " | " + c[3] + " | " + c[4] + " | " + num(5, "%.4f") + " | " + num(6, "%.3f") +
-          " | " + num(7, "%.4f") + " | " + num(8, "%.3f") + " | " + num(9, "%.3f") + " | " +
-          num(10, "%.2f") + " | " + num(11, "%.2f") + " | " + num(12, "%.2f") + " | " + num(13, "%.2f") +
-          " | [movie](" + c[14] + "), [still](" + c[15] + "), [strip](" + c[16] + ") |\n";
+    md += "| " + c[2] + " | " + c[3] + " | " + c[4] + " | " + num(5, "%.4f") + " | " +
+          num(6, "%.3f") + " | " + num(7, "%.4f") + " | " + num(8, "%.3f") + " | " +
+          num(9, "%.3f") + " | " + num(10, "%.2f") + " | " + num(11, "%.2f") + " | " +
+          num(12, "%.2f") + " | " + num(13, "%.2f") + " | [movie](" + c[14] + "), [still](" +
+          c[15] + "), [strip](" + c[16] + ") |\n";
   }
   return md;
 }
@@ -83,7 +85,9 @@ std::vector<std::vector<std::string>> read_index_rows(const std::filesystem::pat
     std::stringstream ss(line);
     std::string cell;
     while (std::getline(ss, cell, ',')) cells.push_back(cell);
-    if (cells.size() != 17) throw InputError(path.string() + ": a row has " + std::to_string(cells.size()) + " fields, expected 17");
+    if (cells.size() != 17)
+      throw InputError(path.string() + ": a row has " + std::to_string(cells.size()) +
+                       " fields, expected 17");
     rows.push_back(cells);
   }
   return rows;
@@ -111,18 +115,23 @@ int merge_index(const std::filesystem::path& dir) {
     const std::string f = e.path().filename().string();
     int k = 0, n = 0;
     if (std::sscanf(f.c_str(), "index.shard-%d-of-%d.csv", &k, &n) != 2) continue;
-    if (shards != 0 && n != shards) throw InputError(dir.string() + ": shard indexes of different splits (" + std::to_string(shards) + " and " + std::to_string(n) + ")");
+    if (shards != 0 && n != shards)
+      throw InputError(dir.string() + ": shard indexes of different splits (" +
+                       std::to_string(shards) + " and " + std::to_string(n) + ")");
     shards = n;
     seen.push_back(k);
     parts.push_back(e.path());
     for (auto& r : read_index_rows(e.path())) rows.push_back(r);
   }
   if (ec) throw InputError(dir.string() + ": cannot read the folder");
-  if (shards == 0) throw InputError(dir.string() + ": no shard indexes (index.shard-K-of-N.csv) to merge");
+  if (shards == 0)
+    throw InputError(dir.string() + ": no shard indexes (index.shard-K-of-N.csv) to merge");
   std::sort(seen.begin(), seen.end());
   for (int k = 1; k <= shards; ++k) {
     if (!std::binary_search(seen.begin(), seen.end(), k)) {
-      throw InputError(dir.string() + ": shard " + std::to_string(k) + " of " + std::to_string(shards) + " has not finished (no index.shard-" + std::to_string(k) + "-of-" + std::to_string(shards) + ".csv)");
+      throw InputError(dir.string() + ": shard " + std::to_string(k) + " of " +
+                       std::to_string(shards) + " has not finished (no index.shard-" +
+                       std::to_string(k) + "-of-" + std::to_string(shards) + ".csv)");
     }
   }
   write_index(dir, rows);
@@ -136,7 +145,9 @@ int merge_index(const std::filesystem::path& dir) {
 
 int run_batch_render(int argc, char** argv) {
   auto options = make_options(
-      "batch-render", "--runs RUN_DIR... --top N --out DIR [--jobs J] [--shard K/N]\n  or: flyer batch-render --merge-index DIR",
+      "batch-render",
+      "--runs RUN_DIR... --top N --out DIR [--jobs J] [--shard K/N]\n  or: flyer batch-render "
+      "--merge-index DIR",
       "For the best N distinct creatures of every run: an MP4, a still and a film strip each, all "
       "with the same camera, lighting and size, rendered in parallel; outputs already up to date "
       "are skipped. DIR/index.csv and DIR/index.md list them with their Table 2 values. With "
@@ -165,9 +176,11 @@ int run_batch_render(int argc, char** argv) {
   const int top = r["top"].as<int>();
   require_range("top", top, 1, 100);
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const int jobs = r.count("jobs") ? r["jobs"].as<int>() : static_cast<int>(std::max(1u, cores / 2));
+  const int jobs =
+      r.count("jobs") ? r["jobs"].as<int>() : static_cast<int>(std::max(1u, cores / 2));
   require_range("jobs", jobs, 1, 256);
-  auto [shard, shards] = r.count("shard") ? parse_shard(r["shard"].as<std::string>()) : std::pair{1, 1};
+  auto [shard, shards] =
+      r.count("shard") ? parse_shard(r["shard"].as<std::string>()) : std::pair{1, 1};
   RenderOptions ro;
   ro.width = r["width"].as<int>();
   ro.height = r["height"].as<int>();
@@ -185,7 +198,8 @@ int run_batch_render(int argc, char** argv) {
   const std::filesystem::path out = r["out"].as<std::string>();
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
-  if (ec || !std::filesystem::is_directory(out)) throw InputError("--out: cannot create " + out.string());
+  if (ec || !std::filesystem::is_directory(out))
+    throw InputError("--out: cannot create " + out.string());
 
   // Every creature of the batch, in one order all shards agree on.
   std::vector<Item> items;
@@ -261,7 +275,8 @@ int run_batch_render(int argc, char** argv) {
           FilmstripOptions fo;
           fo.camera = CameraMode::kSide;
           fo.count = 8;
-          fo.every = std::max(1, static_cast<int>(std::lround(0.5 * rec.cycle_period_s / rec.time_step_s)));
+          fo.every = std::max(
+              1, static_cast<int>(std::lround(0.5 * rec.cycle_period_s / rec.time_step_s)));
           fo.start = std::min(rec.frame_count() - 1 - 7 * fo.every,
                               static_cast<int>(std::lround(2.0 / rec.time_step_s)));
           if (fo.start < 0) {
@@ -271,17 +286,25 @@ int run_batch_render(int argc, char** argv) {
           write_png(strip, render_filmstrip(rec, fo));
           write_file_atomically(out / (it.id + ".genome.json"), genome_text);
           const Morphometrics& mm = m.morphometrics;
-          row = {{"mass_kg", mm.mass_kg}, {"wing_area_m2", mm.wing_area_m2},
-                 {"half_span_m", mm.half_span_m}, {"wing_loading_g_cm2", mm.wing_loading_g_cm2()},
-                 {"aspect_ratio", mm.aspect_ratio}, {"frequency_hz", mm.frequency_hz},
-                 {"average_speed_m_s", m.flight.mean_speed_m_s}, {"v_mp_m_s", mm.v_mp_m_s}};
-          write_file_atomically(stamp, Json{{"hash", std::to_string(stamp_hash)}, {"settings", settings},
-                                            {"row", row}}.dump(2) + "\n");
+          row = {{"mass_kg", mm.mass_kg},
+                 {"wing_area_m2", mm.wing_area_m2},
+                 {"half_span_m", mm.half_span_m},
+                 {"wing_loading_g_cm2", mm.wing_loading_g_cm2()},
+                 {"aspect_ratio", mm.aspect_ratio},
+                 {"frequency_hz", mm.frequency_hz},
+                 {"average_speed_m_s", m.flight.mean_speed_m_s},
+                 {"v_mp_m_s", mm.v_mp_m_s}};
+          write_file_atomically(
+              stamp,
+              Json{{"hash", std::to_string(stamp_hash)}, {"settings", settings}, {"row", row}}.dump(
+                  2) +
+                  "\n");
         } else {
           ++skipped;
         }
         char buf[64];
-        std::vector<std::string> cells = {std::to_string(it.order), it.id, it.name, it.species.name, it.run};
+        std::vector<std::string> cells = {std::to_string(it.order), it.id, it.name, it.species.name,
+                                          it.run};
         std::snprintf(buf, sizeof buf, "%.9g", it.fitness);
         cells.push_back(buf);
         for (const char* key : {"mass_kg", "wing_area_m2", "half_span_m", "wing_loading_g_cm2",
@@ -300,7 +323,8 @@ int run_batch_render(int argc, char** argv) {
         return;
       }
       const std::size_t d = ++done;
-      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double el =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       char line[160];
       std::snprintf(line, sizeof line, "creature %zu/%zu  (%zu up to date)  ETA %s", d, mine.size(),
                     skipped.load(), format_duration(el / d * (mine.size() - d)).c_str());
@@ -308,7 +332,8 @@ int run_batch_render(int argc, char** argv) {
     }
   };
   std::vector<std::thread> threads;
-  for (int j = 0; j < std::min<int>(jobs, static_cast<int>(mine.size())); ++j) threads.emplace_back(work);
+  for (int j = 0; j < std::min<int>(jobs, static_cast<int>(mine.size())); ++j)
+    threads.emplace_back(work);
   for (auto& t : threads) t.join();
   progress.finish();
   if (error) std::rethrow_exception(error);
@@ -326,7 +351,9 @@ int run_batch_render(int argc, char** argv) {
   }
   std::printf("%s: %zu creatures (%zu rendered, %zu up to date)%s\n", out.c_str(), mine.size(),
               mine.size() - skipped.load(), skipped.load(),
-              shards > 1 ? (", shard " + std::to_string(shard) + " of " + std::to_string(shards)).c_str() : "");
+              shards > 1
+                  ? (", shard " + std::to_string(shard) + " of " + std::to_string(shards)).c_str()
+                  : "");
   return 0;
 }
 

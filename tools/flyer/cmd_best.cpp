@@ -29,8 +29,9 @@ int run_best(int argc, char** argv) {
   const EvolutionState state = read_checkpoint(args[0]);
   const std::string species = state.config.species.name;
   const std::string prefix =
-      r.count("prefix") ? r["prefix"].as<std::string>()
-                        : std::string(1, static_cast<char>(std::toupper(species.empty() ? 'c' : species[0])));
+      r.count("prefix")
+          ? r["prefix"].as<std::string>()
+          : std::string(1, static_cast<char>(std::toupper(species.empty() ? 'c' : species[0])));
   std::filesystem::path out;
   if (r.count("out")) {
     out = r["out"].as<std::string>();
@@ -68,7 +69,8 @@ int run_best(int argc, char** argv) {
     }
   }
   if (r.count("json")) std::cout << list.dump(2) << "\n";
-  if (!out.empty() && !r.count("json")) std::printf("wrote %zu genomes to %s\n", best.size(), out.c_str());
+  if (!out.empty() && !r.count("json"))
+    std::printf("wrote %zu genomes to %s\n", best.size(), out.c_str());
   return 0;
 }
 

@@ -28,7 +28,8 @@ std::vector<double> parse_torques(const std::string& text) {
       if (used != part.size() || !(t > 0.0) || t > 1e9) throw std::invalid_argument(part);
       out.push_back(t);
     } catch (const std::logic_error&) {
-      throw InputError("--torque: \"" + text + "\" is not a list of positive torques (N m), e.g. 100,200,300");
+      throw InputError("--torque: \"" + text +
+                       "\" is not a list of positive torques (N m), e.g. 100,200,300");
     }
   }
   if (out.empty()) throw InputError("--torque: no torque given");
@@ -51,16 +52,18 @@ int run_disturb(int argc, char** argv) {
       "torque", "Torque (N m); for --roll a list, one run each", cxxopts::value<std::string>())(
       "steps", "Steps the torque acts", cxxopts::value<int>())(
       "no-gravity", "Gravity off (the article's pitch experiment)")(
-      "settle", "Seconds of steady flight before the impulse", cxxopts::value<double>()->default_value("2"))(
-      "after-steps", "Steps recorded after the impulse", cxxopts::value<int>()->default_value("2000"))(
-      "no-render", "Skip the MP4 and the images")(
+      "settle", "Seconds of steady flight before the impulse",
+      cxxopts::value<double>()->default_value("2"))(
+      "after-steps", "Steps recorded after the impulse",
+      cxxopts::value<int>()->default_value("2000"))("no-render", "Skip the MP4 and the images")(
       "width", "Movie width", cxxopts::value<int>()->default_value("960"))(
       "height", "Movie height", cxxopts::value<int>()->default_value("540"))(
       "out", "Output folder", cxxopts::value<std::string>());
   const auto r = parse(options, argc, argv);
   const auto args = positionals(r, 1, 1, "GENOME (a genome file)");
   if (!r.count("out")) throw InputError("--out: required (a folder for the results)");
-  if (r.count("pitch") == r.count("roll")) throw InputError("give exactly one of --pitch up|down and --roll");
+  if (r.count("pitch") == r.count("roll"))
+    throw InputError("give exactly one of --pitch up|down and --roll");
   DisturbanceSpec base;
   std::vector<double> torques;
   if (r.count("pitch")) {
@@ -68,7 +71,8 @@ int run_disturb(int argc, char** argv) {
     if (p != "up" && p != "down") throw InputError("--pitch: \"" + p + "\" is not up or down");
     base.axis = p == "up" ? DisturbanceAxis::kPitchUp : DisturbanceAxis::kPitchDown;
     base.steps = r.count("steps") ? r["steps"].as<int>() : 10;
-    torques = r.count("torque") ? parse_torques(r["torque"].as<std::string>()) : std::vector<double>{10.0};
+    torques = r.count("torque") ? parse_torques(r["torque"].as<std::string>())
+                                : std::vector<double>{10.0};
   } else {
     base.axis = DisturbanceAxis::kRoll;
     base.steps = r.count("steps") ? r["steps"].as<int>() : 1;
@@ -87,7 +91,8 @@ int run_disturb(int argc, char** argv) {
   const std::filesystem::path dir = r["out"].as<std::string>();
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir)) throw InputError("--out: cannot create " + dir.string());
+  if (ec || !std::filesystem::is_directory(dir))
+    throw InputError("--out: cannot create " + dir.string());
 
   const CreatureModel model = load_creature(args[0]);
   Json all = Json::array();
@@ -124,10 +129,11 @@ int run_disturb(int argc, char** argv) {
       write_png(sub / "sequence.png", render_filmstrip(res.disturbed, fo));
     }
     all.push_back(m);
-    std::printf("%s: peak %.2f deg, back within 10%% %s, altitude lost %.3f m, %s%s%s\n", name.c_str(),
-                m["peak_deviation_deg"].get<double>(),
-                m["return_within_10pct_s"].is_null() ? "never"
-                                                     : (format_number(m["return_within_10pct_s"].get<double>()) + " s").c_str(),
+    std::printf("%s: peak %.2f deg, back within 10%% %s, altitude lost %.3f m, %s%s%s\n",
+                name.c_str(), m["peak_deviation_deg"].get<double>(),
+                m["return_within_10pct_s"].is_null()
+                    ? "never"
+                    : (format_number(m["return_within_10pct_s"].get<double>()) + " s").c_str(),
                 m["altitude_lost_m"].get<double>(), m["crashed"].get<bool>() ? "crashed" : "flying",
                 m.contains("path") ? ", path " : "",
                 m.contains("path") ? m["path"].get<std::string>().c_str() : "");

@@ -79,8 +79,8 @@ int run_evolve(int argc, char** argv) {
       "population", "Individuals (default: the grid's cells, 400)", cxxopts::value<long long>())(
       "grid", "Grid WxH, wrapping at the edges (default 20x20)", cxxopts::value<std::string>())(
       "generations", "Breeding generations after the initial population (total, with --resume)",
-      cxxopts::value<long long>())(
-      "eval-seconds", "Evaluation time T_eval (s)", cxxopts::value<double>()->default_value("45"))(
+      cxxopts::value<long long>())("eval-seconds", "Evaluation time T_eval (s)",
+                                   cxxopts::value<double>()->default_value("45"))(
       "seed", "Random seed", cxxopts::value<unsigned long long>()->default_value("1"))(
       "threads", "Evaluation threads (default: all cores)", cxxopts::value<long long>())(
       "matings", "Matings per generation (default: population / 2)", cxxopts::value<long long>())(
@@ -92,10 +92,11 @@ int run_evolve(int argc, char** argv) {
       "Eq. (12)'s mean over all T_eval steps (evaluation) or the flown steps only (flown, "
       "the SPEC's choice; see docs/RESULTS.md)",
       cxxopts::value<std::string>()->default_value("evaluation"))(
-      "stepper", "ODE stepper: world or quick", cxxopts::value<std::string>()->default_value("world"))(
+      "stepper", "ODE stepper: world or quick",
+      cxxopts::value<std::string>()->default_value("world"))(
       "evaluator", "Where evaluations run: threads, or mpi (under mpirun or srun)",
-      cxxopts::value<std::string>()->default_value("threads"))(
-      "out", "New run directory", cxxopts::value<std::string>())(
+      cxxopts::value<std::string>()->default_value("threads"))("out", "New run directory",
+                                                               cxxopts::value<std::string>())(
       "resume", "Continue the run in this directory", cxxopts::value<std::string>());
   const auto r = parse(options, argc, argv);
   positionals(r, 0, 0, "no arguments");
@@ -106,8 +107,8 @@ int run_evolve(int argc, char** argv) {
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
   // Under MPI every rank is a process of its own: one thread each unless asked.
   const int threads = r.count("threads") ? parse_count(r, "threads", 1, 4096)
-                      : backend == "mpi"  ? 1
-                                          : static_cast<int>(hw);
+                      : backend == "mpi" ? 1
+                                         : static_cast<int>(hw);
 #ifdef FLYER_HAVE_MPI
   // Declared first, so destroyed last: the evaluator tells the workers to stop before
   // MPI_Finalize.
@@ -118,8 +119,9 @@ int run_evolve(int argc, char** argv) {
   if (backend == "mpi") {
     mpi = std::make_unique<MpiSession>(&argc, &argv);
     if (mpi->size() < 2) {
-      throw InputError("--evaluator mpi needs at least 2 ranks, a master and a worker: start it "
-                       "with mpirun -np N (N >= 2) or srun");
+      throw InputError(
+          "--evaluator mpi needs at least 2 ranks, a master and a worker: start it "
+          "with mpirun -np N (N >= 2) or srun");
     }
     if (!mpi->master()) {
       try {
@@ -133,8 +135,9 @@ int run_evolve(int argc, char** argv) {
   }
 #else
   if (backend == "mpi") {
-    throw InputError("--evaluator mpi: this flyer was built without MPI (configure with "
-                     "-DFLYER_WITH_MPI=ON and OpenMPI installed)");
+    throw InputError(
+        "--evaluator mpi: this flyer was built without MPI (configure with "
+        "-DFLYER_WITH_MPI=ON and OpenMPI installed)");
   }
 #endif
   if (!evaluator_ptr) evaluator_ptr = std::make_unique<ThreadPoolEvaluator>(threads);
@@ -153,7 +156,6 @@ int run_evolve(int argc, char** argv) {
 }
 
 int evolve_with(const cxxopts::ParseResult& r, Evaluator& evaluator, int threads) {
-
   std::filesystem::path dir;
   EvolutionState state;
   Json config_file;
@@ -180,8 +182,8 @@ int evolve_with(const cxxopts::ParseResult& r, Evaluator& evaluator, int threads
         throw InputError((dir / "config.json").string() +
                          ": field run: missing (not a flyer evolve run directory)");
       }
-      const EvolutionConfig c = evolution_config_from_json(config_file["run"],
-                                                           (dir / "config.json").string());
+      const EvolutionConfig c =
+          evolution_config_from_json(config_file["run"], (dir / "config.json").string());
       progress.log("no checkpoint yet in " + dir.string() + ": starting the run again");
       state = start_evolution(c, evaluator);
     }
@@ -222,7 +224,8 @@ int evolve_with(const cxxopts::ParseResult& r, Evaluator& evaluator, int threads
     c.eval.fitness.morph_penalty = r["morph-penalty"].as<double>();
     require_range("morph-penalty", c.eval.fitness.morph_penalty, 0, 1e6);
     const std::string target = r["target"].as<std::string>();
-    if (target != "vmp" && target != "vobs") throw InputError("--target: \"" + target + "\" is not vmp or vobs");
+    if (target != "vmp" && target != "vobs")
+      throw InputError("--target: \"" + target + "\" is not vmp or vobs");
     c.eval.fitness.target = target == "vobs" ? TargetSpeed::kObserved : TargetSpeed::kMinimumPower;
     const std::string mean = r["fitness-mean"].as<std::string>();
     if (mean != "flown" && mean != "evaluation") {
@@ -231,7 +234,8 @@ int evolve_with(const cxxopts::ParseResult& r, Evaluator& evaluator, int threads
     c.eval.fitness.mean_over =
         mean == "evaluation" ? FitnessMean::kEvaluationSteps : FitnessMean::kFlownSteps;
     const std::string stepper = r["stepper"].as<std::string>();
-    if (stepper != "world" && stepper != "quick") throw InputError("--stepper: \"" + stepper + "\" is not world or quick");
+    if (stepper != "world" && stepper != "quick")
+      throw InputError("--stepper: \"" + stepper + "\" is not world or quick");
     c.eval.stepper = stepper == "quick" ? Stepper::kQuickStep : Stepper::kWorldStep;
     dir = r["out"].as<std::string>();
     config_file = {{"format", "flyer-run-config"},
@@ -248,9 +252,9 @@ int evolve_with(const cxxopts::ParseResult& r, Evaluator& evaluator, int threads
                    {"run", evolution_config_to_json(c)}};
     create_run_dir(dir, config_file);
     progress.log("evolving " + std::to_string(c.population()) + " " + c.species.name +
-                 " creatures on a " + std::to_string(w) + "x" + std::to_string(h) +
-                 " grid for " + std::to_string(c.generations) + " generations, " +
-                 std::to_string(threads) + " threads, into " + dir.string());
+                 " creatures on a " + std::to_string(w) + "x" + std::to_string(h) + " grid for " +
+                 std::to_string(c.generations) + " generations, " + std::to_string(threads) +
+                 " threads, into " + dir.string());
     const auto t0 = std::chrono::steady_clock::now();
     state = start_evolution(c, evaluator, [&](int done, int total) {
       progress.show("initial population: " + std::to_string(done) + "/" + std::to_string(total) +
@@ -299,11 +303,12 @@ int evolve_with(const cxxopts::ParseResult& r, Evaluator& evaluator, int threads
   }
   progress.finish();
   const Individual& best = state.best();
-  std::printf("%s: %d generations, %lld evaluations; best fitness %.4f (flight %.1f s, V/V_mp %.2f)\n",
-              dir.c_str(), state.generation, state.evaluations, best.result.fitness,
-              best.result.flight_time_s, best.result.speed_ratio);
-  std::printf("  stats: %s\n  best genomes: %s\n  hall of fame: %s\n",
-              (dir / "stats.csv").c_str(), (dir / "best").c_str(), (dir / "hall_of_fame.json").c_str());
+  std::printf(
+      "%s: %d generations, %lld evaluations; best fitness %.4f (flight %.1f s, V/V_mp %.2f)\n",
+      dir.c_str(), state.generation, state.evaluations, best.result.fitness,
+      best.result.flight_time_s, best.result.speed_ratio);
+  std::printf("  stats: %s\n  best genomes: %s\n  hall of fame: %s\n", (dir / "stats.csv").c_str(),
+              (dir / "best").c_str(), (dir / "hall_of_fame.json").c_str());
   return 0;
 }
 

@@ -44,7 +44,8 @@ std::string python() {
 }
 
 std::string figures_script() {
-  if (const char* p = std::getenv("FLYER_TOOLS"); p != nullptr && *p) return std::string(p) + "/figures.py";
+  if (const char* p = std::getenv("FLYER_TOOLS"); p != nullptr && *p)
+    return std::string(p) + "/figures.py";
   return std::string(FLYER_SOURCE_TOOLS_DIR) + "/figures.py";
 }
 
@@ -67,7 +68,9 @@ int run_program(const std::vector<std::string>& args, bool quiet) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
 }
 
-void write_csv(const std::filesystem::path& p, const std::string& text) { write_file_atomically(p, text); }
+void write_csv(const std::filesystem::path& p, const std::string& text) {
+  write_file_atomically(p, text);
+}
 
 // A film strip of whatever the flight offers: eight images over the first seconds of steady
 // flight, or over what there is of a short one.
@@ -89,13 +92,16 @@ Image sequence_strip(const FlightRecording& r, CameraMode camera) {
 }  // namespace
 
 int run_figures(int argc, char** argv) {
-  auto options = make_options(
-      "figures", "--runs RUN_DIR... --out FIG_DIR [--creatures GENOME...]",
-      "Every figure of SPEC section 11 as PNG and PDF: charts drawn by matplotlib (tools/figures.py) "
-      "from CSV files written beside them in FIG_DIR/data, images from the renderer.");
-  options.add_options()("runs", "Run directories of flyer evolve", cxxopts::value<std::vector<std::string>>())(
+  auto options =
+      make_options("figures", "--runs RUN_DIR... --out FIG_DIR [--creatures GENOME...]",
+                   "Every figure of SPEC section 11 as PNG and PDF: charts drawn by matplotlib "
+                   "(tools/figures.py) "
+                   "from CSV files written beside them in FIG_DIR/data, images from the renderer.");
+  options.add_options()("runs", "Run directories of flyer evolve",
+                        cxxopts::value<std::vector<std::string>>())(
       "creatures", "Genomes for the disturbance and sequence figures (default: the runs' best)",
-      cxxopts::value<std::vector<std::string>>())("out", "Folder for the figures", cxxopts::value<std::string>())(
+      cxxopts::value<std::vector<std::string>>())("out", "Folder for the figures",
+                                                  cxxopts::value<std::string>())(
       "top", "Creatures per run in tables and line-ups", cxxopts::value<int>()->default_value("4"));
   const auto r = parse(options, argc, argv);
   std::vector<std::string> runs;
@@ -153,7 +159,8 @@ int run_figures(int argc, char** argv) {
     }
     return pick(species);
   };
-  const Creature medium = subjects.empty() ? pick("medium") : subject(subjects.front().species.name);
+  const Creature medium =
+      subjects.empty() ? pick("medium") : subject(subjects.front().species.name);
 
   // Fig. 8: lift and drag coefficients.
   {
@@ -183,14 +190,17 @@ int run_figures(int argc, char** argv) {
     const Morphometrics m = develop(medium.genome, medium.species).morphometrics;
     std::string csv = "speed_m_s,induced_w,parasite_w,total_w\n";
     char line[128];
-    for (const PowerPoint& p : power_curve(m.mass_kg, m.half_span_m, m.body_frontal_area_m2,
-                                           3.0 * m.v_mp_m_s, 300)) {
-      std::snprintf(line, sizeof line, "%.9g,%.9g,%.9g,%.9g\n", p.speed, p.induced, p.parasite, p.total);
+    for (const PowerPoint& p :
+         power_curve(m.mass_kg, m.half_span_m, m.body_frontal_area_m2, 3.0 * m.v_mp_m_s, 300)) {
+      std::snprintf(line, sizeof line, "%.9g,%.9g,%.9g,%.9g\n", p.speed, p.induced, p.parasite,
+                    p.total);
       csv += line;
     }
     write_csv(data / "power_curve.csv", csv);
-    write_csv(data / "power_curve.json",
-              Json{{"name", medium.name}, {"v_mp_m_s", m.v_mp_m_s}, {"v_mc_m_s", m.v_mc_m_s}}.dump(2) + "\n");
+    write_csv(
+        data / "power_curve.json",
+        Json{{"name", medium.name}, {"v_mp_m_s", m.v_mp_m_s}, {"v_mc_m_s", m.v_mc_m_s}}.dump(2) +
+            "\n");
   }
   // Figs. 11 and 23: measured speeds and Strouhal numbers of the best creatures.
   std::vector<CreatureRow> rows;
@@ -198,13 +208,16 @@ int run_figures(int argc, char** argv) {
   write_csv(data / "creatures.csv", creature_table_csv(rows));
   std::filesystem::copy_file(asset_dir() / "data" / "birds_pennycuick.csv", data / "birds.csv",
                              std::filesystem::copy_options::overwrite_existing, ec);
-  std::filesystem::copy_file(asset_dir() / "data" / "article_creatures.csv", data / "article_creatures.csv",
+  std::filesystem::copy_file(asset_dir() / "data" / "article_creatures.csv",
+                             data / "article_creatures.csv",
                              std::filesystem::copy_options::overwrite_existing, ec);
   // Figs. 14 and 15: each run's statistics.
   for (std::size_t i = 0; i < states.size(); ++i) {
     std::string csv = stats_csv_header();
     for (const GenerationStats& g : states[i].stats) csv += stats_csv_row(g);
-    write_csv(data / ("stats_" + std::to_string(i + 1) + "_" + states[i].config.species.name + ".csv"), csv);
+    write_csv(
+        data / ("stats_" + std::to_string(i + 1) + "_" + states[i].config.species.name + ".csv"),
+        csv);
   }
   // Fig. 17: the controllers of the medium creature over four cycles (right wing).
   {
@@ -221,7 +234,8 @@ int run_figures(int argc, char** argv) {
       csv += line;
       for (const DofModel& d : m.dofs) {
         if (m.bodies[m.joints[d.joint].child].side != Side::kRight) continue;
-        const double u = d.limits.clamp(m.species.joint_range_rad * d.controller.value(t / m.genome.cycle_period));
+        const double u = d.limits.clamp(m.species.joint_range_rad *
+                                        d.controller.value(t / m.genome.cycle_period));
         std::snprintf(line, sizeof line, ",%.9g", rad_to_deg(u));
         csv += line;
       }
@@ -279,7 +293,8 @@ int run_figures(int argc, char** argv) {
   for (const char* species : {"heavy", "medium", "small"}) {
     std::vector<FlightRecording> lineup;
     for (const auto& c : best) {
-      if (c.species.name == species) lineup.push_back(neutral_recording(develop(c.genome, c.species)));
+      if (c.species.name == species)
+        lineup.push_back(neutral_recording(develop(c.genome, c.species)));
     }
     if (lineup.empty()) continue;
     LineupOptions lo;
@@ -299,8 +314,9 @@ int run_figures(int argc, char** argv) {
     fo.panel_width = fo.panel_height = 260;
     write_png(out / "fig21_roll_sequence.png", render_filmstrip(roll_flight, fo));
   }
-  const std::pair<const char*, const char*> sequences[] = {
-      {"fig24_heavy_sequence.png", "heavy"}, {"fig25_medium_sequence.png", "medium"}, {"fig26_small_sequence.png", "small"}};
+  const std::pair<const char*, const char*> sequences[] = {{"fig24_heavy_sequence.png", "heavy"},
+                                                           {"fig25_medium_sequence.png", "medium"},
+                                                           {"fig26_small_sequence.png", "small"}};
   for (const auto& [file, species] : sequences) {
     const Creature c = subject(species);
     SimOptions o;
@@ -314,8 +330,8 @@ int run_figures(int argc, char** argv) {
   // The charts, and PDFs of everything.
   const int status = run_program({py, figures_script(), out.string()}, false);
   if (status != 0) {
-    throw InputError("tools/figures.py failed (exit " + std::to_string(status) + "); the data is in " +
-                     data.string());
+    throw InputError("tools/figures.py failed (exit " + std::to_string(status) +
+                     "); the data is in " + data.string());
   }
   std::printf("figures in %s (data in %s)\n", out.c_str(), data.c_str());
   return 0;

@@ -13,14 +13,17 @@ int run_filmstrip(int argc, char** argv) {
       "filmstrip", "(FLIGHT.rec | GENOME.json) --every N --count K --out STRIP.png",
       "Consecutive images of a flight side by side, the wingtip trajectory drawn over them "
       "(the article's Figures 24-26).");
-  options.add_options()("every", "Recorded steps between images", cxxopts::value<int>()->default_value("10"))(
+  options.add_options()("every", "Recorded steps between images",
+                        cxxopts::value<int>()->default_value("10"))(
       "count", "Images", cxxopts::value<int>()->default_value("8"))(
       "start", "First recorded step", cxxopts::value<int>()->default_value("0"))(
       "columns", "Images per row (default: one row)", cxxopts::value<int>()->default_value("0"))(
       "size", "Size of each image (pixels, square)", cxxopts::value<int>()->default_value("320"))(
-      "camera", "side, chase, top, front or fixed", cxxopts::value<std::string>()->default_value("side"))(
-      "seconds", "Seconds to simulate when given a genome", cxxopts::value<double>()->default_value("10"))(
-      "out", "PNG to write", cxxopts::value<std::string>());
+      "camera", "side, chase, top, front or fixed",
+      cxxopts::value<std::string>()->default_value("side"))(
+      "seconds", "Seconds to simulate when given a genome",
+      cxxopts::value<double>()->default_value("10"))("out", "PNG to write",
+                                                     cxxopts::value<std::string>());
   add_sim_options(options);
   const auto r = parse(options, argc, argv);
   const auto args = positionals(r, 1, 1, "FLIGHT.rec or GENOME.json");

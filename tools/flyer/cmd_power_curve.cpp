@@ -17,16 +17,17 @@ int run_power_curve(int argc, char** argv) {
       "half-span", "Half span b (m)", cxxopts::value<double>())(
       "frontal-area", "Body frontal area S_b (m^2)", cxxopts::value<double>())(
       "json", "Print one JSON object")("csv", "Write the curve to OUT ('-' for stdout)",
-                                        cxxopts::value<std::string>())(
+                                       cxxopts::value<std::string>())(
       "points", "Points on the curve", cxxopts::value<int>()->default_value("200"))(
       "max-speed", "Largest speed on the curve (m/s); default 3 V_mp", cxxopts::value<double>());
   const auto result = parse(options, argc, argv);
   const auto args = positionals(result, 0, 1, "GENOME or --mass/--half-span/--frontal-area");
   double m = 0, b = 0, sb = 0;
-  const bool given = result.count("mass") || result.count("half-span") ||
-                     result.count("frontal-area");
+  const bool given =
+      result.count("mass") || result.count("half-span") || result.count("frontal-area");
   if (!args.empty()) {
-    if (given) throw InputError("give either GENOME or --mass/--half-span/--frontal-area, not both");
+    if (given)
+      throw InputError("give either GENOME or --mass/--half-span/--frontal-area, not both");
     const CreatureModel model = load_creature(args[0]);
     m = model.morphometrics.mass_kg;
     b = model.morphometrics.half_span_m;

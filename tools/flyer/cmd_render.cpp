@@ -23,16 +23,16 @@ int even(int v, const char* name) {
 }  // namespace
 
 void add_picture_options(cxxopts::Options& options) {
-  options.add_options("Picture")
-      ("width", "Image width (pixels)", cxxopts::value<int>()->default_value("1280"))
-      ("height", "Image height (pixels)", cxxopts::value<int>()->default_value("720"))
-      ("camera", "chase, side, top, front or fixed", cxxopts::value<std::string>()->default_value("chase"))
-      ("trails", "Length of the wingtip and centre-of-mass trails (s); 0 for none",
-       cxxopts::value<double>()->default_value("1.5"))
-      ("no-hud", "No text line")
-      ("aa", "Anti-aliasing: fxaa (movies' default), msaa (stills' default) or none",
-       cxxopts::value<std::string>())
-      ("render-threads", "Rasterizer threads (default: all cores)", cxxopts::value<int>());
+  options.add_options("Picture")("width", "Image width (pixels)",
+                                 cxxopts::value<int>()->default_value("1280"))(
+      "height", "Image height (pixels)", cxxopts::value<int>()->default_value("720"))(
+      "camera", "chase, side, top, front or fixed",
+      cxxopts::value<std::string>()->default_value("chase"))(
+      "trails", "Length of the wingtip and centre-of-mass trails (s); 0 for none",
+      cxxopts::value<double>()->default_value("1.5"))("no-hud", "No text line")(
+      "aa", "Anti-aliasing: fxaa (movies' default), msaa (stills' default) or none",
+      cxxopts::value<std::string>())("render-threads", "Rasterizer threads (default: all cores)",
+                                     cxxopts::value<int>());
 }
 
 int run_render(int argc, char** argv) {
@@ -48,8 +48,8 @@ int run_render(int argc, char** argv) {
       "at", "Time of the still (s)", cxxopts::value<double>()->default_value("0"))(
       "fps", "Frames per second", cxxopts::value<int>()->default_value("30"))(
       "seconds", "Movie length (s); default: the whole recording (10 s simulated from a genome)",
-      cxxopts::value<double>())(
-      "crf", "H.264 quality (0-51, lower is better)", cxxopts::value<int>()->default_value("23"))(
+      cxxopts::value<double>())("crf", "H.264 quality (0-51, lower is better)",
+                                cxxopts::value<int>()->default_value("23"))(
       "preset", "libx264 preset (veryfast: half the file size, two thirds of the speed)",
       cxxopts::value<std::string>()->default_value("ultrafast"));
   add_picture_options(options);

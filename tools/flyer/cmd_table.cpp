@@ -56,7 +56,8 @@ int run_table(int argc, char** argv) {
   }
   const std::vector<CreatureRow> rows = best_rows(runs, top, seconds);
   if (r.count("csv")) write_output(r["csv"].as<std::string>(), creature_table_csv(rows));
-  if (r.count("markdown")) write_output(r["markdown"].as<std::string>(), creature_table_markdown(rows));
+  if (r.count("markdown"))
+    write_output(r["markdown"].as<std::string>(), creature_table_markdown(rows));
   if (!r.count("csv") && !r.count("markdown")) std::cout << creature_table_markdown(rows);
   return 0;
 }
