@@ -129,11 +129,12 @@ def fig14(out, data):
         d = rows(path)
         g = col(d, "generation")
         name = label_of(path)
-        l.plot(g, col(d, "best_fitness"), label=f"{name}: best")
-        l.plot(g, col(d, "mean_fitness"), "--", label=f"{name}: mean")
+        color = COLORS.get(name.split(" ")[0])  # one colour per species, one line style per series
+        l.plot(g, col(d, "best_fitness"), color=color, label=f"{name}: best")
+        l.plot(g, col(d, "mean_fitness"), "--", color=color, alpha=0.7, label=f"{name}: mean")
         for key, style in (("mean_speed_ratio", "-"), ("mean_equilibrium", "--"), ("mean_moment", ":"),
                            ("mean_torque", "-.")):
-            r.plot(g, col(d, key), style, label=f"{name}: {key[5:]}")
+            r.plot(g, col(d, key), style, color=color, label=f"{name}: {key[5:]}")
     l.set(xlabel="generation", ylabel="fitness $f_{tot}$", title="Fitness by generation")
     r.set(xlabel="generation", ylabel="population mean (dimensionless)", title="Sub-scores")
     for ax in (l, r):
