@@ -10,7 +10,7 @@ cmake --build "$build" --target bench_evolve -j "$(nproc)" >/dev/null
 results=$(mktemp)
 for run in "$@"; do
   for threads in 1 2; do
-    "$build/bench/bench_evolve" "$run" "$threads" 40 >>"$results"
+    "$build/bench/bench_evolve" "$run" "$threads" 100 >>"$results"
   done
 done
 python3 - "$results" "$(bench/machine.sh)" <<'PY' | python3 bench/perf_doc.py evolve docs/PERFORMANCE.md
@@ -19,11 +19,14 @@ rows = [json.loads(l) for l in open(sys.argv[1])]
 by = {(r["species"], r["threads"]): r for r in rows}
 species = [s for s in ("small", "medium", "heavy") if (s, 1) in by]
 print("## Evolution (issue 3)\n")
-print(f"Machine: {sys.argv[2]}. `bench/evolve_bench.sh` on the runs of docs/RESULTS.md: 40")
-print("evaluations (45 s each, no early termination; the best of three passes) of each run's final")
-print("population, then one")
-print("breeding generation (50 matings) split into evaluation and the GA's own work, then one")
-print("generation of the article's setting (a 20 x 20 grid of the same creatures, 200 matings).\n")
+n = rows[0]["evals"]
+print(f"Machine: {sys.argv[2]}. `bench/evolve_bench.sh` on the runs of docs/RESULTS.md: {n}")
+print("evaluations (flights of up to 45 s, no early termination; the best of three passes) of")
+print("each run's final population, then one breeding generation (50 matings) split into")
+print("evaluation and the GA's own work, then one generation of the article's setting (a 20 x 20")
+print("grid of the same creatures, 200 matings). Threads take one evaluation at a time; a batch")
+print("still ends with its slowest flight, so the fewer evaluations a batch has, the more the")
+print("second thread idles at its end.\n")
 print("| species | generation | mean flight (s) | evals/s, 1 thread | evals/s, 2 threads | 2 threads / 1 | GA bookkeeping | article generation (s) |")
 print("|---|---|---|---|---|---|---|---|")
 for s in species:
