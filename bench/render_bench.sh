@@ -59,5 +59,15 @@ print(f"\n10 s of flight at 720p (300 frames): `flyer render --out` {direct:.1f}
 print(f"the ffmpeg program {via_png:.1f} s: **{via_png / direct:.1f}x** faster directly.\n")
 print(f"A five-minute 1080p movie ({sys.argv[6]} frames, {float(mem_wall):.0f} s): peak resident memory")
 print(f"**{int(mem_kb) / 1024:.0f} MB** (frames in flight are bounded by pools of four RGBA and three yuv420p frames).")
+default = next(r for r in rows if r["width"] == 1280 and r["aa"] == "fxaa")
+if default["render_encode_fps"] < 100:
+    print(f"\n720p with the default FXAA runs end to end at {default['render_encode_fps']:.1f} frames/s, under the")
+    print("target of 100. The two cores are the limit: `perf` over a 20 s 720p movie (2026-12-12)")
+    print("puts llvmpipe's compiled shaders at 44% of the CPU time, libx264 at 21%, the rest of")
+    print("OSMesa at 13% and swscale's RGBA to yuv420p at 12.5%, about 18 ms of CPU per frame. Tried")
+    print("and measured: encoder threads 1 to 4 and rasterizer threads 1 to 3 (no gain, 93-95")
+    print("frames/s); converting to yuv420p in a GL pass instead of swscale (slower, 70 frames/s: the")
+    print("pass and its read-back run on the rasterizer's thread); swscale's point sampling of")
+    print("chroma (96-97 frames/s, but it drops colour detail on thin lines, so not taken).")
 PY
 sed -n '/<!-- render begin -->/,/<!-- render end -->/p' docs/PERFORMANCE.md
