@@ -68,6 +68,7 @@ if default["render_encode_fps"] < 100:
     print("and measured: encoder threads 1 to 4 and rasterizer threads 1 to 3 (no gain, 93-95")
     print("frames/s); converting to yuv420p in a GL pass instead of swscale (slower, 70 frames/s: the")
     print("pass and its read-back run on the rasterizer's thread); swscale's point sampling of")
-    print("chroma (96-97 frames/s, but it drops colour detail on thin lines, so not taken).")
+    print("chroma (96-97 frames/s, but it drops colour detail on thin lines, so not taken); x264 tune")
+    print("zerolatency or fastdecode, or psy off (89-95 frames/s, no gain).")
 PY
 sed -n '/<!-- render begin -->/,/<!-- render end -->/p' docs/PERFORMANCE.md
