@@ -30,7 +30,7 @@ def run_section(species, run):
           f" matings per generation, T_eval {cfg['eval_seconds']} s, seed {cfg['seed']}, fitness mean "
           f"over {cfg['run']['eval']['fitness']['mean_over']} steps, {cfg['program']}. "
           f"{last['generation']} generations, {last['evaluations']} evaluations, "
-          f"{wall / 3600:.1f} h of wall time (three runs sharing two cores, one thread each). "
+          f"{wall / 3600:.1f} h of wall time on {cfg['threads']} thread(s). "
           f"First 45 s flight: generation {first45}.\n")
     print("| generation | best fitness | mean fitness | best flight (s) | mean flight (s) | mean V/V_mp | morph errors | clapping | early stops |")
     print("|---|---|---|---|---|---|---|---|---|")

@@ -3,6 +3,7 @@
 #include <mpi.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <ctime>
@@ -63,7 +64,7 @@ bool wait_for(int tag, double timeout, MPI_Status& status) {
 // shared or oversubscribed node takes it from the master and the other workers.
 MPI_Status wait_for_master() {
   MPI_Status status;
-  for (int spin = 0;; ++spin) {
+  for (int spin = 0;; spin = std::min(spin + 1, 101)) {  // capped: a long wait must not overflow
     int ready = 0;
     check(MPI_Iprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &ready, &status),
           "lost contact with the master");
