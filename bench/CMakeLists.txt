@@ -22,3 +22,11 @@ if(FLYER_WITH_MPI)
   target_link_libraries(bench_mpi PRIVATE flyer_mpi)
   target_compile_options(bench_mpi PRIVATE ${FLYER_WARNINGS})
 endif()
+
+# The convergence study's probe (docs/RESULTS.md).
+add_executable(probe_substeps probe_substeps.cpp)
+target_link_libraries(probe_substeps PRIVATE flyer_sim)
+target_compile_options(probe_substeps PRIVATE ${FLYER_WARNINGS})
+add_executable(convergence_study convergence_study.cpp)
+target_link_libraries(convergence_study PRIVATE flyer_evolve)
+target_compile_options(convergence_study PRIVATE ${FLYER_WARNINGS})

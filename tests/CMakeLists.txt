@@ -12,6 +12,7 @@ add_executable(flyer_tests
   test_genome_io.cpp
   test_power_curve.cpp
   test_recording.cpp
+  test_substeps.cpp
   test_render.cpp
   test_helpers.cpp
 )

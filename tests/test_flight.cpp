@@ -25,12 +25,14 @@ TEST(FreeFall, FollowsParabolaToFirstOrder) {
   o.start_altitude = 100.0;
   o.start_speed = 0.0;
   FlightState s(m, o);
-  const double z0 = s.com().z(), dt = s.dt();
+  ASSERT_GT(s.substeps(), 1);
+  const double z0 = s.com().z(), dt = s.physics_dt();
   while (!s.ended()) {
     step_flight(m, o, s);
     const double t = s.time();
     const double exact = z0 - 0.5 * kGravity * t * t;
-    // Semi-implicit Euler: z_n = z0 - g dt^2 n (n + 1) / 2, first-order error g t dt / 2.
+    // Semi-implicit Euler at the physics step h: z_n = z0 - g h^2 n (n + 1) / 2, first-order
+    // error g t h / 2.
     EXPECT_NEAR(s.com().z(), exact - 0.5 * kGravity * t * dt, 1e-9) << "t = " << t;
     EXPECT_LE(std::abs(s.com().z() - exact), 0.5 * kGravity * t * dt + 1e-9);
   }
@@ -141,6 +143,10 @@ TEST(Flight, OdeSolverFailureEndsNonviableInEveryThread) {
   ASSERT_TRUE(m.viable);
   SimOptions o;
   o.seconds = 2.0;
+  // The bare species step and the first runs' servo it was found with: with the default
+  // sub-steps the same creature flies on, its failure being a coarse-step artefact too.
+  o.substeps = 1;
+  o.servo = Servo::kEuler;
   const FlightSummary alone = simulate_flight(m, o);
   EXPECT_EQ(alone.end_reason, EndReason::kNonviable);
   EXPECT_NE(alone.detail.find("ODE error"), std::string::npos) << alone.detail;
@@ -213,22 +219,44 @@ TEST_P(ShippedCreatures, FlapperStaysAloftTenSeconds) {
 INSTANTIATE_TEST_SUITE_P(AllSpecies, ShippedCreatures,
                          ::testing::Values("small", "medium", "heavy"));
 
-// The evolved creatures shipped in assets/creatures (docs/RESULTS.md): each flies the whole
-// 45 s evaluation at 0.8 V_mp or more, with its wing loading and aspect ratio in range.
-class EvolvedCreatures : public ::testing::TestWithParam<std::string> {};
+// The evolved creatures shipped in assets/creatures (docs/RESULTS.md) were bred at the bare
+// species step with the Euler servo: there each flies the whole 45 s evaluation at 0.8 V_mp or
+// more, with its wing loading and aspect ratio in range.
+class EvolvedCreatures : public ::testing::TestWithParam<std::string> {
+ protected:
+  CreatureModel creature() const {
+    const std::string name = GetParam();
+    const std::string species = name[0] == 'S' ? "small" : name[0] == 'M' ? "medium" : "heavy";
+    return shipped_creature(species, name);
+  }
+};
 
-TEST_P(EvolvedCreatures, FliesTheFullEvaluationNearVmp) {
-  const std::string name = GetParam();
-  const std::string species = name[0] == 'S' ? "small" : name[0] == 'M' ? "medium" : "heavy";
-  const CreatureModel m = shipped_creature(species, name);
+TEST_P(EvolvedCreatures, FliesTheFullEvaluationNearVmpAtTheCoarseStep) {
+  const CreatureModel m = creature();
   ASSERT_TRUE(m.viable);
   SimOptions o;
   o.seconds = 45.0;
+  o.substeps = 1;
+  o.servo = Servo::kEuler;
   const FlightSummary s = simulate_flight(m, o);
   EXPECT_EQ(s.end_reason, EndReason::kCompleted) << s.detail;
   EXPECT_GE(s.mean_speed_m_s, 0.8 * m.morphometrics.v_mp_m_s);
   EXPECT_TRUE(m.species.wing_loading_g_cm2.contains(m.morphometrics.wing_loading_g_cm2()));
   EXPECT_TRUE(m.species.aspect_ratio.contains(m.morphometrics.aspect_ratio));
+}
+
+// With converged physics (the default sub-steps and servo) only M1 and M2 still fly 45 s; the
+// other ten crash (docs/RESULTS.md marks them), until the reproduction issue replaces them.
+TEST_P(EvolvedCreatures, ConvergedFlightIsWhatDocsResultsSays) {
+  const CreatureModel m = creature();
+  SimOptions o;
+  o.seconds = 45.0;
+  const FlightSummary s = simulate_flight(m, o);
+  const bool flies = GetParam() == "M1" || GetParam() == "M2";
+  EXPECT_EQ(s.end_reason, flies ? EndReason::kCompleted : EndReason::kCrashed) << s.detail;
+  if (flies) {
+    EXPECT_GE(s.mean_speed_m_s, 0.8 * m.morphometrics.v_mp_m_s);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, EvolvedCreatures,

@@ -33,9 +33,9 @@ done
 echo "(gliders glide down from the eq. (14) launch height and reach the ground: end \"crashed\")"
 
 echo
-echo "== evolving 36 medium creatures for ${FLYER_DEMO_GENERATIONS:-150} generations (20 s evaluations)"
+echo "== evolving 36 medium creatures for ${FLYER_DEMO_GENERATIONS:-60} generations (20 s evaluations)"
 rm -rf "$out/run"
-"$flyer" evolve --species medium --grid 6x6 --generations "${FLYER_DEMO_GENERATIONS:-150}" \
+"$flyer" evolve --species medium --grid 6x6 --generations "${FLYER_DEMO_GENERATIONS:-60}" \
   --eval-seconds 20 --seed 7 --out "$out/run" 2>"$out/evolve.log"
 "$flyer" best "$out/run" --top 1 --out "$out" --prefix best | tail -n 2
 

@@ -3,6 +3,7 @@
 add_library(flyer_evolve STATIC
   best_creatures.cpp
   checkpoint.cpp
+  convergence.cpp
   evaluation.cpp
   evaluator.cpp
   evolution.cpp

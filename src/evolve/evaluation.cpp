@@ -9,8 +9,10 @@
 namespace flyer {
 
 Json eval_options_to_json(const EvalOptions& o) {
-  return {{"fitness", fitness_params_to_json(o.fitness)},
-          {"stepper", o.stepper == Stepper::kWorldStep ? "world" : "quick"}};
+  Json j = {{"fitness", fitness_params_to_json(o.fitness)},
+            {"stepper", o.stepper == Stepper::kWorldStep ? "world" : "quick"}};
+  put_step_fields(j, o.substeps, o.servo);  // absent in runs made before sub-steps
+  return j;
 }
 
 EvalOptions eval_options_from_json(const Json& j, const std::string& source) {
@@ -24,6 +26,7 @@ EvalOptions eval_options_from_json(const Json& j, const std::string& source) {
       r.problem("stepper", "\"" + *s + "\" is not world or quick");
     }
   }
+  read_step_fields(r, j, o.substeps, o.servo);
   r.throw_if_problems();
   return o;
 }
@@ -79,11 +82,14 @@ EvalResult eval_result_from_json(const Json& j, const std::string& source) {
 }
 
 EvalResult evaluate_genome(const Genome& genome, const Species& species, const EvalOptions& options,
-                           double early_threshold) {
+                           double early_threshold, FlightSummary* flight) {
   const CreatureModel model = develop(genome, species);
   EvalResult r;
   r.viable = model.viable;
-  if (!model.viable) return r;
+  if (!model.viable) {
+    if (flight != nullptr) *flight = simulate_flight(model, SimOptions{});  // ends at once
+    return r;
+  }
   const FitnessParams& p = options.fitness;
   const Morphometrics& mm = model.morphometrics;
   r.morph_error = morphological_error(mm, species);
@@ -92,6 +98,8 @@ EvalResult evaluate_genome(const Genome& genome, const Species& species, const E
   SimOptions sim;
   sim.seconds = p.eval_seconds;
   sim.stepper = options.stepper;
+  sim.substeps = options.substeps;
+  sim.servo = options.servo;
   const double dt = species.time_step_s;
   const int decision_step = static_cast<int>(std::llround(p.eval_seconds * p.early_fraction / dt));
   FitnessAccumulator acc(p, mm.mass_kg, r.target_speed_m_s, dt);
@@ -110,6 +118,7 @@ EvalResult evaluate_genome(const Genome& genome, const Species& species, const E
         }
         return true;
       });
+  if (flight != nullptr) *flight = summary;
   r.end_reason = summary.end_reason;
   r.flight_time_s = acc.steps() * dt;
   r.speed_term = acc.mean_speed_term();

@@ -19,6 +19,8 @@ namespace flyer {
 struct EvalOptions {
   FitnessParams fitness;
   Stepper stepper = Stepper::kWorldStep;
+  int substeps = 0;  ///< Physics sub-steps per species step; 0: the automatic rule (substeps.h).
+  Servo servo = Servo::kExact;
 };
 
 Json eval_options_to_json(const EvalOptions& o);
@@ -49,7 +51,9 @@ EvalResult eval_result_from_json(const Json& j, const std::string& source);
 
 /// Evaluates a genome. `early_threshold`: a creature whose interim fitness after
 /// T_eval * early_fraction is below it stops there and keeps that fitness (-infinity: never).
+/// `flight`, when not null, receives the flight's summary (end altitude, sub-steps, ...).
 EvalResult evaluate_genome(const Genome& genome, const Species& species, const EvalOptions& options,
-                           double early_threshold = -std::numeric_limits<double>::infinity());
+                           double early_threshold = -std::numeric_limits<double>::infinity(),
+                           FlightSummary* flight = nullptr);
 
 }  // namespace flyer

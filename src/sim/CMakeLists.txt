@@ -17,6 +17,7 @@ add_library(flyer_model STATIC
   recording_start.cpp
   sim_options.cpp
   species.cpp
+  substeps.cpp
   viability.cpp
 )
 target_include_directories(flyer_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -38,9 +38,13 @@ FlightSummary simulate_flight(const CreatureModel& model, const SimOptions& opti
   FlightState state(model, options);
   FlightSummary summary;
   summary.v_mp_m_s = model.morphometrics.v_mp_m_s;
+  summary.substeps = state.substeps();
   const bool flying = state.body_count() > 0;
   if (recording != nullptr) {
-    *recording = start_recording(model, options);
+    // The recording says how many sub-steps were taken, not "auto".
+    SimOptions resolved = options;
+    resolved.substeps = state.substeps();
+    *recording = start_recording(model, resolved);
     for (const Impulse& imp : options.impulses) {
       const std::string detail =
           std::string(imp.kind == Impulse::Kind::kTorque ? "torque" : "force") +

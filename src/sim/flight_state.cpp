@@ -5,6 +5,7 @@
 
 #include "aero_forces.h"
 #include "ode_world.h"
+#include "substeps.h"
 
 namespace flyer {
 namespace {
@@ -60,11 +61,13 @@ Vec3 triangle_force(const BodyKinematics& body, const std::array<Vec3, 3>& v, co
 }  // namespace
 
 FlightState::FlightState(const CreatureModel& model, const SimOptions& options)
-    : dt_(model.species.time_step_s) {
+    : dt_(model.species.time_step_s), substeps_(resolve_substeps(model, options)) {
   total_steps_ = std::max(0, options.step_count(dt_));
   dof_angles_.assign(model.dofs.size(), 0.0);
   dof_torques_.assign(model.dofs.size(), 0.0);
+  abs_torque_sum_.assign(model.dofs.size(), 0.0);
   aero_forces_.assign(model.bodies.size(), Vec3::Zero());
+  substep_aero_.assign(model.bodies.size(), Vec3::Zero());
   for (const BodyModel& b : model.bodies) masses_.push_back(b.mass);
   if (!model.viable) {
     ended_ = true;
@@ -108,124 +111,160 @@ void FlightState::update_observations() {
   com_velocity_ = v / total;
 }
 
+void FlightState::end(EndReason reason, std::string detail) {
+  ended_ = true;
+  end_reason_ = reason;
+  end_detail_ = std::move(detail);
+}
+
+// Sub-step k (0-based) of the recorded step step_ + 1: motors, forces, one ODE step of dt / n.
+// Returns false when the flight ended as non-viable.
+bool FlightState::substep(const CreatureModel& model, const SimOptions& options, int k) {
+  OdeWorld& ode = *ode_;
+  const double h = physics_dt();
+  // k * h is exactly 0 for the first sub-step, so one sub-step is today's step bit for bit.
+  const double phase = (time() + k * h) / model.genome.cycle_period;
+
+  // Controllers, eq. (1): the motor's desired velocity is proportional to the angle error,
+  // d(angle)/dt = g (target - angle). Euler (the first runs) commands g (target - angle) from
+  // the step's start, an error of order g h that coarse steps turned into lift; exact (ours,
+  // the default) commands the velocity that solves the servo over the step towards the
+  // mid-step target, (1 - exp(-g h)) / h (target - angle), the same servo as h -> 0
+  // (docs/RESULTS.md, "Why coarse steps fly").
+  const double g = model.species.motor_gain_per_s;
+  const bool exact = options.servo == Servo::kExact;
+  const double servo_phase = exact ? phase + 0.5 * h / model.genome.cycle_period : phase;
+  const double servo_rate = exact ? -std::expm1(-g * h) / h : g;
+  if (k == 0 || !options.hold_motors) {
+    for (std::size_t i = 0; i < model.dofs.size(); ++i) {
+      const DofModel& dof = model.dofs[i];
+      const double target =
+          dof.limits.clamp(model.species.joint_range_rad * dof.controller.value(servo_phase));
+      if (options.motors) {
+        ode.set_motor(dof, servo_rate * (target - dof_angles_[i]), model.motor_max_torque);
+      } else {
+        ode.set_motor(dof, 0.0, 0.0);
+      }
+    }
+  }
+
+  // Aerodynamics, SPEC section 6, from the state read after the last sub-step.
+  bool ok = true;
+  const BodyKinematics& body = bodies_[0];
+  if (k == 0 || !options.hold_aero) compute_aero(model, options, ok);
+  for (std::size_t i = 0; i < aero_forces_.size(); ++i) {
+    aero_forces_[i] = k == 0 ? substep_aero_[i] : Vec3(aero_forces_[i] + substep_aero_[i]);
+  }
+
+  // Disturbances on the central body, during every sub-step of their recorded steps.
+  Vec3 impulse_force = Vec3::Zero(), impulse_torque = Vec3::Zero();
+  for (const Impulse& imp : options.impulses) {
+    if (step_ < imp.start_step || step_ >= imp.start_step + imp.steps) continue;
+    const Vec3 value = imp.body_frame ? Vec3(body.rotation * imp.value) : imp.value;
+    ok = ok && usable(value);
+    (imp.kind == Impulse::Kind::kTorque ? impulse_torque : impulse_force) += value;
+  }
+
+  if (!ok) {
+    end(EndReason::kNonviable,
+        "a force became non-finite or too large in step " + std::to_string(step_ + 1));
+    return false;
+  }
+  for (int i = 0; i < ode.body_count(); ++i) {
+    ode.add_force(i, i == 0 ? Vec3(forces_[0] + impulse_force) : forces_[i]);
+    ode.add_torque(i, i == 0 ? Vec3(torques_[0] + impulse_torque) : torques_[i]);
+  }
+
+  try {
+    ode.step(h);
+  } catch (const OdeFailure& e) {
+    // The world is in an unknown state: drop it, keep the last good observations.
+    end(EndReason::kNonviable, std::string(e.what()) + " in step " + std::to_string(step_ + 1));
+    ode_.reset();
+    return false;
+  }
+  read_bodies();
+  // The end conditions of SPEC section 7 that make a state unusable, after every sub-step.
+  double fastest = 0.0;
+  for (const BodyKinematics& b : bodies_) {
+    if (!(b.position.allFinite() && b.orientation.coeffs().allFinite() && b.velocity.allFinite() &&
+          b.angular_velocity.allFinite())) {
+      step_ += 1;
+      end(EndReason::kNonviable, "the state became non-finite at step " + std::to_string(step_));
+      return false;
+    }
+    fastest = std::max(fastest, b.velocity.squaredNorm());
+  }
+  if (fastest > options.max_speed * options.max_speed) {
+    step_ += 1;
+    end(EndReason::kNonviable, "a body exceeded " + format_number(options.max_speed) +
+                                   " m/s at step " + std::to_string(step_));
+    return false;
+  }
+  for (std::size_t i = 0; i < model.dofs.size(); ++i) {
+    dof_angles_[i] = ode.dof_angle(model.dofs[i]);
+    const double torque = ode.dof_torque(model.dofs[i]);
+    dof_torques_[i] = k == 0 ? torque : dof_torques_[i] + torque;
+    abs_torque_sum_[i] = k == 0 ? std::abs(torque) : abs_torque_sum_[i] + std::abs(torque);
+  }
+  return true;
+}
+
+void FlightState::compute_aero(const CreatureModel& model, const SimOptions& options, bool& ok) {
+  const BodyKinematics& body = bodies_[0];
+  std::fill(forces_.begin(), forces_.end(), Vec3::Zero());
+  std::fill(torques_.begin(), torques_.end(), Vec3::Zero());
+  std::fill(substep_aero_.begin(), substep_aero_.end(), Vec3::Zero());
+  if (!options.aerodynamics) return;
+  for (const MembraneModel& m : model.membranes) {
+    std::array<Vec3, 3> v;
+    for (int j = 0; j < 3; ++j) v[j] = point(m.vertices[j]);
+    const BodyKinematics& owner = bodies_[m.owner];
+    substep_aero_[m.owner] +=
+        triangle_force(owner, v, owner.rotation.col(0), -1.0, model.patches, model.wing_curves,
+                       options.wind, forces_[m.owner], torques_[m.owner], ok);
+  }
+  const Vec3 forward = body.rotation.col(0);
+  if (model.tail.present) {
+    std::array<Vec3, 3> v;
+    for (int j = 0; j < 3; ++j) v[j] = body.point(model.tail.vertices[j]);
+    substep_aero_[0] +=
+        triangle_force(body, v, forward, model.tail.area, model.patches, model.tail_curves,
+                       options.wind, forces_[0], torques_[0], ok);
+  }
+  const Vec3 drag = body_drag(body.velocity - options.wind, forward, model.genome.body_radius(),
+                              model.genome.body_length);
+  ok = ok && usable(drag);
+  forces_[0] += drag;
+  substep_aero_[0] += drag;
+}
+
 StepSample step_flight(const CreatureModel& model, const SimOptions& options, FlightState& s) {
   StepSample sample;
   sample.time = s.time();
   if (s.ended_) return sample;
-  OdeWorld& ode = *s.ode_;
-  const double dt = s.dt_;
-  const double phase = s.time() / model.genome.cycle_period;
-
-  // Controllers, eq. (1): the motor's desired velocity is proportional to the angle error.
-  for (std::size_t i = 0; i < model.dofs.size(); ++i) {
-    const DofModel& dof = model.dofs[i];
-    const double target =
-        dof.limits.clamp(model.species.joint_range_rad * dof.controller.value(phase));
-    if (options.motors) {
-      ode.set_motor(dof, model.species.motor_gain_per_s * (target - s.dof_angles_[i]),
-                    model.motor_max_torque);
-    } else {
-      ode.set_motor(dof, 0.0, 0.0);
-    }
-  }
-
-  // Aerodynamics, SPEC section 6, from the state read after the last step.
-  bool ok = true;
-  std::fill(s.forces_.begin(), s.forces_.end(), Vec3::Zero());
-  std::fill(s.torques_.begin(), s.torques_.end(), Vec3::Zero());
-  std::fill(s.aero_forces_.begin(), s.aero_forces_.end(), Vec3::Zero());
-  const BodyKinematics& body = s.bodies_[0];
-  if (options.aerodynamics) {
-    for (const MembraneModel& m : model.membranes) {
-      std::array<Vec3, 3> v;
-      for (int k = 0; k < 3; ++k) v[k] = s.point(m.vertices[k]);
-      const BodyKinematics& owner = s.bodies_[m.owner];
-      s.aero_forces_[m.owner] +=
-          triangle_force(owner, v, owner.rotation.col(0), -1.0, model.patches, model.wing_curves,
-                         options.wind, s.forces_[m.owner], s.torques_[m.owner], ok);
-    }
-    const Vec3 forward = body.rotation.col(0);
-    if (model.tail.present) {
-      std::array<Vec3, 3> v;
-      for (int k = 0; k < 3; ++k) v[k] = body.point(model.tail.vertices[k]);
-      s.aero_forces_[0] +=
-          triangle_force(body, v, forward, model.tail.area, model.patches, model.tail_curves,
-                         options.wind, s.forces_[0], s.torques_[0], ok);
-    }
-    const Vec3 drag = body_drag(body.velocity - options.wind, forward, model.genome.body_radius(),
-                                model.genome.body_length);
-    ok = ok && usable(drag);
-    s.forces_[0] += drag;
-    s.aero_forces_[0] += drag;
-  }
-
-  // Disturbances on the central body.
-  for (const Impulse& imp : options.impulses) {
-    if (s.step_ < imp.start_step || s.step_ >= imp.start_step + imp.steps) continue;
-    const Vec3 value = imp.body_frame ? Vec3(body.rotation * imp.value) : imp.value;
-    ok = ok && usable(value);
-    (imp.kind == Impulse::Kind::kTorque ? s.torques_[0] : s.forces_[0]) += value;
-  }
-
-  if (!ok) {
-    s.ended_ = true;
-    s.end_reason_ = EndReason::kNonviable;
-    s.end_detail_ = "a force became non-finite or too large in step " + std::to_string(s.step_ + 1);
-    return sample;
-  }
-  for (int i = 0; i < ode.body_count(); ++i) {
-    ode.add_force(i, s.forces_[i]);
-    ode.add_torque(i, s.torques_[i]);
-  }
-
   const Vec3 previous_velocity = s.com_velocity_;
   const Vec3 previous_omega = s.body_omega_;
-  try {
-    ode.step(dt);
-  } catch (const OdeFailure& e) {
-    // The world is in an unknown state: drop it, keep the last good observations.
-    s.ended_ = true;
-    s.end_reason_ = EndReason::kNonviable;
-    s.end_detail_ = std::string(e.what()) + " in step " + std::to_string(s.step_ + 1);
-    s.ode_.reset();
-    return sample;
+  const int n = s.substeps_;
+  for (int k = 0; k < n; ++k) {
+    if (!s.substep(model, options, k)) return sample;
   }
   s.step_ += 1;
-  s.read_bodies();
   sample.time = s.time();
-
-  // The end conditions of SPEC section 7, before anything reads a broken state.
-  double fastest = 0.0;
-  bool finite = true;
-  for (const BodyKinematics& b : s.bodies_) {
-    finite = finite && b.position.allFinite() && b.orientation.coeffs().allFinite() &&
-             b.velocity.allFinite() && b.angular_velocity.allFinite();
-    fastest = std::max(fastest, b.velocity.squaredNorm());
-  }
-  if (!finite) {
-    s.ended_ = true;
-    s.end_reason_ = EndReason::kNonviable;
-    s.end_detail_ = "the state became non-finite at step " + std::to_string(s.step_);
-    return sample;
-  }
-  if (fastest > options.max_speed * options.max_speed) {
-    s.ended_ = true;
-    s.end_reason_ = EndReason::kNonviable;
-    s.end_detail_ = "a body exceeded " + format_number(options.max_speed) + " m/s at step " +
-                    std::to_string(s.step_);
+  if (n > 1) {
+    // Means over the sub-steps: the impulse-equivalent force and torque of the recorded step.
+    for (Vec3& f : s.aero_forces_) f /= n;
+    for (double& t : s.dof_torques_) t /= n;
+    for (double& t : s.abs_torque_sum_) t /= n;
   }
 
-  for (std::size_t i = 0; i < model.dofs.size(); ++i) {
-    s.dof_angles_[i] = ode.dof_angle(model.dofs[i]);
-    s.dof_torques_[i] = ode.dof_torque(model.dofs[i]);
-    sample.torque_sum += std::abs(s.dof_torques_[i]);
-  }
+  for (double t : s.abs_torque_sum_) sample.torque_sum += t;
   s.update_observations();
   const BodyKinematics& after = s.bodies_[0];
   s.body_omega_ = after.angular_velocity;
   sample.forward_speed = s.com_velocity_.x();
-  sample.vertical_acceleration = (s.com_velocity_.z() - previous_velocity.z()) / dt;
-  sample.angular_acceleration = (s.body_omega_ - previous_omega).norm() / dt;
+  sample.vertical_acceleration = (s.com_velocity_.z() - previous_velocity.z()) / s.dt_;
+  sample.angular_acceleration = (s.body_omega_ - previous_omega).norm() / s.dt_;
 
   // Clapping: a segment's end point on the other side of the body's plane of symmetry.
   const Vec3 left_axis = after.rotation.col(1);
@@ -239,9 +278,7 @@ StepSample step_flight(const CreatureModel& model, const SimOptions& options, Fl
 
   if (!s.ended_) {
     if (after.position.z() <= 0.0) {
-      s.ended_ = true;
-      s.end_reason_ = EndReason::kCrashed;
-      s.end_detail_ = "reached the ground at step " + std::to_string(s.step_);
+      s.end(EndReason::kCrashed, "reached the ground at step " + std::to_string(s.step_));
     } else if (s.step_ >= s.total_steps_) {
       s.ended_ = true;
     }

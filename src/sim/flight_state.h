@@ -58,7 +58,11 @@ class FlightState {
 
   int step() const { return step_; }
   double time() const { return step_ * dt_; }
+  /// The recorded step (s): the species' step, one frame of a recording.
   double dt() const { return dt_; }
+  /// Physics sub-steps per recorded step (resolved: never 0) and the physics step dt / n (s).
+  int substeps() const { return substeps_; }
+  double physics_dt() const { return dt_ / substeps_; }
   int total_steps() const { return total_steps_; }
   bool ended() const { return ended_; }
   EndReason end_reason() const { return end_reason_; }
@@ -75,19 +79,24 @@ class FlightState {
   /// Whole-creature centre of mass and its velocity.
   Vec3 com() const { return com_; }
   Vec3 com_velocity() const { return com_velocity_; }
-  /// Angle from neutral of each DOF (rad) and its motor torque during the last step (N m).
+  /// Angle from neutral of each DOF (rad) and its motor torque during the last step (N m; the
+  /// mean over its sub-steps).
   const std::vector<double>& dof_angles() const { return dof_angles_; }
   const std::vector<double>& dof_torques() const { return dof_torques_; }
-  /// Aerodynamic force on each body during the last step (N).
+  /// Aerodynamic force on each body during the last step (N; the mean over its sub-steps).
   const std::vector<Vec3>& aero_forces() const { return aero_forces_; }
 
  private:
   friend StepSample step_flight(const CreatureModel&, const SimOptions&, FlightState&);
   void read_bodies();
   void update_observations();
+  bool substep(const CreatureModel& model, const SimOptions& options, int k);
+  void compute_aero(const CreatureModel& model, const SimOptions& options, bool& ok);
+  void end(EndReason reason, std::string detail);
 
   std::unique_ptr<OdeWorld> ode_;
   double dt_;
+  int substeps_ = 1;
   int step_ = 0;
   int total_steps_ = 0;
   bool ended_ = false;
@@ -103,11 +112,17 @@ class FlightState {
   std::vector<double> dof_angles_;
   std::vector<double> dof_torques_;
   std::vector<Vec3> aero_forces_;
+  std::vector<Vec3> substep_aero_;      // this sub-step's aerodynamic force per body (N)
+  std::vector<double> abs_torque_sum_;  // per DOF, sum over sub-steps of |torque| (N m)
 };
 
-/// Advances the flight by one step of the species' dt: controllers set the motors, the
-/// aerodynamics of SPEC section 6 and any impulses apply their forces, ODE steps, and the end
-/// conditions of SPEC section 7 are checked. A flight that has ended is left as it is.
+/// Advances the flight by one recorded step of the species' dt, taken as substeps() physics
+/// steps of dt / n: in each, controllers set the motors, the aerodynamics of SPEC section 6 and
+/// any impulses apply their forces, and ODE steps. The end conditions of SPEC section 7 are
+/// checked after the recorded step (non-finite states after every sub-step). The sample's
+/// accelerations are taken over the whole recorded step and its torque sum is the sub-steps'
+/// mean, so fitness is measured the same way whatever n is. A flight that has ended is left as
+/// it is.
 StepSample step_flight(const CreatureModel& model, const SimOptions& options, FlightState& state);
 
 }  // namespace flyer

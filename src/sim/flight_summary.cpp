@@ -37,6 +37,8 @@ Json flight_summary_to_json(const FlightSummary& s) {
   j["altitude_min_m"] = s.altitude_min_m;
   j["distance_m"] = s.distance_m;
   j["clapped"] = s.clapped;
+  // Omitted for one sub-step, so one-sub-step recordings keep their bytes (see SimOptions).
+  if (s.substeps != 1) j["substeps"] = s.substeps;
   return j;
 }
 
@@ -60,6 +62,10 @@ FlightSummary flight_summary_from_json(const Json& j, const std::string& source)
   s.altitude_min_m = r.number(j, "", "altitude_min_m").value_or(0.0);
   s.distance_m = r.number(j, "", "distance_m").value_or(0.0);
   if (const Json* c = r.member(j, "", "clapped"); c && c->is_boolean()) s.clapped = c->get<bool>();
+  if (j.is_object() && j.contains("substeps")) {
+    s.substeps = static_cast<int>(r.integer(j, "", "substeps").value_or(1));
+    if (s.substeps < 1) r.problem("substeps", "expected a whole number of at least 1");
+  }
   r.throw_if_problems();
   return s;
 }

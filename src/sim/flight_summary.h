@@ -32,6 +32,7 @@ struct FlightSummary {
   double altitude_min_m = 0.0;    ///< Lowest along the way.
   double distance_m = 0.0;        ///< Forward distance covered (m).
   bool clapped = false;           ///< The wings crossed the plane of symmetry at some step.
+  int substeps = 1;               ///< Physics sub-steps per recorded step it was flown with.
 };
 
 /// The summary as JSON (the object `flyer simulate --json` prints).

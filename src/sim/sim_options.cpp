@@ -44,6 +44,40 @@ bool boolean(FieldReader& r, const Json& obj, const std::string& key) {
 
 }  // namespace
 
+void put_step_fields(Json& j, int substeps, Servo servo) {
+  // Written only when not the first runs' values, so that a flight at one sub-step with the
+  // Euler servo is stored exactly as before sub-steps existed; a file without the keys was
+  // flown (or evolved) that way.
+  if (substeps != 1) j["substeps"] = substeps == 0 ? Json("auto") : Json(substeps);
+  if (servo != Servo::kEuler) j["servo"] = "exact";
+}
+
+void read_step_fields(FieldReader& r, const Json& j, int& substeps, Servo& servo) {
+  substeps = 1;
+  servo = Servo::kEuler;
+  if (!j.is_object()) return;
+  if (j.contains("substeps")) {
+    const Json& v = j["substeps"];
+    const auto n = v.is_string() ? std::nullopt : r.integer(j, "", "substeps");
+    if (v.is_string() && v.get<std::string>() == "auto") {
+      substeps = 0;
+    } else if (n && *n >= 1 && *n <= kMaxSubsteps) {
+      substeps = static_cast<int>(*n);
+    } else if (v.is_string() || n) {
+      r.problem("substeps",
+                "expected \"auto\" or a whole number from 1 to " + std::to_string(kMaxSubsteps));
+    }
+  }
+  if (j.contains("servo")) {
+    const auto name = r.string(j, "", "servo");
+    if (name && *name == "exact") {
+      servo = Servo::kExact;
+    } else if (name && *name != "euler") {
+      r.problem("servo", "\"" + *name + "\" is not exact or euler");
+    }
+  }
+}
+
 Json sim_options_to_json(const SimOptions& o) {
   Json j;
   j["seconds"] = o.seconds;
@@ -65,6 +99,9 @@ Json sim_options_to_json(const SimOptions& o) {
   }
   j["impulses"] = imps;
   j["max_speed"] = o.max_speed;
+  put_step_fields(j, o.substeps, o.servo);
+  if (o.hold_aero) j["hold_aero"] = true;
+  if (o.hold_motors) j["hold_motors"] = true;
   return j;
 }
 
@@ -104,6 +141,12 @@ SimOptions sim_options_from_json(const Json& j, const std::string& source) {
     }
   }
   o.max_speed = r.number_in(j, "", "max_speed", {0.0, 1e12}).value_or(1000.0);
+  read_step_fields(r, j, o.substeps, o.servo);
+  for (const char* key : {"hold_aero", "hold_motors"}) {
+    if (j.is_object() && j.contains(key)) {
+      (std::string(key) == "hold_aero" ? o.hold_aero : o.hold_motors) = boolean(r, j, key);
+    }
+  }
   r.throw_if_problems();
   return o;
 }

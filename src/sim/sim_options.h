@@ -18,6 +18,12 @@ enum class Stepper {
   kQuickStep,  ///< dWorldQuickStep: iterative; faster, but reorders constraints randomly.
 };
 
+/// How the joint servo of SPEC section 5 is integrated over a physics step.
+enum class Servo {
+  kExact,  ///< Ours, the default: the servo's exact solution towards the mid-step target.
+  kEuler,  ///< The first runs': the angle error at the step's start times the gain.
+};
+
 /// An external torque or force on the central body during a range of steps.
 struct Impulse {
   enum class Kind { kTorque, kForce };
@@ -27,6 +33,9 @@ struct Impulse {
   Vec3 value = Vec3::Zero();  ///< N m (torque) or N (force).
   bool body_frame = true;     ///< In the body's frame (f, l, u) rather than the world frame.
 };
+
+/// The most physics sub-steps per recorded step a user may ask for.
+inline constexpr int kMaxSubsteps = 1000;
 
 /// Options of a flight.
 struct SimOptions {
@@ -41,6 +50,15 @@ struct SimOptions {
   std::optional<double> start_speed;     ///< Overrides V_mp as the launch speed (m/s).
   std::vector<Impulse> impulses;
   double max_speed = 1000.0;  ///< A body faster than this ends the flight (m/s).
+  /// Physics sub-steps per recorded (species) step: 0 is the automatic rule of substeps.h,
+  /// 1..kMaxSubsteps a fixed count. Recordings keep one frame per species step whatever it is.
+  int substeps = 0;
+  Servo servo = Servo::kExact;
+  /// For the convergence study only (bench/probe_substeps, docs/RESULTS.md): keep the
+  /// aerodynamic forces, or the motor commands, of a recorded step's first sub-step for all of
+  /// its sub-steps, to see which explicit term the coarse step gets wrong.
+  bool hold_aero = false;
+  bool hold_motors = false;
 
   /// The number of steps for `seconds` at step size `dt`.
   int step_count(double dt) const;
@@ -50,6 +68,11 @@ struct SimOptions {
 Json sim_options_to_json(const SimOptions& options);
 /// Options from JSON written by sim_options_to_json; throws InputError naming `source`.
 SimOptions sim_options_from_json(const Json& json, const std::string& source);
+
+/// The "substeps" ("auto" for 0) and "servo" members of an options object, shared by flight
+/// and evaluation options: written only when not 1 and euler, read back as those when absent.
+void put_step_fields(Json& j, int substeps, Servo servo);
+void read_step_fields(FieldReader& r, const Json& j, int& substeps, Servo& servo);
 
 /// Parses "torque|force:STEP:COUNT:X,Y,Z[:world|body]" (the --impulse option).
 Impulse parse_impulse(const std::string& text);

@@ -5,6 +5,7 @@ add_executable(flyer
   cmd_batch_render.cpp
   cmd_best.cpp
   cmd_coefficients.cpp
+  cmd_converge.cpp
   cmd_disturb.cpp
   cmd_evolve.cpp
   cmd_export.cpp

@@ -83,7 +83,33 @@ void add_sim_options(cxxopts::Options& options) {
       "impulse", "torque|force:STEP:COUNT:X,Y,Z[:body|world] on the central body (repeatable)",
       cxxopts::value<std::vector<std::string>>())(
       "altitude", "Launch altitude (m); default eq. (14)", cxxopts::value<double>())(
-      "speed", "Launch speed (m/s); default V_mp", cxxopts::value<double>());
+      "speed", "Launch speed (m/s); default V_mp", cxxopts::value<double>())(
+      "substeps",
+      "Physics sub-steps per species step: auto (the converged default) or 1 to 1000 "
+      "(1 is the bare species step)",
+      cxxopts::value<std::string>()->default_value("auto"))(
+      "servo",
+      "Joint servo integration: exact (the default) or euler (the first runs', for comparison)",
+      cxxopts::value<std::string>()->default_value("exact"));
+}
+
+Servo parse_servo(const std::string& text) {
+  if (text == "exact") return Servo::kExact;
+  if (text == "euler") return Servo::kEuler;
+  throw InputError("--servo: \"" + text + "\" is not exact or euler");
+}
+
+int parse_substeps(const std::string& text) {
+  if (text == "auto") return 0;
+  const InputError error("--substeps: \"" + text + "\" is out of range: expected auto or 1 to " +
+                         std::to_string(kMaxSubsteps));
+  if (text.empty() || text.size() > 4 ||
+      text.find_first_not_of("0123456789") != std::string::npos) {
+    throw error;
+  }
+  const int n = std::stoi(text);
+  if (n < 1 || n > kMaxSubsteps) throw error;
+  return n;
 }
 
 SimOptions sim_options_from(const cxxopts::ParseResult& r) {
@@ -97,6 +123,8 @@ SimOptions sim_options_from(const cxxopts::ParseResult& r) {
   o.gravity = r.count("no-gravity") == 0;
   o.aerodynamics = r.count("no-aero") == 0;
   o.motors = r.count("no-motors") == 0;
+  o.substeps = parse_substeps(r["substeps"].as<std::string>());
+  o.servo = parse_servo(r["servo"].as<std::string>());
   if (r.count("wind")) o.wind = parse_vec3(r["wind"].as<std::string>(), "--wind");
   if (r.count("impulse")) {
     for (const auto& text : r["impulse"].as<std::vector<std::string>>()) {

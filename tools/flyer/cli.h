@@ -55,6 +55,11 @@ void add_sim_options(cxxopts::Options& options);
 /// Builds SimOptions from them; `seconds` is set by the caller.
 SimOptions sim_options_from(const cxxopts::ParseResult& result);
 
+/// The value of --substeps: 0 for "auto", else 1 to kMaxSubsteps; InputError otherwise.
+int parse_substeps(const std::string& text);
+/// The value of --servo: exact or euler; InputError otherwise.
+Servo parse_servo(const std::string& text);
+
 /// Writes `text` to `path` atomically, or to standard output when `path` is "-".
 void write_output(const std::string& path, const std::string& text);
 

@@ -94,6 +94,10 @@ int run_evolve(int argc, char** argv) {
       cxxopts::value<std::string>()->default_value("evaluation"))(
       "stepper", "ODE stepper: world or quick",
       cxxopts::value<std::string>()->default_value("world"))(
+      "substeps", "Physics sub-steps per species step: auto (the converged default) or 1 to 1000",
+      cxxopts::value<std::string>()->default_value("auto"))(
+      "servo", "Joint servo integration: exact (the default) or euler (the first runs')",
+      cxxopts::value<std::string>()->default_value("exact"))(
       "evaluator", "Where evaluations run: threads, or mpi (under mpirun or srun)",
       cxxopts::value<std::string>()->default_value("threads"))("out", "New run directory",
                                                                cxxopts::value<std::string>())(
@@ -162,8 +166,9 @@ int evolve_with(const cxxopts::ParseResult& r, Evaluator& evaluator, int threads
   Progress progress;
   const bool resume = r.count("resume") > 0;
   if (resume) {
-    for (const char* k : {"species", "population", "grid", "eval-seconds", "seed", "matings",
-                          "morph-penalty", "target", "fitness-mean", "stepper", "out"}) {
+    for (const char* k :
+         {"species", "population", "grid", "eval-seconds", "seed", "matings", "morph-penalty",
+          "target", "fitness-mean", "stepper", "substeps", "servo", "out"}) {
       // --evaluator may change on resume, like --threads.
       if (r.count(k)) {
         throw InputError(std::string("--") + k +
@@ -237,6 +242,8 @@ int evolve_with(const cxxopts::ParseResult& r, Evaluator& evaluator, int threads
     if (stepper != "world" && stepper != "quick")
       throw InputError("--stepper: \"" + stepper + "\" is not world or quick");
     c.eval.stepper = stepper == "quick" ? Stepper::kQuickStep : Stepper::kWorldStep;
+    c.eval.substeps = parse_substeps(r["substeps"].as<std::string>());
+    c.eval.servo = parse_servo(r["servo"].as<std::string>());
     dir = r["out"].as<std::string>();
     config_file = {{"format", "flyer-run-config"},
                    {"version", 1},
@@ -246,6 +253,7 @@ int evolve_with(const cxxopts::ParseResult& r, Evaluator& evaluator, int threads
                    {"grid", std::to_string(w) + "x" + std::to_string(h)},
                    {"generations", c.generations},
                    {"eval_seconds", c.eval.fitness.eval_seconds},
+                   {"substeps", c.eval.substeps == 0 ? Json("auto") : Json(c.eval.substeps)},
                    {"seed", c.seed},
                    {"threads", threads},
                    {"evaluator", evaluator.describe()},

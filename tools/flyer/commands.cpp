@@ -9,6 +9,7 @@ const std::vector<Command>& commands() {
       {"validate", "check genome files", run_validate},
       {"info", "morphometrics of a genome", run_info},
       {"simulate", "simulate and record a flight", run_simulate},
+      {"converge", "check that flights do not depend on the time step", run_converge},
       {"export", "write a recording's trajectories as CSV", run_export},
       {"power-curve", "minimum-power and maximum-range speeds", run_power_curve},
       {"coefficients", "lift and drag coefficient curves", run_coefficients},

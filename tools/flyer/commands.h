@@ -7,6 +7,7 @@ int run_validate(int argc, char** argv);
 int run_info(int argc, char** argv);
 int run_coefficients(int argc, char** argv);
 int run_simulate(int argc, char** argv);
+int run_converge(int argc, char** argv);
 int run_export(int argc, char** argv);
 int run_power_curve(int argc, char** argv);
 int run_evolve(int argc, char** argv);

@@ -1,0 +1,133 @@
+#include "convergence.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <thread>
+
+#include "development.h"
+#include "substeps.h"
+
+namespace flyer {
+namespace {
+
+std::string describe(const char* what, double a, double b, const char* unit, double allowed,
+                     bool relative) {
+  char text[200];
+  if (relative) {
+    const double scale = std::max(std::abs(a), std::abs(b));
+    std::snprintf(text, sizeof text, "%s %.4g vs %.4g%s (%.1f%% > %.0f%%)", what, a, b, unit,
+                  scale > 0 ? 100.0 * std::abs(a - b) / scale : 0.0, 100.0 * allowed);
+  } else {
+    std::snprintf(text, sizeof text, "%s %.4g vs %.4g%s (%.3g > %.3g%s)", what, a, b, unit,
+                  std::abs(a - b), allowed, unit);
+  }
+  return text;
+}
+
+bool within(double a, double b, double relative) {
+  return std::abs(a - b) <= relative * std::max(std::abs(a), std::abs(b));
+}
+
+}  // namespace
+
+ConvergenceFlight fly_for_convergence(const Genome& genome, const Species& species, double seconds,
+                                      int substeps, const EvalOptions& how) {
+  EvalOptions o = how;
+  o.fitness.eval_seconds = seconds;
+  ConvergenceFlight out;
+  out.substeps = substeps > 0 ? substeps : resolve_substeps(develop(genome, species), SimOptions{});
+  // Early termination never applies here (the threshold below is -infinity).
+  o.substeps = out.substeps;
+  out.eval = evaluate_genome(genome, species, o, -INFINITY, &out.flight);
+  return out;
+}
+
+std::vector<std::string> convergence_differences(const ConvergenceFlight& a,
+                                                 const ConvergenceFlight& b,
+                                                 const ConvergenceTolerance& tol) {
+  std::vector<std::string> out;
+  const FlightSummary& fa = a.flight;
+  const FlightSummary& fb = b.flight;
+  if (fa.end_reason != fb.end_reason) {
+    out.push_back(std::string("ends ") + end_reason_name(fa.end_reason) + " vs " +
+                  end_reason_name(fb.end_reason));
+  } else if (fa.end_reason != EndReason::kCompleted &&
+             !within(fa.flight_time_s, fb.flight_time_s, tol.flight_time)) {
+    out.push_back(
+        describe("flight time", fa.flight_time_s, fb.flight_time_s, " s", tol.flight_time, true));
+  }
+  if (fa.steps == 0 && fb.steps == 0) return out;  // neither flew: nothing more to compare
+  if (!within(fa.mean_speed_m_s, fb.mean_speed_m_s, tol.mean_speed)) {
+    out.push_back(
+        describe("mean speed", fa.mean_speed_m_s, fb.mean_speed_m_s, " m/s", tol.mean_speed, true));
+  }
+  const double change = std::max(std::abs(fa.altitude_end_m - fa.altitude_start_m),
+                                 std::abs(fb.altitude_end_m - fb.altitude_start_m));
+  const double allowed = std::max(tol.altitude_m, tol.altitude_change * change);
+  if (!(std::abs(fa.altitude_end_m - fb.altitude_end_m) <= allowed)) {
+    out.push_back(
+        describe("end altitude", fa.altitude_end_m, fb.altitude_end_m, " m", allowed, false));
+  }
+  if (!within(a.eval.fitness, b.eval.fitness, tol.fitness)) {
+    out.push_back(describe("fitness", a.eval.fitness, b.eval.fitness, "", tol.fitness, true));
+  }
+  return out;
+}
+
+ConvergenceCheck check_convergence(const Genome& genome, const Species& species, double seconds,
+                                   int substeps, const EvalOptions& how) {
+  ConvergenceCheck c;
+  c.flights.push_back(fly_for_convergence(genome, species, seconds, substeps, how));
+  const int n = c.flights[0].substeps;
+  c.flights.push_back(fly_for_convergence(genome, species, seconds, 2 * n, how));
+  c.flights.push_back(fly_for_convergence(genome, species, seconds, 4 * n, how));
+  c.differences = convergence_differences(c.flights[0], c.flights[1]);
+  c.fine_differences = convergence_differences(c.flights[1], c.flights[2]);
+  return c;
+}
+
+std::vector<ConvergenceCheck> check_convergence(const std::vector<Genome>& genomes,
+                                                const std::vector<Species>& species, double seconds,
+                                                int substeps, int threads, const EvalOptions& how) {
+  std::vector<ConvergenceCheck> out(genomes.size());
+  std::vector<int> base(genomes.size());
+  for (std::size_t g = 0; g < genomes.size(); ++g) {
+    out[g].flights.resize(3);
+    base[g] =
+        substeps > 0 ? substeps : resolve_substeps(develop(genomes[g], species[g]), SimOptions{});
+  }
+  // Tasks in decreasing cost (4n first), so the slowest flights do not start last.
+  std::vector<std::pair<std::size_t, int>> tasks;
+  for (int k = 2; k >= 0; --k) {
+    for (std::size_t g = 0; g < genomes.size(); ++g) tasks.push_back({g, k});
+  }
+  std::atomic<std::size_t> next{0};
+  std::vector<std::exception_ptr> errors(tasks.size());
+  auto work = [&] {
+    for (std::size_t t; (t = next++) < tasks.size();) {
+      const auto [g, k] = tasks[t];
+      try {
+        out[g].flights[k] = fly_for_convergence(genomes[g], species[g], seconds, base[g] << k, how);
+      } catch (...) {
+        errors[t] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int i = 1; i < std::max(1, threads); ++i) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+  for (ConvergenceCheck& c : out) {
+    c.differences = convergence_differences(c.flights[0], c.flights[1]);
+    c.fine_differences = convergence_differences(c.flights[1], c.flights[2]);
+  }
+  return out;
+}
+
+}  // namespace flyer

@@ -1,0 +1,62 @@
+// The convergence test of SPEC section 7: a flight counts only if flying it again with twice
+// the physics sub-steps changes nothing that matters.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "evaluation.h"
+#include "flight_summary.h"
+#include "genome.h"
+#include "species.h"
+
+namespace flyer {
+
+/// The tolerances of the criterion (SPEC section 7; the convergence issue).
+struct ConvergenceTolerance {
+  double flight_time = 0.05;      ///< Relative, when both crash (or both end non-viable).
+  double mean_speed = 0.02;       ///< Relative.
+  double altitude_m = 2.5;        ///< End altitude: at least this many metres ...
+  double altitude_change = 0.20;  ///< ... or this fraction of the altitude change, if larger.
+  double fitness = 0.02;          ///< Relative, eq. (12)-(13).
+};
+
+/// One flight of the test.
+struct ConvergenceFlight {
+  int substeps = 1;
+  FlightSummary flight;
+  EvalResult eval;  ///< Fitness over the flight (T_eval = its length, no early termination).
+};
+
+/// Flies `genome` for `seconds` with `substeps` (0: the automatic rule) and evaluates it
+/// with `how` (its stepper and servo; T_eval is `seconds`).
+ConvergenceFlight fly_for_convergence(const Genome& genome, const Species& species, double seconds,
+                                      int substeps, const EvalOptions& how = {});
+
+/// Whether `fine` (more sub-steps) confirms `coarse`: empty when it does, else one phrase per
+/// quantity that differs, e.g. "mean speed 11.2 vs 10.1 m/s (10% > 2%)".
+std::vector<std::string> convergence_differences(const ConvergenceFlight& coarse,
+                                                 const ConvergenceFlight& fine,
+                                                 const ConvergenceTolerance& tol = {});
+
+/// The test as `flyer converge` runs it: the flight at its sub-steps, at twice and four times
+/// them. Converged when the first two agree (SPEC section 7); `fine_differences` says whether
+/// the second and third agree too.
+struct ConvergenceCheck {
+  std::vector<ConvergenceFlight> flights;     ///< n, 2n, 4n.
+  std::vector<std::string> differences;       ///< n against 2n; empty: converged.
+  std::vector<std::string> fine_differences;  ///< 2n against 4n.
+  bool converged() const { return differences.empty(); }
+};
+
+ConvergenceCheck check_convergence(const Genome& genome, const Species& species, double seconds,
+                                   int substeps, const EvalOptions& how = {});
+
+/// check_convergence for several genomes, their 3 flights each spread over `threads` threads
+/// (the results do not depend on the count).
+std::vector<ConvergenceCheck> check_convergence(const std::vector<Genome>& genomes,
+                                                const std::vector<Species>& species, double seconds,
+                                                int substeps, int threads,
+                                                const EvalOptions& how = {});
+
+}  // namespace flyer

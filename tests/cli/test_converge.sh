@@ -1,0 +1,44 @@
+# flyer converge: the convergence test of SPEC section 7 from the command line, and
+# --substeps on the commands that fly.
+source "$(dirname "$0")/lib.sh"
+
+# The shipped H1 of the first runs flies 45 s only at the bare species step: at one sub-step
+# (and the first runs' Euler servo) it is a coarse-step artefact, not converged (exit 3).
+expect_status 3 "$FLYER" converge "$GENOMES/coarse_step_H1.json" --substeps 1 --servo euler \
+  --seconds 45
+grep -q "NOT converged at 1 sub-steps" out.txt || fail "no verdict: $(cat out.txt)"
+grep -q "ends completed vs crashed" out.txt || fail "no reason: $(cat out.txt)"
+# With the default sub-steps the same genome converges (it crashes, the same way each time).
+expect_status 0 "$FLYER" converge "$GENOMES/coarse_step_H1.json" --seconds 45 --json
+$PY - <<'PY' || fail "converge --json: $(cat out.txt)"
+import json
+[c] = json.load(open("out.txt"))
+assert c["converged"] and c["differences"] == [], c
+n = c["substeps"]
+assert [f["substeps"] for f in c["flights"]] == [n, 2 * n, 4 * n], c["flights"]
+assert n > 1, n
+assert all(f["end_reason"] == "crashed" for f in c["flights"]), c["flights"]
+PY
+
+# simulate --json says how many sub-steps the flight took; a recording keeps one frame per
+# species step whatever that count.
+expect_status 0 "$FLYER" simulate "$CREATURES/medium/M1.json" --seconds 1 --substeps 3 \
+  --out m1.rec --json
+$PY -c "import json; j = json.load(open('out.txt')); assert j['substeps'] == 3, j" ||
+  fail "simulate --json substeps: $(cat out.txt)"
+expect_status 0 "$FLYER" export m1.rec --csv m1.csv
+[ "$(($(wc -l <m1.csv) - 1))" -eq 101 ] || fail "expected 101 frames, got $(wc -l <m1.csv) lines"
+
+# Bad --substeps: one line naming the option and its range, exit 2, no output file.
+for bad in 0 -1 abc 1001 2.5 ""; do
+  expect_one_line_error "$FLYER" simulate "$CREATURES/medium/M1.json" --substeps "$bad" --out x.rec
+  grep -q -- "--substeps" err.txt || fail "message does not name --substeps: $(cat err.txt)"
+  grep -q "1 to 1000" err.txt || fail "message does not give the range: $(cat err.txt)"
+  [ ! -e x.rec ] || fail "a recording was written for --substeps $bad"
+  expect_one_line_error "$FLYER" converge "$CREATURES/medium/M1.json" --substeps "$bad"
+  expect_one_line_error "$FLYER" evolve --species medium --population 25 --generations 1 \
+    --substeps "$bad" --out run_$RANDOM
+done
+[ -z "$(ls -d run_* 2>/dev/null)" ] || fail "evolve left a run directory for bad --substeps"
+expect_one_line_error "$FLYER" converge "$CREATURES/medium/M1.json" --servo midpoint
+echo "converge: ok"

@@ -1,0 +1,227 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "convergence.h"
+#include "development.h"
+#include "error.h"
+#include "flight.h"
+#include "genome_io.h"
+#include "hash.h"
+#include "recording.h"
+#include "substeps.h"
+#include "test_helpers.h"
+
+namespace flyer {
+namespace {
+
+using test::shipped_creature;
+
+std::string read_bytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(Substeps, RecordingKeepsOneFramePerSpeciesStep) {
+  const CreatureModel m = shipped_creature("medium", "flapper");
+  SimOptions o;
+  o.seconds = 2.0;
+  o.substeps = 3;
+  FlightRecording r;
+  const FlightSummary s = simulate_flight(m, o, &r);
+  ASSERT_EQ(s.end_reason, EndReason::kCompleted);
+  EXPECT_EQ(s.substeps, 3);
+  EXPECT_EQ(s.steps, 200);
+  ASSERT_EQ(r.frame_count(), 201);
+  EXPECT_DOUBLE_EQ(r.time_step_s, 0.01);
+  for (int k = 0; k < r.frame_count(); ++k) EXPECT_DOUBLE_EQ(r.time[k], k * 0.01) << k;
+  EXPECT_EQ(r.options["substeps"], 3);
+  // The count survives the file.
+  const FlightRecording back = decode_recording(encode_recording(r), "memory");
+  EXPECT_EQ(back.summary.substeps, 3);
+  EXPECT_EQ(sim_options_from_json(back.options, "memory").substeps, 3);
+}
+
+TEST(Substeps, AutomaticCountIsStoredResolved) {
+  const CreatureModel m = shipped_creature("medium", "flapper");
+  SimOptions o;  // substeps = 0: the automatic rule
+  o.seconds = 0.1;
+  FlightRecording r;
+  const FlightSummary s = simulate_flight(m, o, &r);
+  EXPECT_EQ(s.substeps, substep_needs(m).substeps);
+  EXPECT_GT(s.substeps, 1);
+  EXPECT_EQ(r.options["substeps"], s.substeps);
+}
+
+// tests/data/pre_substeps_heavy_flapper.rec was written by the flyer before sub-steps
+// existed (`flyer simulate assets/creatures/heavy/flapper.json --seconds 2 --impulse
+// torque:20:5:0,30,0`): one sub-step with its Euler servo must give those bytes exactly.
+TEST(Substeps, OneSubstepWithEulerServoReproducesThePreSubstepRecording) {
+  const CreatureModel m = shipped_creature("heavy", "flapper");
+  SimOptions o;
+  o.seconds = 2.0;
+  o.substeps = 1;
+  o.servo = Servo::kEuler;
+  o.impulses.push_back(parse_impulse("torque:20:5:0,30,0"));
+  FlightRecording r;
+  simulate_flight(m, o, &r);
+  const std::string expected = read_bytes(test::data_path("pre_substeps_heavy_flapper.rec"));
+  ASSERT_FALSE(expected.empty());
+  const std::string actual = encode_recording(r);
+  EXPECT_EQ(actual.size(), expected.size());
+  EXPECT_TRUE(actual == expected) << "fnv1a " << fnv1a(actual) << " vs " << fnv1a(expected);
+}
+
+TEST(Substeps, SubstepsChangeTheFlightButNotItsFrames) {
+  const CreatureModel m = shipped_creature("small", "flapper");
+  SimOptions one, four;
+  one.seconds = four.seconds = 1.0;
+  one.substeps = 1;
+  four.substeps = 4;
+  FlightRecording a, b;
+  simulate_flight(m, one, &a);
+  simulate_flight(m, four, &b);
+  ASSERT_EQ(a.frame_count(), b.frame_count());
+  EXPECT_EQ(a.time, b.time);
+  EXPECT_NE(a.com, b.com);  // the physics step is smaller, so the trajectory differs
+}
+
+TEST(Substeps, AutomaticRuleKeepsEachBound) {
+  for (const char* species : {"small", "medium", "heavy"}) {
+    for (const char* name : {"glider", "flapper"}) {
+      const CreatureModel m = shipped_creature(species, name);
+      const SubstepNeeds n = substep_needs(m);
+      const double h = m.species.time_step_s / n.substeps;
+      SCOPED_TRACE(std::string(species) + " " + name + ": " + std::to_string(n.substeps));
+      EXPECT_GE(n.steps_per_wingbeat * n.substeps, kMinPhysicsStepsPerWingbeat - 1e-9);
+      EXPECT_LE(h, kMaxStepPerTimeConstant * n.aero_time_constant_s + 1e-12);
+      EXPECT_LE(n.max_joint_rate_rad_s * h, kMaxJointTurnPerStep + 1e-12);
+      // The smallest count that does: one fewer breaks a bound.
+      if (n.substeps > 1) {
+        const double h1 = m.species.time_step_s / (n.substeps - 1);
+        EXPECT_TRUE(n.steps_per_wingbeat * (n.substeps - 1) < kMinPhysicsStepsPerWingbeat ||
+                    h1 > kMaxStepPerTimeConstant * n.aero_time_constant_s ||
+                    n.max_joint_rate_rad_s * h1 > kMaxJointTurnPerStep);
+      }
+    }
+  }
+}
+
+TEST(Substeps, JointRateIsThePeakOfEquationOne) {
+  // One DOF with points (1, 0) and (-1, 0.5) over a 0.5 s cycle: U = cos(2 pi t / T), whose
+  // peak rate is 2 pi / T in units of the joint range.
+  Genome g = test::sample_genome();
+  for (auto& s : g.segments) {
+    s.joint = JointType::kDihedral;
+    s.sweep.clear();
+    s.dihedral = {{0.0, 0.0}};
+  }
+  g.segments[0].dihedral = {{1.0, 0.0}, {-1.0, 0.5}};
+  g.cycle_period = 0.5;
+  const CreatureModel m = develop(g, load_species("medium"));
+  ASSERT_TRUE(m.viable);
+  EXPECT_NEAR(substep_needs(m).max_joint_rate_rad_s, 2 * kPi / 0.5 * (kPi / 2), 1e-9);
+}
+
+TEST(Substeps, FourThreadsGiveTheBytesOfOne) {
+  const CreatureModel m = shipped_creature("small", "flapper");
+  auto bytes = [](const CreatureModel& c) {
+    SimOptions o;
+    o.seconds = 0.5;
+    o.substeps = 5;
+    FlightRecording r;
+    simulate_flight(c, o, &r);
+    return fnv1a(encode_recording(r));
+  };
+  const std::uint64_t alone = bytes(m);
+  std::vector<std::uint64_t> hashes(4);
+  std::vector<std::thread> threads;
+  for (int i = 0; i < 4; ++i) {
+    threads.emplace_back([&, i] { hashes[i] = bytes(develop(m.genome, m.species)); });
+  }
+  for (auto& t : threads) t.join();
+  for (auto h : hashes) EXPECT_EQ(h, alone);
+}
+
+TEST(SimOptionsJson, SubstepsAndServoRoundTripAndOldFilesMeanOneEulerStep) {
+  SimOptions o;
+  o.substeps = 7;
+  SimOptions back = sim_options_from_json(sim_options_to_json(o), "t");
+  EXPECT_EQ(back.substeps, 7);
+  EXPECT_EQ(back.servo, Servo::kExact);
+  o.substeps = 0;
+  EXPECT_EQ(sim_options_to_json(o)["substeps"], "auto");
+  EXPECT_EQ(sim_options_from_json(sim_options_to_json(o), "t").substeps, 0);
+  Json old = sim_options_to_json(SimOptions{});
+  old.erase("substeps");
+  old.erase("servo");
+  back = sim_options_from_json(old, "t");
+  EXPECT_EQ(back.substeps, 1);
+  EXPECT_EQ(back.servo, Servo::kEuler);
+  Json bad = sim_options_to_json(SimOptions{});
+  bad["substeps"] = 0;
+  EXPECT_THROW(sim_options_from_json(bad, "t"), InputError);
+  bad["substeps"] = 1001;
+  EXPECT_THROW(sim_options_from_json(bad, "t"), InputError);
+}
+
+ConvergenceFlight synthetic(EndReason end, double time, double speed, double z0, double z1,
+                            double fitness) {
+  ConvergenceFlight f;
+  f.flight.end_reason = end;
+  f.flight.flight_time_s = time;
+  f.flight.steps = static_cast<int>(time * 100);
+  f.flight.mean_speed_m_s = speed;
+  f.flight.altitude_start_m = z0;
+  f.flight.altitude_end_m = z1;
+  f.eval.fitness = fitness;
+  return f;
+}
+
+TEST(Convergence, CriterionNamesEachQuantityOutsideItsTolerance) {
+  const auto c = EndReason::kCompleted, x = EndReason::kCrashed;
+  const ConvergenceFlight base = synthetic(c, 45, 10.0, 20.0, 10.0, 1.0);
+  EXPECT_TRUE(convergence_differences(base, base).empty());
+  // Inside every tolerance: speed 1.9%, altitude 2.4 m (the 2.5 m floor), fitness 1.9%.
+  EXPECT_TRUE(convergence_differences(base, synthetic(c, 45, 10.19, 20.0, 12.4, 0.981)).empty());
+  auto one = [&](const ConvergenceFlight& other) {
+    const auto d = convergence_differences(base, other);
+    return d.size() == 1 ? d[0] : "(" + std::to_string(d.size()) + " differences)";
+  };
+  EXPECT_EQ(one(synthetic(x, 45, 10.0, 20.0, 10.0, 1.0)).rfind("ends completed vs crashed", 0), 0u);
+  EXPECT_EQ(one(synthetic(c, 45, 10.3, 20.0, 10.0, 1.0)).rfind("mean speed", 0), 0u);
+  EXPECT_EQ(one(synthetic(c, 45, 10.0, 20.0, 12.6, 1.0)).rfind("end altitude", 0), 0u);
+  EXPECT_EQ(one(synthetic(c, 45, 10.0, 20.0, 10.0, 0.97)).rfind("fitness", 0), 0u);
+  // A large altitude change widens the altitude tolerance to 20% of it.
+  const ConvergenceFlight climb = synthetic(c, 45, 10.0, 20.0, 70.0, 1.0);
+  EXPECT_TRUE(convergence_differences(climb, synthetic(c, 45, 10.0, 20.0, 60.5, 1.0)).empty());
+  EXPECT_FALSE(convergence_differences(climb, synthetic(c, 45, 10.0, 20.0, 59.0, 1.0)).empty());
+  // Two crashes agree within 5% of flight time, not beyond.
+  const ConvergenceFlight crash = synthetic(x, 10.0, 10.0, 20.0, 0.0, 0.5);
+  EXPECT_TRUE(convergence_differences(crash, synthetic(x, 10.4, 10.0, 20.0, 0.0, 0.5)).empty());
+  EXPECT_EQ(convergence_differences(crash, synthetic(x, 10.6, 10.0, 20.0, 0.0, 0.5))[0].rfind(
+                "flight time", 0),
+            0u);
+}
+
+TEST(Convergence, CoarseStepArtefactIsCaughtAndTheDefaultConverges) {
+  const Genome g = read_genome_file(test::data_path("genomes/coarse_step_H1.json"));
+  const Species heavy = load_species("heavy");
+  EvalOptions euler;
+  euler.servo = Servo::kEuler;
+  const ConvergenceCheck coarse = check_convergence(g, heavy, 45.0, 1, euler);
+  EXPECT_FALSE(coarse.converged());
+  EXPECT_EQ(coarse.flights[0].flight.end_reason, EndReason::kCompleted);
+  EXPECT_EQ(coarse.flights[1].flight.end_reason, EndReason::kCrashed);
+  const ConvergenceCheck fine = check_convergence(g, heavy, 45.0, 0);
+  EXPECT_TRUE(fine.converged()) << fine.differences.front();
+  EXPECT_EQ(fine.flights[1].substeps, 2 * fine.flights[0].substeps);
+}
+
+}  // namespace
+}  // namespace flyer
