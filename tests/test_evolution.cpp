@@ -182,3 +182,31 @@ TEST(Evolution, AShortRealRunImproves) {
 
 }  // namespace
 }  // namespace flyer
+
+namespace flyer {
+namespace {
+
+TEST(Evolution, TheBestNeverDecreasesWithDistinctNeighbourPicks) {
+  EvolutionConfig c;
+  c.species = load_species("medium");
+  c.width = c.height = 5;
+  c.generations = 40;
+  c.seed = 81;
+  c.matings = 25;  // many matings per cell: the best is often among a mating's picks
+  c.eval.fitness.eval_seconds = 0.5;
+  // (The first runs' independent picks lose the best only when all three land on it, rare
+  // enough that this seed does not show it: Selection.TheBestNeighbourIsNeverReplacedByDistinct
+  // Picks is the test that fails with them.)
+  const EvolutionState s = [&] {
+    ThreadPoolEvaluator evaluator(2);
+    EvolutionState st = start_evolution(c, evaluator);
+    while (st.generation < c.generations) run_generation(st, evaluator);
+    return st;
+  }();
+  for (std::size_t g = 1; g < s.stats.size(); ++g) {
+    EXPECT_GE(s.stats[g].best_fitness, s.stats[g - 1].best_fitness) << "generation " << g;
+  }
+}
+
+}  // namespace
+}  // namespace flyer

@@ -143,3 +143,61 @@ TEST(Evaluation, MorphologicalPenaltyStopsShrinkingWings) {
 
 }  // namespace
 }  // namespace flyer
+
+namespace flyer {
+namespace {
+
+// A hand-made trace: every step of a 40 s evaluation gives the same sample, good or poor.
+bool trace_stops(const StepSample& sample, double threshold, int* steps_flown) {
+  FitnessParams p;
+  p.eval_seconds = 40.0;
+  const double dt = 0.01;
+  FitnessAccumulator acc(p, 1.0, 10.0, dt);
+  const int decision = static_cast<int>(std::llround(p.eval_seconds * p.early_fraction / dt));
+  const int total = static_cast<int>(std::llround(p.eval_seconds / dt));
+  for (int step = 1; step <= total; ++step) {
+    acc.add(sample);
+    if (step == decision && stops_early(acc, step * dt, 0.0, threshold, p)) {
+      *steps_flown = step;
+      return true;
+    }
+  }
+  *steps_flown = total;
+  return false;
+}
+
+TEST(EarlyTermination, AHandMadeTraceUnderTheThresholdStopsAtAQuarter) {
+  StepSample poor;  // slow, jerky, wasteful: every term of eq. (13) small
+  poor.forward_speed = 0.5;
+  poor.vertical_acceleration = -40.0;
+  poor.angular_acceleration = 200.0;
+  poor.torque_sum = 500.0;
+  StepSample good;  // at V_mp, level, calm
+  good.forward_speed = 10.0;
+  // A population whose median penalty-free creature scored 1.4: threshold 0.28.
+  FitnessParams p;
+  const double threshold = early_threshold({1.4, 1.4, 1.5, -0.3, 1.2}, {0, 0, 0, 0.6, 0}, p);
+  EXPECT_DOUBLE_EQ(threshold, 0.2 * 1.4);
+  int flown = 0;
+  EXPECT_TRUE(trace_stops(poor, threshold, &flown));
+  EXPECT_EQ(flown, 1000);  // a quarter of 4000 steps
+  EXPECT_FALSE(trace_stops(good, threshold, &flown));
+  EXPECT_EQ(flown, 4000);
+}
+
+TEST(EarlyTermination, ThresholdIsPositiveWithPenalisedCreatures) {
+  FitnessParams p;
+  const std::vector<double> fitness = {-2.5, 0.3, 0.8, 1.1, -0.4};
+  const std::vector<double> morph = {2.6, 0.0, 0.0, 0.0, 0.5};
+  EXPECT_DOUBLE_EQ(early_threshold(fitness, morph, p), 0.2 * 0.8);
+  // The SPEC's words: a fifth of the least, negative here, so nothing would ever stop.
+  p.early_reference = EarlyReference::kLeast;
+  EXPECT_LT(early_threshold(fitness, morph, p), 0.0);
+  // Nobody without a penalty, or a reference that is not positive: no early termination.
+  p.early_reference = EarlyReference::kPenaltyFreePercentile;
+  EXPECT_EQ(early_threshold({-1.0, -2.0}, {1.0, 2.0}, p), -INFINITY);
+  EXPECT_EQ(early_threshold({0.0, -2.0}, {0.0, 2.0}, p), -INFINITY);
+}
+
+}  // namespace
+}  // namespace flyer

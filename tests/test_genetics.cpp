@@ -176,3 +176,41 @@ TEST(Random, StateRoundTripsAndStreamsAreReproducible) {
 
 }  // namespace
 }  // namespace flyer
+
+namespace flyer {
+namespace {
+
+TEST(Selection, DistinctNeighbourPicksNeverUseACellTwice) {
+  const Grid grid(5, 5);
+  std::vector<double> fitness(grid.size());
+  for (int c = 0; c < grid.size(); ++c) fitness[c] = 0.01 * c;
+  const int best = grid.size() - 1;
+  Random rng(4242);
+  int repeats_independent = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const MatingCells m = draw_mating(grid, fitness, best, rng, true);
+    ASSERT_NE(m.parent2, m.replaced) << "draw " << k;
+    ASSERT_NE(m.parent1, m.parent2);
+    ASSERT_NE(m.parent1, m.replaced);
+    const MatingCells i = draw_mating(grid, fitness, best, rng, false);
+    repeats_independent += i.parent2 == i.replaced;
+  }
+  // Independent picks (the first runs') do land three times on one cell: what the fix removes.
+  EXPECT_GT(repeats_independent, 0);
+}
+
+TEST(Selection, TheBestNeighbourIsNeverReplacedByDistinctPicks) {
+  // The best cell of the grid, inside parent 1's neighbourhood, is the best of any three
+  // distinct picks there, so it can be parent 2 but never the replaced worst.
+  const Grid grid(6, 6);
+  std::vector<double> fitness(grid.size(), 0.5);
+  const int best = 7;
+  fitness[best] = 2.0;
+  Random rng(7);
+  for (int k = 0; k < 20000; ++k) {
+    EXPECT_NE(draw_mating(grid, fitness, best, rng, true).replaced, best) << "draw " << k;
+  }
+}
+
+}  // namespace
+}  // namespace flyer

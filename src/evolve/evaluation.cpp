@@ -108,13 +108,10 @@ EvalResult evaluate_genome(const Genome& genome, const Species& species, const E
       simulate_flight(model, sim, nullptr, [&](const FlightState& state, const StepSample& sample) {
         acc.add(sample);
         mean_speed_sum += sample.forward_speed;
-        if (state.step() == decision_step && !state.ended()) {
-          const double interim =
-              total_fitness(acc.flight_fitness(state.time()), acc.clapped(), r.morph_error, p);
-          if (interim < early_threshold) {
-            r.early_terminated = true;
-            return false;
-          }
+        if (state.step() == decision_step && !state.ended() &&
+            stops_early(acc, state.time(), r.morph_error, early_threshold, p)) {
+          r.early_terminated = true;
+          return false;
         }
         return true;
       });

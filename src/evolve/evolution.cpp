@@ -129,8 +129,9 @@ void run_generation(EvolutionState& s, Evaluator& evaluator, const EvalProgress&
   const Grid grid(cfg.width, cfg.height);
   const std::vector<double> fitness = fitness_of(s.cells);
   const int best = best_cell(fitness);
-  const double least = *std::min_element(fitness.begin(), fitness.end());
-  const double threshold = least * cfg.eval.fitness.early_ratio;
+  std::vector<double> morph;
+  for (const Individual& c : s.cells) morph.push_back(c.result.morph_error);
+  const double threshold = early_threshold(fitness, morph, cfg.eval.fitness);
 
   // Draw every mating and child first, from the run's stream, in order.
   struct Mating {
@@ -143,7 +144,7 @@ void run_generation(EvolutionState& s, Evaluator& evaluator, const EvalProgress&
   std::vector<EvalTask> tasks;
   int nonviable = 0;
   for (int k = 0; k < cfg.matings_per_generation(); ++k) {
-    const MatingCells mc = draw_mating(grid, fitness, best, s.rng);
+    const MatingCells mc = draw_mating(grid, fitness, best, s.rng, cfg.distinct_neighbours);
     const Individual& p1 = s.cells[mc.parent1];
     const Individual& p2 = s.cells[mc.parent2];
     Genome child = s.rng.chance(0.5) ? crossover(p1.genome, p2.genome, cfg.species, s.rng)
@@ -198,7 +199,8 @@ Json evolution_config_to_json(const EvolutionConfig& c) {
           {"seed", c.seed},
           {"matings_per_generation", c.matings_per_generation()},
           {"eval", eval_options_to_json(c.eval)},
-          {"hall_of_fame_size", c.hall_of_fame_size}};
+          {"hall_of_fame_size", c.hall_of_fame_size},
+          {"distinct_neighbours", c.distinct_neighbours}};
 }
 
 EvolutionConfig evolution_config_from_json(const Json& j, const std::string& source) {
@@ -213,6 +215,13 @@ EvolutionConfig evolution_config_from_json(const Json& j, const std::string& sou
   c.matings = static_cast<int>(r.integer(j, "", "matings_per_generation").value_or(0));
   c.hall_of_fame_size = static_cast<int>(r.integer(j, "", "hall_of_fame_size").value_or(20));
   const Json* eval = r.object(j, "", "eval");
+  // Runs made before this was a choice drew the neighbour picks independently.
+  c.distinct_neighbours = false;
+  if (j.is_object() && j.contains("distinct_neighbours")) {
+    const Json& d = j["distinct_neighbours"];
+    if (!d.is_boolean()) r.problem("distinct_neighbours", "expected true or false");
+    c.distinct_neighbours = d.is_boolean() && d.get<bool>();
+  }
   if (c.width < 5 || c.height < 5) r.problem("width", "the grid must be at least 5 x 5");
   r.throw_if_problems();
   c.seed = seed->get<std::uint64_t>();

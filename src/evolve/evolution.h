@@ -25,6 +25,9 @@ struct EvolutionConfig {
   int matings = 0;  ///< Per generation; 0 means population / 2 (ours).
   EvalOptions eval;
   int hall_of_fame_size = 20;
+  /// Ours, the default: a mating's three neighbour picks are three different cells, so the
+  /// best individual cannot be replaced by its own child (all three picks landing on it).
+  bool distinct_neighbours = true;
 
   int population() const { return width * height; }
   int matings_per_generation() const { return matings > 0 ? matings : population() / 2; }

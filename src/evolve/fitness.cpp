@@ -19,7 +19,10 @@ Json fitness_params_to_json(const FitnessParams& p) {
           {"target", p.target == TargetSpeed::kMinimumPower ? "vmp" : "vobs"},
           {"mean_over", p.mean_over == FitnessMean::kFlownSteps ? "flown" : "evaluation"},
           {"early_fraction", p.early_fraction},
-          {"early_ratio", p.early_ratio}};
+          {"early_ratio", p.early_ratio},
+          {"early_reference",
+           p.early_reference == EarlyReference::kLeast ? "least" : "penalty_free_percentile"},
+          {"early_percentile", p.early_percentile}};
 }
 
 FitnessParams fitness_params_from_json(const Json& j, const std::string& source) {
@@ -37,6 +40,19 @@ FitnessParams fitness_params_from_json(const Json& j, const std::string& source)
   get("morph_penalty", p.morph_penalty, {0, 1e6});
   get("early_fraction", p.early_fraction, {0, 1});
   get("early_ratio", p.early_ratio, {0, 1e6});
+  // Runs made before the reference was a choice used the SPEC's least fitness.
+  p.early_reference = EarlyReference::kLeast;
+  if (j.is_object() && j.contains("early_reference")) {
+    const auto e = r.string(j, "", "early_reference");
+    if (e && *e == "penalty_free_percentile") {
+      p.early_reference = EarlyReference::kPenaltyFreePercentile;
+    } else if (e && *e != "least") {
+      r.problem("early_reference", "\"" + *e + "\" is not least or penalty_free_percentile");
+    }
+  }
+  if (j.is_object() && j.contains("early_percentile")) {
+    get("early_percentile", p.early_percentile, {0, 1});
+  }
   if (auto t = r.string(j, "", "target")) {
     if (*t == "vobs") {
       p.target = TargetSpeed::kObserved;
@@ -88,6 +104,34 @@ double FitnessAccumulator::flight_fitness(double flight_time) const {
                            : std::max(1.0, std::round(p_.eval_seconds / dt_));
   const double f = steps_ > 0 ? sum / steps : 0.0;
   return p_.kb * flight_time / p_.eval_seconds + (2.0 - p_.kb) * f / ksum;
+}
+
+double early_threshold(const std::vector<double>& fitness, const std::vector<double>& morph_error,
+                       const FitnessParams& params) {
+  constexpr double kNever = -INFINITY;
+  if (fitness.empty()) return kNever;
+  double reference = 0.0;
+  if (params.early_reference == EarlyReference::kLeast) {
+    reference = *std::min_element(fitness.begin(), fitness.end());
+    // The SPEC's rule as written, also when the least is negative (then nothing stops).
+    return reference * params.early_ratio;
+  }
+  std::vector<double> clean;
+  for (std::size_t i = 0; i < fitness.size(); ++i) {
+    if (morph_error[i] == 0.0) clean.push_back(fitness[i]);
+  }
+  if (clean.empty()) return kNever;
+  std::sort(clean.begin(), clean.end());
+  const auto k = static_cast<std::size_t>(
+      std::floor(params.early_percentile * static_cast<double>(clean.size() - 1)));
+  reference = clean[k];
+  return reference > 0.0 ? reference * params.early_ratio : kNever;
+}
+
+bool stops_early(const FitnessAccumulator& acc, double time_s, double morph_error, double threshold,
+                 const FitnessParams& p) {
+  const double interim = total_fitness(acc.flight_fitness(time_s), acc.clapped(), morph_error, p);
+  return interim < threshold;
 }
 
 double total_fitness(double flight_fitness, bool clapped, double morph_error,

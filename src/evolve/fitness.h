@@ -1,6 +1,8 @@
 // The fitness of SPEC section 9, eqs. (12) and (13), accumulated step by step.
 #pragma once
 
+#include <vector>
+
 #include "creature_model.h"
 #include "flight_state.h"
 #include "json_fields.h"
@@ -18,6 +20,14 @@ enum class FitnessMean {
                      ///< the SPEC's choice rewards short dives (docs/RESULTS.md).
 };
 
+/// What early termination compares the interim fitness against (SPEC section 9).
+enum class EarlyReference {
+  kLeast,  ///< The previous generation's least fitness (the SPEC's words). With morphological
+           ///< penalties the least is negative, so the threshold is too and nothing stops.
+  kPenaltyFreePercentile,  ///< Ours, the default: a percentile of the fitness of the previous
+                           ///< generation's creatures without a morphological penalty.
+};
+
 /// Weights and constants of the fitness.
 struct FitnessParams {
   double eval_seconds = 45.0;  ///< T_eval (s); ours: 45.
@@ -31,7 +41,9 @@ struct FitnessParams {
   FitnessMean mean_over = FitnessMean::kEvaluationSteps;
   double early_fraction = 0.25;  ///< Early termination is decided after this fraction of T_eval.
   double early_ratio =
-      0.2;  ///< ... against this fraction of the previous generation's least fitness.
+      0.2;  ///< ... against this fraction of the previous generation's reference fitness.
+  EarlyReference early_reference = EarlyReference::kPenaltyFreePercentile;
+  double early_percentile = 0.5;  ///< For kPenaltyFreePercentile: 0.5 is the median.
 };
 
 /// Json of FitnessParams (every field) and back; throws InputError naming `source`.
@@ -84,6 +96,17 @@ class FitnessAccumulator {
   double speed_ = 0, equilibrium_ = 0, moment_ = 0, torque_ = 0, ratio_ = 0;
   bool clapped_ = false;
 };
+
+/// The early-termination threshold for a generation bred from a population whose fitness and
+/// morphological errors are given: early_ratio times the reference of `params`. -infinity
+/// (nothing stops) when the reference is not positive or there is no penalty-free creature.
+double early_threshold(const std::vector<double>& fitness, const std::vector<double>& morph_error,
+                       const FitnessParams& params);
+
+/// Whether a flight stops early (SPEC section 9): at the decision step T_eval * early_fraction,
+/// a flight still going whose interim total fitness is under `threshold`.
+bool stops_early(const FitnessAccumulator& acc, double time_s, double morph_error, double threshold,
+                 const FitnessParams& params);
 
 /// The total: the flight part, halved when the wings clapped, plus the negative
 /// morphological penalty (halving a negative score would reward it, so it is not halved).

@@ -41,8 +41,8 @@ int best_cell(const std::vector<double>& fitness) {
   return best;
 }
 
-MatingCells draw_mating(const Grid& grid, const std::vector<double>& fitness, int best,
-                        Random& rng) {
+MatingCells draw_mating(const Grid& grid, const std::vector<double>& fitness, int best, Random& rng,
+                        bool distinct) {
   auto better = [&](int a, int b) {  // a fitter than b
     return fitness[a] > fitness[b] || (fitness[a] == fitness[b] && a < b);
   };
@@ -53,7 +53,15 @@ MatingCells draw_mating(const Grid& grid, const std::vector<double>& fitness, in
     if (better(c, m.parent1)) m.parent1 = c;
   }
   int picks[3];
-  for (int& p : picks) p = pick_neighbour(grid, m.parent1, best, rng);
+  for (int i = 0; i < 3; ++i) {
+    // Either ring holds at least 8 cells, so a redraw ends.
+    bool repeated = false;
+    do {
+      picks[i] = pick_neighbour(grid, m.parent1, best, rng);
+      repeated = false;
+      for (int j = 0; j < i; ++j) repeated = repeated || picks[j] == picks[i];
+    } while (distinct && repeated);
+  }
   m.parent2 = m.replaced = picks[0];
   for (int p : {picks[1], picks[2]}) {
     if (better(p, m.parent2)) m.parent2 = p;

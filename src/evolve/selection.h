@@ -32,8 +32,9 @@ struct MatingCells {
 
 /// Draws a mating. `fitness[c]` is the fitness of cell c; ties go to the lower cell index for
 /// the best and the higher for the worst, so draws are deterministic.
-MatingCells draw_mating(const Grid& grid, const std::vector<double>& fitness, int best,
-                        Random& rng);
+/// With `distinct`, a neighbour pick that repeats an earlier one of the mating is drawn again.
+MatingCells draw_mating(const Grid& grid, const std::vector<double>& fitness, int best, Random& rng,
+                        bool distinct = true);
 
 /// The cell of the fittest individual (the lowest index among equals).
 int best_cell(const std::vector<double>& fitness);

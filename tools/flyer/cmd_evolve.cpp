@@ -98,6 +98,17 @@ int run_evolve(int argc, char** argv) {
       cxxopts::value<std::string>()->default_value("auto"))(
       "servo", "Joint servo integration: exact (the default) or euler (the first runs')",
       cxxopts::value<std::string>()->default_value("exact"))(
+      "neighbour-picks",
+      "A mating's three neighbour picks: distinct cells (the default) or independent (the "
+      "first runs', where the best could be replaced by its own child)",
+      cxxopts::value<std::string>()->default_value("distinct"))(
+      "early-reference",
+      "Early termination compares against early-ratio times: percentile (of the previous "
+      "generation's creatures without a morphological penalty; the default) or least (its "
+      "least fitness, the SPEC's words, negative once a creature is penalised)",
+      cxxopts::value<std::string>()->default_value("percentile"))(
+      "early-percentile", "The percentile for --early-reference percentile (0-1)",
+      cxxopts::value<double>()->default_value("0.5"))(
       "evaluator", "Where evaluations run: threads, or mpi (under mpirun or srun)",
       cxxopts::value<std::string>()->default_value("threads"))("out", "New run directory",
                                                                cxxopts::value<std::string>())(
@@ -166,9 +177,9 @@ int evolve_with(const cxxopts::ParseResult& r, Evaluator& evaluator, int threads
   Progress progress;
   const bool resume = r.count("resume") > 0;
   if (resume) {
-    for (const char* k :
-         {"species", "population", "grid", "eval-seconds", "seed", "matings", "morph-penalty",
-          "target", "fitness-mean", "stepper", "substeps", "servo", "out"}) {
+    for (const char* k : {"species", "population", "grid", "eval-seconds", "seed", "matings",
+                          "morph-penalty", "target", "fitness-mean", "stepper", "substeps", "servo",
+                          "neighbour-picks", "early-reference", "early-percentile", "out"}) {
       // --evaluator may change on resume, like --threads.
       if (r.count(k)) {
         throw InputError(std::string("--") + k +
@@ -244,6 +255,19 @@ int evolve_with(const cxxopts::ParseResult& r, Evaluator& evaluator, int threads
     c.eval.stepper = stepper == "quick" ? Stepper::kQuickStep : Stepper::kWorldStep;
     c.eval.substeps = parse_substeps(r["substeps"].as<std::string>());
     c.eval.servo = parse_servo(r["servo"].as<std::string>());
+    const std::string picks = r["neighbour-picks"].as<std::string>();
+    if (picks != "distinct" && picks != "independent") {
+      throw InputError("--neighbour-picks: \"" + picks + "\" is not distinct or independent");
+    }
+    c.distinct_neighbours = picks == "distinct";
+    const std::string early = r["early-reference"].as<std::string>();
+    if (early != "percentile" && early != "least") {
+      throw InputError("--early-reference: \"" + early + "\" is not percentile or least");
+    }
+    c.eval.fitness.early_reference =
+        early == "least" ? EarlyReference::kLeast : EarlyReference::kPenaltyFreePercentile;
+    c.eval.fitness.early_percentile = r["early-percentile"].as<double>();
+    require_range("early-percentile", c.eval.fitness.early_percentile, 0, 1);
     dir = r["out"].as<std::string>();
     config_file = {{"format", "flyer-run-config"},
                    {"version", 1},
