@@ -30,3 +30,8 @@ target_compile_options(probe_substeps PRIVATE ${FLYER_WARNINGS})
 add_executable(convergence_study convergence_study.cpp)
 target_link_libraries(convergence_study PRIVATE flyer_evolve)
 target_compile_options(convergence_study PRIVATE ${FLYER_WARNINGS})
+
+# The cost of converged flights against the bare step (docs/PERFORMANCE.md).
+add_executable(bench_substeps bench_substeps.cpp)
+target_link_libraries(bench_substeps PRIVATE flyer_evolve)
+target_compile_options(bench_substeps PRIVATE ${FLYER_WARNINGS})

@@ -40,6 +40,8 @@ void full_step(benchmark::State& state, const std::string& species, const std::s
   }
   state.counters["bodies"] = static_cast<double>(m.bodies.size());
   state.counters["dofs"] = static_cast<double>(m.dofs.size());
+  // One iteration is a recorded step of this many physics steps (the automatic rule).
+  state.counters["substeps"] = static_cast<double>(flight->substeps());
 }
 
 void bare_step(benchmark::State& state, const std::string& species, const std::string& name) {
