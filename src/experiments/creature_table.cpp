@@ -9,7 +9,7 @@
 namespace flyer {
 
 CreatureRow measure_creature(const Genome& genome, const Species& species, const std::string& name,
-                             double seconds, FlightRecording* recording) {
+                             double seconds, FlightRecording* recording, int substeps) {
   const CreatureModel m = develop(genome, species);
   if (!m.viable) throw InputError(name + ": not viable: " + m.problems.front());
   CreatureRow row;
@@ -18,6 +18,7 @@ CreatureRow measure_creature(const Genome& genome, const Species& species, const
   row.morphometrics = m.morphometrics;
   SimOptions o;
   o.seconds = seconds;
+  o.substeps = substeps;
   FlightRecording local;
   FlightRecording& r = recording != nullptr ? *recording : local;
   row.flight = simulate_flight(m, o, &r);

@@ -25,10 +25,11 @@ struct CreatureRow {
   std::optional<StrouhalResult> strouhal;  ///< Missing when the flight was too short.
 };
 
-/// Develops the genome, flies it for `seconds` and measures it. With `recording`, the flight
-/// is kept there.
+/// Develops the genome, flies it for `seconds` at `substeps` (0: the automatic rule) and
+/// measures it. With `recording`, the flight is kept there.
 CreatureRow measure_creature(const Genome& genome, const Species& species, const std::string& name,
-                             double seconds = 45.0, FlightRecording* recording = nullptr);
+                             double seconds = 45.0, FlightRecording* recording = nullptr,
+                             int substeps = 0);
 
 /// CSV with the columns of both tables: name, species, mass_kg, wing_area_m2, half_span_m,
 /// wing_loading_g_cm2, aspect_ratio, frequency_hz, average_speed_m_s, v_mp_m_s, then

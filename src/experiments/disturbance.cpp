@@ -66,6 +66,7 @@ DisturbanceResult run_disturbance(const CreatureModel& model, const DisturbanceS
   const int start = static_cast<int>(std::lround(spec.settle_s / dt));
   SimOptions o;
   o.gravity = spec.gravity;
+  o.substeps = spec.substeps;
   o.seconds = (start + spec.after_steps) * dt;
   simulate_flight(model, o, &out.undisturbed);
   o.impulses.push_back({Impulse::Kind::kTorque, start, spec.steps, disturbance_torque(spec), true});

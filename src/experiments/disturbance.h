@@ -20,6 +20,7 @@ struct DisturbanceSpec {
   double settle_s = 2.0;   ///< Steady flight before the impulse (s).
   int after_steps = 2000;  ///< Steps recorded after the impulse starts.
   bool gravity = true;
+  int substeps = 0;  ///< Physics sub-steps per step (0: the automatic rule).
 };
 
 /// One profile row: the disturbed and the undisturbed flight at the same step.

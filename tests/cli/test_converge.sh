@@ -36,9 +36,23 @@ for bad in 0 -1 abc 1001 2.5 ""; do
   grep -q "1 to 1000" err.txt || fail "message does not give the range: $(cat err.txt)"
   [ ! -e x.rec ] || fail "a recording was written for --substeps $bad"
   expect_one_line_error "$FLYER" converge "$CREATURES/medium/M1.json" --substeps "$bad"
+  expect_one_line_error "$FLYER" disturb "$CREATURES/medium/M1.json" --pitch up --substeps "$bad" \
+    --out d
+  expect_one_line_error "$FLYER" table nowhere --substeps "$bad"
+  expect_one_line_error "$FLYER" figures --runs nowhere --out f --substeps "$bad"
+  expect_one_line_error "$FLYER" batch-render --runs nowhere --out b --substeps "$bad"
+  expect_one_line_error "$FLYER" strouhal "$CREATURES/medium/M1.json" --substeps "$bad"
   expect_one_line_error "$FLYER" evolve --species medium --population 25 --generations 1 \
     --substeps "$bad" --out run_$RANDOM
 done
 [ -z "$(ls -d run_* 2>/dev/null)" ] || fail "evolve left a run directory for bad --substeps"
 expect_one_line_error "$FLYER" converge "$CREATURES/medium/M1.json" --servo midpoint
+
+# disturb flies its two flights at the sub-steps asked for.
+for n in 1 2; do
+  expect_status 0 "$FLYER" disturb "$CREATURES/medium/M1.json" --pitch up --settle 0.5 \
+    --after-steps 50 --no-render --substeps $n --out dist$n
+done
+cmp -s dist1/pitch_up_10Nm/profile.csv dist2/pitch_up_10Nm/profile.csv &&
+  fail "disturb --substeps 2 gave the profile of --substeps 1"
 echo "converge: ok"

@@ -83,14 +83,24 @@ void add_sim_options(cxxopts::Options& options) {
       "impulse", "torque|force:STEP:COUNT:X,Y,Z[:body|world] on the central body (repeatable)",
       cxxopts::value<std::vector<std::string>>())(
       "altitude", "Launch altitude (m); default eq. (14)", cxxopts::value<double>())(
-      "speed", "Launch speed (m/s); default V_mp", cxxopts::value<double>())(
-      "substeps",
-      "Physics sub-steps per species step: auto (the converged default) or 1 to 1000 "
-      "(1 is the bare species step)",
-      cxxopts::value<std::string>()->default_value("auto"))(
+      "speed", "Launch speed (m/s); default V_mp", cxxopts::value<double>());
+  add_substeps_option(options, "Flight");
+  options.add_options("Flight")(
       "servo",
       "Joint servo integration: exact (the default) or euler (the first runs', for comparison)",
       cxxopts::value<std::string>()->default_value("exact"));
+}
+
+void add_substeps_option(cxxopts::Options& options, const std::string& group) {
+  options.add_options(group)(
+      "substeps",
+      "Physics sub-steps per species step: auto (the converged default) or 1 to 1000 "
+      "(1 is the bare species step)",
+      cxxopts::value<std::string>()->default_value("auto"));
+}
+
+int substeps_from(const cxxopts::ParseResult& r) {
+  return parse_substeps(r["substeps"].as<std::string>());
 }
 
 Servo parse_servo(const std::string& text) {
@@ -123,7 +133,7 @@ SimOptions sim_options_from(const cxxopts::ParseResult& r) {
   o.gravity = r.count("no-gravity") == 0;
   o.aerodynamics = r.count("no-aero") == 0;
   o.motors = r.count("no-motors") == 0;
-  o.substeps = parse_substeps(r["substeps"].as<std::string>());
+  o.substeps = substeps_from(r);
   o.servo = parse_servo(r["servo"].as<std::string>());
   if (r.count("wind")) o.wind = parse_vec3(r["wind"].as<std::string>(), "--wind");
   if (r.count("impulse")) {

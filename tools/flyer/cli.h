@@ -55,6 +55,12 @@ void add_sim_options(cxxopts::Options& options);
 /// Builds SimOptions from them; `seconds` is set by the caller.
 SimOptions sim_options_from(const cxxopts::ParseResult& result);
 
+/// Adds --substeps (auto or 1-1000) to `options` in `group`: the one definition of the option,
+/// for commands that fly creatures without the other flight options.
+void add_substeps_option(cxxopts::Options& options, const std::string& group = "");
+/// --substeps of `result`: 0 for auto; InputError out of range.
+int substeps_from(const cxxopts::ParseResult& result);
+
 /// The value of --substeps: 0 for "auto", else 1 to kMaxSubsteps; InputError otherwise.
 int parse_substeps(const std::string& text);
 /// The value of --servo: exact or euler; InputError otherwise.

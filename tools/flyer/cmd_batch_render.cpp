@@ -163,7 +163,9 @@ int run_batch_render(int argc, char** argv) {
       "camera", "Camera of every movie", cxxopts::value<std::string>()->default_value("chase"))(
       "shard", "Render only shard K of N", cxxopts::value<std::string>())(
       "merge-index", "Merge the shard indexes in this folder", cxxopts::value<std::string>());
+  add_substeps_option(options);
   const auto r = parse(options, argc, argv);
+  const int substeps = substeps_from(r);
   std::vector<std::string> runs;
   if (r.count("runs")) runs = r["runs"].as<std::vector<std::string>>();
   for (const auto& extra : positionals(r, 0, 100, "run directories")) runs.push_back(extra);
@@ -233,8 +235,10 @@ int run_batch_render(int argc, char** argv) {
   }
 
   char settings[256];
-  std::snprintf(settings, sizeof settings, "%dx%d %s %.6g s, flyer %s", ro.width, ro.height,
-                camera_mode_name(ro.camera), ro.seconds, FLYER_VERSION);
+  // The flight's physics is part of the stamp: other sub-steps re-render.
+  std::snprintf(settings, sizeof settings, "%dx%d %s %.6g s, substeps %s, flyer %s", ro.width,
+                ro.height, camera_mode_name(ro.camera), ro.seconds,
+                substeps == 0 ? "auto" : std::to_string(substeps).c_str(), FLYER_VERSION);
   std::vector<std::vector<std::string>> rows(mine.size());
   std::atomic<std::size_t> next{0}, done{0}, skipped{0};
   std::mutex mutex;
@@ -265,7 +269,8 @@ int run_batch_render(int argc, char** argv) {
         }
         if (!fresh) {
           FlightRecording rec;
-          const CreatureRow m = measure_creature(it.genome, it.species, it.name, 45.0, &rec);
+          const CreatureRow m =
+              measure_creature(it.genome, it.species, it.name, 45.0, &rec, substeps);
           RenderOptions o = ro;
           o.seconds = std::min(ro.seconds, rec.time.back());
           render_movie(rec, o, movie, {});

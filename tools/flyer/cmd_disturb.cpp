@@ -59,6 +59,7 @@ int run_disturb(int argc, char** argv) {
       "width", "Movie width", cxxopts::value<int>()->default_value("960"))(
       "height", "Movie height", cxxopts::value<int>()->default_value("540"))(
       "out", "Output folder", cxxopts::value<std::string>());
+  add_substeps_option(options);
   const auto r = parse(options, argc, argv);
   const auto args = positionals(r, 1, 1, "GENOME (a genome file)");
   if (!r.count("out")) throw InputError("--out: required (a folder for the results)");
@@ -81,6 +82,7 @@ int run_disturb(int argc, char** argv) {
   }
   require_range("steps", base.steps, 1, 1e6);
   base.gravity = r.count("no-gravity") == 0;
+  base.substeps = substeps_from(r);
   base.settle_s = r["settle"].as<double>();
   require_range("settle", base.settle_s, 0, 1e4);
   base.after_steps = r["after-steps"].as<int>();

@@ -103,7 +103,9 @@ int run_figures(int argc, char** argv) {
       cxxopts::value<std::vector<std::string>>())("out", "Folder for the figures",
                                                   cxxopts::value<std::string>())(
       "top", "Creatures per run in tables and line-ups", cxxopts::value<int>()->default_value("4"));
+  add_substeps_option(options);
   const auto r = parse(options, argc, argv);
+  const int substeps = substeps_from(r);
   std::vector<std::string> runs;
   if (r.count("runs")) runs = r["runs"].as<std::vector<std::string>>();
   for (const auto& extra : positionals(r, 0, 100, "run directories")) runs.push_back(extra);
@@ -204,7 +206,8 @@ int run_figures(int argc, char** argv) {
   }
   // Figs. 11 and 23: measured speeds and Strouhal numbers of the best creatures.
   std::vector<CreatureRow> rows;
-  for (const auto& c : best) rows.push_back(measure_creature(c.genome, c.species, c.name));
+  for (const auto& c : best)
+    rows.push_back(measure_creature(c.genome, c.species, c.name, 45.0, nullptr, substeps));
   write_csv(data / "creatures.csv", creature_table_csv(rows));
   std::filesystem::copy_file(asset_dir() / "data" / "birds_pennycuick.csv", data / "birds.csv",
                              std::filesystem::copy_options::overwrite_existing, ec);
@@ -249,6 +252,7 @@ int run_figures(int argc, char** argv) {
   // never fails for a poor flyer.
   auto settle_for = [&](bool gravity) {
     SimOptions o;
+    o.substeps = substeps;
     o.gravity = gravity;
     o.seconds = 2.5;
     const double flown = simulate_flight(subject_model, o).flight_time_s;
@@ -257,6 +261,7 @@ int run_figures(int argc, char** argv) {
   Json experiments = Json::array();
   for (DisturbanceAxis axis : {DisturbanceAxis::kPitchUp, DisturbanceAxis::kPitchDown}) {
     DisturbanceSpec spec;
+    spec.substeps = substeps;
     spec.axis = axis;
     spec.gravity = false;
     spec.settle_s = settle_for(false);
@@ -269,6 +274,7 @@ int run_figures(int argc, char** argv) {
   int roll_start = 0;
   for (double torque : {100.0, 200.0, 300.0}) {
     DisturbanceSpec spec;
+    spec.substeps = substeps;
     spec.axis = DisturbanceAxis::kRoll;
     spec.torque = torque;
     spec.steps = 1;
@@ -320,6 +326,7 @@ int run_figures(int argc, char** argv) {
   for (const auto& [file, species] : sequences) {
     const Creature c = subject(species);
     SimOptions o;
+    o.substeps = substeps;
     o.seconds = 6.0;
     FlightRecording rec;
     simulate_flight(develop(c.genome, c.species), o, &rec);

@@ -17,7 +17,8 @@ std::string species_prefix(const std::string& species) {
   return species.empty() ? "C" : std::string(1, static_cast<char>(std::toupper(species[0])));
 }
 
-std::vector<CreatureRow> best_rows(const std::vector<std::string>& runs, int top, double seconds) {
+std::vector<CreatureRow> best_rows(const std::vector<std::string>& runs, int top, double seconds,
+                                   int substeps) {
   std::vector<CreatureRow> rows;
   for (const auto& dir : runs) {
     const EvolutionState state = read_checkpoint(dir);
@@ -26,7 +27,8 @@ std::vector<CreatureRow> best_rows(const std::vector<std::string>& runs, int top
     for (const Individual& i : best_distinct(state, top)) {
       Genome g = i.genome;
       g.name = prefix + std::to_string(++k);
-      CreatureRow row = measure_creature(g, state.config.species, g.name, seconds);
+      CreatureRow row =
+          measure_creature(g, state.config.species, g.name, seconds, nullptr, substeps);
       row.source = dir;
       row.fitness = i.result.fitness;
       rows.push_back(row);
@@ -45,6 +47,7 @@ int run_table(int argc, char** argv) {
       "seconds", "Flight time measured (s)", cxxopts::value<double>()->default_value("45"))(
       "csv", "Write both tables as one CSV", cxxopts::value<std::string>())(
       "markdown", "Write both tables as Markdown", cxxopts::value<std::string>());
+  add_substeps_option(options);
   const auto r = parse(options, argc, argv);
   const auto runs = positionals(r, 1, 100, "RUN_DIR... (flyer evolve run directories)");
   const int top = r["top"].as<int>();
@@ -54,7 +57,7 @@ int run_table(int argc, char** argv) {
   for (const char* k : {"csv", "markdown"}) {
     if (r.count(k)) require_writable_parent(r[k].as<std::string>(), std::string("--") + k);
   }
-  const std::vector<CreatureRow> rows = best_rows(runs, top, seconds);
+  const std::vector<CreatureRow> rows = best_rows(runs, top, seconds, substeps_from(r));
   if (r.count("csv")) write_output(r["csv"].as<std::string>(), creature_table_csv(rows));
   if (r.count("markdown"))
     write_output(r["markdown"].as<std::string>(), creature_table_markdown(rows));
