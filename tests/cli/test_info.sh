@@ -3,10 +3,14 @@ source "$(dirname "$0")/lib.sh"
 expect_status 0 "$FLYER" info "$GENOMES/valid.json" --json
 cp out.txt info.json
 for key in mass_kg wing_area_m2 half_span_m aspect_ratio wing_loading_g_cm2 \
-           body_frontal_area_m2 v_mp_m_s v_mc_m_s frequency_hz start_altitude_m viable; do
+           body_frontal_area_m2 v_mp_m_s v_mc_m_s frequency_hz start_altitude_m viable substeps; do
   json_get info.json "j['$key']" >/dev/null || fail "info --json has no $key"
 done
 check "$(json_get info.json "j['viable']") == True" "valid.json is not viable"
+# The sub-steps info prints are the ones simulate takes by default.
+expect_status 0 "$FLYER" simulate "$GENOMES/valid.json" --seconds 0.05 --json
+check "$(json_get out.txt "j['substeps']") == $(json_get info.json "j['substeps']")" \
+  "info's sub-steps differ from simulate's"
 check "abs($(json_get info.json "j['frequency_hz']") - 2.5) < 1e-12" "frequency is not 1/T"
 # AR = 4 b^2 / S and V_mp from eq. (10) agree with the printed values.
 check "abs($(json_get info.json "4*j['half_span_m']**2/j['wing_area_m2'] - j['aspect_ratio']")) < 1e-12" "AR"

@@ -4,6 +4,7 @@
 #include "cli.h"
 #include "commands.h"
 #include "json_fields.h"
+#include "substeps.h"
 
 namespace flyer::cli {
 
@@ -16,6 +17,7 @@ int run_info(int argc, char** argv) {
   const auto args = positionals(result, 1, 1, "GENOME (a genome file)");
   const CreatureModel m = load_creature(args[0]);
   const Morphometrics& mm = m.morphometrics;
+  const SubstepNeeds needs = substep_needs(m);
   if (result.count("json")) {
     Json j;
     j["name"] = m.genome.name;
@@ -25,6 +27,9 @@ int run_info(int argc, char** argv) {
     j["segments"] = m.segment_count();
     j["degrees_of_freedom"] = m.dofs.size();
     j["motor_max_torque_n_m"] = m.motor_max_torque;
+    j["substeps"] = m.viable ? needs.substeps : 1;  // what --substeps auto takes
+    j["aero_time_constant_s"] = needs.aero_time_constant_s;
+    j["max_joint_rate_rad_s"] = needs.max_joint_rate_rad_s;
     j["viable"] = m.viable;
     if (!m.viable) j["problems"] = m.problems;
     std::cout << j.dump(2) << "\n";
@@ -48,6 +53,9 @@ int run_info(int argc, char** argv) {
   row("start altitude", mm.start_altitude_m, "m");
   row("motor torque limit", m.motor_max_torque, "N m");
   if (m.viable) {
+    std::printf("  %-22s %12d (automatic: tau %.3g ms, fastest joint target %.4g rad/s)\n",
+                "physics sub-steps", needs.substeps, 1e3 * needs.aero_time_constant_s,
+                needs.max_joint_rate_rad_s);
     std::printf("  viable\n");
   } else {
     std::printf("  NOT viable:\n");
