@@ -22,6 +22,9 @@ find_package(cxxopts REQUIRED)
 
 enable_testing()
 
+add_subdirectory(src/core)
+add_subdirectory(src/model)
+add_subdirectory(src/recording)
 add_subdirectory(src/sim)
 add_subdirectory(src/evolve)
 add_subdirectory(src/render)

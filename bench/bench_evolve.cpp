@@ -10,9 +10,9 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "checkpoint.h"
-#include "evolution.h"
-#include "thread_pool_evaluator.h"
+#include "evolve/checkpoint.h"
+#include "evolve/evolution.h"
+#include "evolve/thread_pool_evaluator.h"
 
 using namespace flyer;
 using Clock = std::chrono::steady_clock;

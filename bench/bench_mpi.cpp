@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "checkpoint.h"
-#include "mpi_evaluator.h"
+#include "evolve/checkpoint.h"
+#include "mpi/mpi_evaluator.h"
 
 using namespace flyer;
 using Clock = std::chrono::steady_clock;

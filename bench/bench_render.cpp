@@ -8,11 +8,11 @@
 #include <filesystem>
 #include <string>
 
-#include "font.h"
-#include "gl_context.h"
-#include "recording.h"
-#include "render_job.h"
-#include "renderer.h"
+#include "recording/recording.h"
+#include "render/font.h"
+#include "render/gl_context.h"
+#include "render/render_job.h"
+#include "render/renderer.h"
 
 using namespace flyer;
 

@@ -5,10 +5,10 @@
 
 #include <memory>
 
-#include "development.h"
-#include "flight.h"
-#include "genome_io.h"
-#include "ode_world.h"
+#include "model/development.h"
+#include "model/genome_io.h"
+#include "sim/flight.h"
+#include "sim/ode_world.h"
 
 namespace flyer {
 namespace {

@@ -8,10 +8,10 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "checkpoint.h"
-#include "development.h"
-#include "substeps.h"
-#include "thread_pool_evaluator.h"
+#include "evolve/checkpoint.h"
+#include "evolve/thread_pool_evaluator.h"
+#include "model/development.h"
+#include "model/substeps.h"
 
 using namespace flyer;
 

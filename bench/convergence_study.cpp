@@ -15,12 +15,12 @@
 #include <thread>
 #include <vector>
 
-#include "convergence.h"
-#include "development.h"
-#include "genetics.h"
-#include "genome_io.h"
-#include "random.h"
-#include "substeps.h"
+#include "evolve/convergence.h"
+#include "evolve/genetics.h"
+#include "evolve/random.h"
+#include "model/development.h"
+#include "model/genome_io.h"
+#include "model/substeps.h"
 
 using namespace flyer;
 

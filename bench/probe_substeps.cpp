@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "development.h"
-#include "error.h"
-#include "flight.h"
-#include "genome_io.h"
-#include "substeps.h"
+#include "core/error.h"
+#include "model/development.h"
+#include "model/genome_io.h"
+#include "model/substeps.h"
+#include "sim/flight.h"
 
 using namespace flyer;
 

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "aero_coefficients.h"
-#include "aero_forces.h"
+#include "model/aero_coefficients.h"
+#include "sim/aero_forces.h"
 
 namespace flyer {
 namespace {

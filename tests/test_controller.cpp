@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "controller.h"
-#include "math.h"
+#include "core/math.h"
+#include "model/controller.h"
 
 namespace flyer {
 namespace {

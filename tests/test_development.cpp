@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "development.h"
-#include "genome_io.h"
-#include "geometry.h"
+#include "model/development.h"
+#include "model/genome_io.h"
+#include "model/geometry.h"
 #include "test_helpers.h"
 
 namespace flyer {

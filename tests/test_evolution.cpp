@@ -2,12 +2,12 @@
 
 #include <cmath>
 
-#include "best_creatures.h"
-#include "checkpoint.h"
-#include "error.h"
-#include "evolution.h"
+#include "core/error.h"
+#include "evolve/best_creatures.h"
+#include "evolve/checkpoint.h"
+#include "evolve/evolution.h"
+#include "evolve/thread_pool_evaluator.h"
 #include "test_helpers.h"
-#include "thread_pool_evaluator.h"
 
 namespace flyer {
 namespace {

@@ -2,12 +2,12 @@
 
 #include <cmath>
 
-#include "development.h"
-#include "disturbance.h"
-#include "error.h"
-#include "flight.h"
-#include "recording_start.h"
-#include "strouhal.h"
+#include "core/error.h"
+#include "experiments/disturbance.h"
+#include "experiments/strouhal.h"
+#include "model/development.h"
+#include "recording/recording_start.h"
+#include "sim/flight.h"
 #include "test_helpers.h"
 
 namespace flyer {

@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
-#include "development.h"
-#include "evaluation.h"
-#include "fitness.h"
+#include "evolve/evaluation.h"
+#include "evolve/fitness.h"
+#include "model/development.h"
 #include "test_helpers.h"
 
 namespace flyer {

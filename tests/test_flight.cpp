@@ -3,11 +3,11 @@
 #include <cmath>
 #include <thread>
 
-#include "development.h"
-#include "flight.h"
-#include "genome_io.h"
-#include "hash.h"
-#include "recording.h"
+#include "core/hash.h"
+#include "model/development.h"
+#include "model/genome_io.h"
+#include "recording/recording.h"
+#include "sim/flight.h"
 #include "test_helpers.h"
 
 namespace flyer {

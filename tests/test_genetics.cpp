@@ -2,11 +2,11 @@
 
 #include <set>
 
-#include "controller.h"
-#include "genetics.h"
-#include "genome_io.h"
-#include "grid.h"
-#include "selection.h"
+#include "evolve/genetics.h"
+#include "evolve/grid.h"
+#include "evolve/selection.h"
+#include "model/controller.h"
+#include "model/genome_io.h"
 
 namespace flyer {
 namespace {

@@ -5,9 +5,9 @@
 #include <random>
 #include <sstream>
 
-#include "atomic_file.h"
-#include "error.h"
-#include "genome_io.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "model/genome_io.h"
 #include "test_helpers.h"
 
 namespace flyer {

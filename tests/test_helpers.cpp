@@ -2,8 +2,8 @@
 
 #include <unistd.h>
 
-#include "development.h"
-#include "genome_io.h"
+#include "model/development.h"
+#include "model/genome_io.h"
 
 namespace flyer::test {
 

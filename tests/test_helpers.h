@@ -4,9 +4,9 @@
 #include <filesystem>
 #include <string>
 
-#include "creature_model.h"
-#include "genome.h"
-#include "species.h"
+#include "model/creature_model.h"
+#include "model/genome.h"
+#include "model/species.h"
 
 namespace flyer::test {
 

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "power_curve.h"
+#include "model/power_curve.h"
 
 namespace flyer {
 namespace {

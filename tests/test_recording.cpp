@@ -2,11 +2,11 @@
 
 #include <algorithm>
 
-#include "atomic_file.h"
-#include "error.h"
-#include "flight.h"
-#include "recording.h"
-#include "recording_csv.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "recording/recording.h"
+#include "recording/recording_csv.h"
+#include "sim/flight.h"
 #include "test_helpers.h"
 
 namespace flyer {

@@ -4,11 +4,11 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "error.h"
-#include "gl_context.h"
-#include "png_writer.h"
-#include "recording.h"
-#include "render_job.h"
+#include "core/error.h"
+#include "recording/recording.h"
+#include "render/gl_context.h"
+#include "render/png_writer.h"
+#include "render/render_job.h"
 #include "test_helpers.h"
 
 namespace flyer {

@@ -5,14 +5,14 @@
 #include <sstream>
 #include <thread>
 
-#include "convergence.h"
-#include "development.h"
-#include "error.h"
-#include "flight.h"
-#include "genome_io.h"
-#include "hash.h"
-#include "recording.h"
-#include "substeps.h"
+#include "core/error.h"
+#include "core/hash.h"
+#include "evolve/convergence.h"
+#include "model/development.h"
+#include "model/genome_io.h"
+#include "model/substeps.h"
+#include "recording/recording.h"
+#include "sim/flight.h"
 #include "test_helpers.h"
 
 namespace flyer {

@@ -15,7 +15,7 @@ add_library(flyer_evolve STATIC
   selection.cpp
   thread_pool_evaluator.cpp
 )
-target_include_directories(flyer_evolve PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(flyer_evolve PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(flyer_evolve PUBLIC flyer_sim)
 target_compile_options(flyer_evolve PRIVATE ${FLYER_WARNINGS})
 find_package(Threads REQUIRED)

@@ -1,11 +1,11 @@
-#include "best_creatures.h"
+#include "evolve/best_creatures.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <optional>
 
-#include "development.h"
+#include "model/development.h"
 
 namespace flyer {
 

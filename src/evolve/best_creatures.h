@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "evolution.h"
+#include "evolve/evolution.h"
 
 namespace flyer {
 

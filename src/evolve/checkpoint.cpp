@@ -1,7 +1,7 @@
-#include "checkpoint.h"
+#include "evolve/checkpoint.h"
 
-#include "atomic_file.h"
-#include "error.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
 
 namespace flyer {
 

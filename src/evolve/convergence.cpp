@@ -1,4 +1,4 @@
-#include "convergence.h"
+#include "evolve/convergence.h"
 
 #include <algorithm>
 #include <atomic>
@@ -7,8 +7,8 @@
 #include <exception>
 #include <thread>
 
-#include "development.h"
-#include "substeps.h"
+#include "model/development.h"
+#include "model/substeps.h"
 
 namespace flyer {
 namespace {

@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "evaluation.h"
-#include "flight_summary.h"
-#include "genome.h"
-#include "species.h"
+#include "evolve/evaluation.h"
+#include "model/genome.h"
+#include "model/species.h"
+#include "recording/flight_summary.h"
 
 namespace flyer {
 

@@ -1,10 +1,10 @@
-#include "evaluation.h"
+#include "evolve/evaluation.h"
 
 #include <cmath>
 
-#include "development.h"
-#include "error.h"
-#include "flight.h"
+#include "core/error.h"
+#include "model/development.h"
+#include "sim/flight.h"
 
 namespace flyer {
 

@@ -6,12 +6,12 @@
 #include <limits>
 #include <string>
 
-#include "fitness.h"
-#include "flight_summary.h"
-#include "genome.h"
-#include "json_fields.h"
-#include "sim_options.h"
-#include "species.h"
+#include "core/json_fields.h"
+#include "evolve/fitness.h"
+#include "model/genome.h"
+#include "model/sim_options.h"
+#include "model/species.h"
+#include "recording/flight_summary.h"
 
 namespace flyer {
 

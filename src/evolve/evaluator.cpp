@@ -1,8 +1,8 @@
-#include "evaluator.h"
+#include "evolve/evaluator.h"
 
 #include <cmath>
 
-#include "genome_io.h"
+#include "model/genome_io.h"
 
 namespace flyer {
 

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "evaluation.h"
-#include "genome.h"
-#include "json_fields.h"
-#include "species.h"
+#include "core/json_fields.h"
+#include "evolve/evaluation.h"
+#include "model/genome.h"
+#include "model/species.h"
 
 namespace flyer {
 

@@ -1,15 +1,15 @@
-#include "evolution.h"
+#include "evolve/evolution.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 
-#include "error.h"
-#include "genetics.h"
-#include "genome_io.h"
-#include "grid.h"
-#include "hash.h"
-#include "selection.h"
+#include "core/error.h"
+#include "core/hash.h"
+#include "evolve/genetics.h"
+#include "evolve/grid.h"
+#include "evolve/selection.h"
+#include "model/genome_io.h"
 
 namespace flyer {
 namespace {

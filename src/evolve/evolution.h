@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "evaluation.h"
-#include "evaluator.h"
-#include "genome.h"
-#include "random.h"
-#include "species.h"
+#include "evolve/evaluation.h"
+#include "evolve/evaluator.h"
+#include "evolve/random.h"
+#include "model/genome.h"
+#include "model/species.h"
 
 namespace flyer {
 

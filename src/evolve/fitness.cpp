@@ -1,10 +1,10 @@
-#include "fitness.h"
+#include "evolve/fitness.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "error.h"
-#include "power_curve.h"
+#include "core/error.h"
+#include "model/power_curve.h"
 
 namespace flyer {
 

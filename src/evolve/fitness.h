@@ -3,10 +3,10 @@
 
 #include <vector>
 
-#include "creature_model.h"
-#include "flight_state.h"
-#include "json_fields.h"
-#include "species.h"
+#include "core/json_fields.h"
+#include "model/creature_model.h"
+#include "model/species.h"
+#include "sim/flight_state.h"
 
 namespace flyer {
 

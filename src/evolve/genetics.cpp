@@ -1,10 +1,10 @@
-#include "genetics.h"
+#include "evolve/genetics.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "controller.h"
-#include "development.h"
+#include "model/controller.h"
+#include "model/development.h"
 
 namespace flyer {
 namespace {

@@ -2,9 +2,9 @@
 // two-point crossover and grafting, and the repairs that keep every result valid.
 #pragma once
 
-#include "genome.h"
-#include "random.h"
-#include "species.h"
+#include "evolve/random.h"
+#include "model/genome.h"
+#include "model/species.h"
 
 namespace flyer {
 

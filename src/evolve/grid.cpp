@@ -1,4 +1,4 @@
-#include "grid.h"
+#include "evolve/grid.h"
 
 #include <algorithm>
 #include <cstdlib>

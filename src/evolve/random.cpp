@@ -1,4 +1,4 @@
-#include "random.h"
+#include "evolve/random.h"
 
 #include <cmath>
 #include <sstream>

@@ -1,11 +1,11 @@
-#include "run_dir.h"
+#include "evolve/run_dir.h"
 
 #include <cstdio>
 
-#include "atomic_file.h"
-#include "checkpoint.h"
-#include "error.h"
-#include "genome_io.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "evolve/checkpoint.h"
+#include "model/genome_io.h"
 
 namespace flyer {
 

@@ -4,8 +4,8 @@
 
 #include <filesystem>
 
-#include "evolution.h"
-#include "json_fields.h"
+#include "core/json_fields.h"
+#include "evolve/evolution.h"
 
 namespace flyer {
 

@@ -1,4 +1,4 @@
-#include "selection.h"
+#include "evolve/selection.h"
 
 namespace flyer {
 

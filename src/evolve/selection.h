@@ -5,8 +5,8 @@
 
 #include <vector>
 
-#include "grid.h"
-#include "random.h"
+#include "evolve/grid.h"
+#include "evolve/random.h"
 
 namespace flyer {
 

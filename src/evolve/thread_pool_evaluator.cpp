@@ -1,4 +1,4 @@
-#include "thread_pool_evaluator.h"
+#include "evolve/thread_pool_evaluator.h"
 
 #include <algorithm>
 

@@ -8,7 +8,7 @@
 #include <thread>
 #include <vector>
 
-#include "evaluator.h"
+#include "evolve/evaluator.h"
 
 namespace flyer {
 

@@ -4,6 +4,6 @@ add_library(flyer_experiments STATIC
   disturbance.cpp
   strouhal.cpp
 )
-target_include_directories(flyer_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(flyer_experiments PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(flyer_experiments PUBLIC flyer_sim)
 target_compile_options(flyer_experiments PRIVATE ${FLYER_WARNINGS})

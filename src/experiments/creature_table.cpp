@@ -1,10 +1,10 @@
-#include "creature_table.h"
+#include "experiments/creature_table.h"
 
 #include <cstdio>
 
-#include "development.h"
-#include "error.h"
-#include "flight.h"
+#include "core/error.h"
+#include "model/development.h"
+#include "sim/flight.h"
 
 namespace flyer {
 

@@ -5,12 +5,12 @@
 #include <string>
 #include <vector>
 
-#include "creature_model.h"
-#include "flight_summary.h"
-#include "genome.h"
-#include "recording.h"
-#include "species.h"
-#include "strouhal.h"
+#include "experiments/strouhal.h"
+#include "model/creature_model.h"
+#include "model/genome.h"
+#include "model/species.h"
+#include "recording/flight_summary.h"
+#include "recording/recording.h"
 
 namespace flyer {
 

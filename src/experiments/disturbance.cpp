@@ -1,11 +1,11 @@
-#include "disturbance.h"
+#include "experiments/disturbance.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "error.h"
-#include "flight.h"
+#include "core/error.h"
+#include "sim/flight.h"
 
 namespace flyer {
 

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "creature_model.h"
-#include "json_fields.h"
-#include "recording.h"
+#include "core/json_fields.h"
+#include "model/creature_model.h"
+#include "recording/recording.h"
 
 namespace flyer {
 

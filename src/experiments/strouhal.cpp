@@ -1,10 +1,10 @@
-#include "strouhal.h"
+#include "experiments/strouhal.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "error.h"
+#include "core/error.h"
 
 namespace flyer {
 

@@ -1,7 +1,7 @@
 // The Strouhal number of a recorded flight, St = f A / U (SPEC section 11, eq. 15).
 #pragma once
 
-#include "recording.h"
+#include "recording/recording.h"
 
 namespace flyer {
 

@@ -1,6 +1,6 @@
 # flyer_mpi: the MPI evaluator, behind the Evaluator interface of flyer_evolve.
 add_library(flyer_mpi STATIC mpi_evaluator.cpp)
-target_include_directories(flyer_mpi PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(flyer_mpi PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(flyer_mpi PUBLIC flyer_evolve MPI::MPI_CXX)
 target_compile_options(flyer_mpi PRIVATE ${FLYER_WARNINGS})
 target_compile_definitions(flyer_mpi PUBLIC FLYER_HAVE_MPI=1)

@@ -1,4 +1,4 @@
-#include "mpi_evaluator.h"
+#include "mpi/mpi_evaluator.h"
 
 #include <mpi.h>
 #include <unistd.h>
@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "thread_pool_evaluator.h"
+#include "evolve/thread_pool_evaluator.h"
 
 namespace flyer {
 namespace {

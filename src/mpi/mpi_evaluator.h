@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "evaluator.h"
+#include "evolve/evaluator.h"
 
 namespace flyer {
 

@@ -17,8 +17,8 @@ add_library(flyer_render STATIC
   renderer.cpp
   scene.cpp
 )
-target_include_directories(flyer_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(flyer_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # -lOSMesa only, never libGL: libglvnd's dispatch would win and glGetString would return NULL.
-target_link_libraries(flyer_render PUBLIC flyer_model
+target_link_libraries(flyer_render PUBLIC flyer_recording
   PRIVATE PkgConfig::OSMESA PkgConfig::LIBAV PkgConfig::STB Threads::Threads)
 target_compile_options(flyer_render PRIVATE ${FLYER_WARNINGS})

@@ -1,8 +1,8 @@
-#include "camera.h"
+#include "render/camera.h"
 
 #include <cmath>
 
-#include "error.h"
+#include "core/error.h"
 
 namespace flyer {
 

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "math.h"
+#include "core/math.h"
 
 namespace flyer {
 

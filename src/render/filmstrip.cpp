@@ -1,13 +1,13 @@
-#include "filmstrip.h"
+#include "render/filmstrip.h"
 
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 
-#include "error.h"
-#include "font.h"
-#include "gl_context.h"
-#include "scene.h"
+#include "core/error.h"
+#include "render/font.h"
+#include "render/gl_context.h"
+#include "render/scene.h"
 
 namespace flyer {
 namespace {

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "recording.h"
-#include "renderer.h"
+#include "recording/recording.h"
+#include "render/renderer.h"
 
 namespace flyer {
 

@@ -1,12 +1,12 @@
-#include "font.h"
+#include "render/font.h"
 
 #include <stb/stb_truetype.h>
 
 #include <cmath>
 
-#include "atomic_file.h"
-#include "error.h"
-#include "species.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "model/species.h"
 
 namespace flyer {
 

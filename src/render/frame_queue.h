@@ -9,7 +9,7 @@
 #include <optional>
 #include <vector>
 
-#include "renderer.h"
+#include "render/renderer.h"
 
 namespace flyer {
 

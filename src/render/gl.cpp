@@ -1,4 +1,4 @@
-#include "gl.h"
+#include "render/gl.h"
 
 #include <stdexcept>
 #include <vector>

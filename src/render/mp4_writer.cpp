@@ -1,4 +1,4 @@
-#include "mp4_writer.h"
+#include "render/mp4_writer.h"
 
 extern "C" {
 #include <libavcodec/avcodec.h>
@@ -10,7 +10,7 @@ extern "C" {
 #include <cstdlib>
 #include <cstring>
 
-#include "error.h"
+#include "core/error.h"
 
 namespace flyer {
 namespace {

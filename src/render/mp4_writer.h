@@ -6,8 +6,8 @@
 #include <memory>
 #include <string>
 
-#include "atomic_file.h"
-#include "renderer.h"
+#include "core/atomic_file.h"
+#include "render/renderer.h"
 
 namespace flyer {
 

@@ -1,10 +1,10 @@
-#include "png_writer.h"
+#include "render/png_writer.h"
 
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
 
-#include "atomic_file.h"
-#include "error.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
 
 namespace flyer {
 

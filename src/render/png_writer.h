@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <string>
 
-#include "renderer.h"
+#include "render/renderer.h"
 
 namespace flyer {
 

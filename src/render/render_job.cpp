@@ -1,4 +1,4 @@
-#include "render_job.h"
+#include "render/render_job.h"
 
 #include <malloc.h>
 #include <unistd.h>
@@ -10,11 +10,11 @@
 #include <mutex>
 #include <thread>
 
-#include "error.h"
-#include "font.h"
-#include "frame_queue.h"
-#include "gl_context.h"
-#include "png_writer.h"
+#include "core/error.h"
+#include "render/font.h"
+#include "render/frame_queue.h"
+#include "render/gl_context.h"
+#include "render/png_writer.h"
 
 namespace flyer {
 

@@ -6,11 +6,11 @@
 #include <functional>
 #include <string>
 
-#include "camera.h"
-#include "mp4_writer.h"
-#include "recording.h"
-#include "renderer.h"
-#include "scene.h"
+#include "recording/recording.h"
+#include "render/camera.h"
+#include "render/mp4_writer.h"
+#include "render/renderer.h"
+#include "render/scene.h"
 
 namespace flyer {
 

@@ -1,13 +1,13 @@
-#include "renderer.h"
+#include "render/renderer.h"
 
 #include <array>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
 
-#include "error.h"
-#include "gl.h"
-#include "shaders.h"
+#include "core/error.h"
+#include "render/gl.h"
+#include "render/shaders.h"
 
 namespace flyer {
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "font.h"
-#include "scene.h"
+#include "render/font.h"
+#include "render/scene.h"
 
 namespace flyer {
 

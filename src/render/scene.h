@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "camera.h"
-#include "recording.h"
+#include "recording/recording.h"
+#include "render/camera.h"
 
 namespace flyer {
 

@@ -1,4 +1,4 @@
-#include "aero_forces.h"
+#include "sim/aero_forces.h"
 
 #include <cmath>
 

@@ -1,8 +1,8 @@
 // Quasi-steady aerodynamic forces on one membrane patch and on the central body (SPEC section 6).
 #pragma once
 
-#include "aero_coefficients.h"
-#include "math.h"
+#include "core/math.h"
+#include "model/aero_coefficients.h"
 
 namespace flyer {
 

@@ -1,4 +1,4 @@
-#include "flight.h"
+#include "sim/flight.h"
 
 #include <algorithm>
 

@@ -3,12 +3,12 @@
 
 #include <functional>
 
-#include "creature_model.h"
-#include "flight_state.h"
-#include "flight_summary.h"
-#include "recording.h"
-#include "recording_start.h"
-#include "sim_options.h"
+#include "model/creature_model.h"
+#include "model/sim_options.h"
+#include "recording/flight_summary.h"
+#include "recording/recording.h"
+#include "recording/recording_start.h"
+#include "sim/flight_state.h"
 
 namespace flyer {
 

@@ -1,11 +1,11 @@
-#include "flight_state.h"
+#include "sim/flight_state.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "aero_forces.h"
-#include "ode_world.h"
-#include "substeps.h"
+#include "model/substeps.h"
+#include "sim/aero_forces.h"
+#include "sim/ode_world.h"
 
 namespace flyer {
 namespace {

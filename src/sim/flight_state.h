@@ -5,10 +5,10 @@
 #include <memory>
 #include <vector>
 
-#include "creature_model.h"
-#include "flight_summary.h"
-#include "math.h"
-#include "sim_options.h"
+#include "core/math.h"
+#include "model/creature_model.h"
+#include "model/sim_options.h"
+#include "recording/flight_summary.h"
 
 namespace flyer {
 

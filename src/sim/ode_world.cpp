@@ -1,4 +1,4 @@
-#include "ode_world.h"
+#include "sim/ode_world.h"
 
 #include <cstdarg>
 #include <cstdio>

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "creature_model.h"
-#include "flight_state.h"
-#include "sim_options.h"
+#include "model/creature_model.h"
+#include "model/sim_options.h"
+#include "sim/flight_state.h"
 
 namespace flyer {
 

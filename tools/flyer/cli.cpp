@@ -6,13 +6,13 @@
 #include <fstream>
 #include <iostream>
 
-#include "atomic_file.h"
-#include "development.h"
-#include "error.h"
-#include "flight.h"
-#include "genome_io.h"
-#include "json_fields.h"
-#include "species.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/json_fields.h"
+#include "model/development.h"
+#include "model/genome_io.h"
+#include "model/species.h"
+#include "sim/flight.h"
 
 namespace flyer::cli {
 

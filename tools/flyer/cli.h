@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "creature_model.h"
-#include "recording.h"
-#include "sim_options.h"
+#include "model/creature_model.h"
+#include "model/sim_options.h"
+#include "recording/recording.h"
 
 namespace flyer::cli {
 

@@ -9,19 +9,19 @@
 #include <sstream>
 #include <thread>
 
-#include "atomic_file.h"
-#include "best_creatures.h"
-#include "checkpoint.h"
 #include "cli.h"
 #include "commands.h"
-#include "creature_table.h"
-#include "error.h"
-#include "filmstrip.h"
-#include "genome_io.h"
-#include "hash.h"
-#include "png_writer.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/hash.h"
+#include "evolve/best_creatures.h"
+#include "evolve/checkpoint.h"
+#include "experiments/creature_table.h"
+#include "model/genome_io.h"
 #include "progress.h"
-#include "render_job.h"
+#include "render/filmstrip.h"
+#include "render/png_writer.h"
+#include "render/render_job.h"
 
 namespace flyer::cli {
 

@@ -1,14 +1,14 @@
 #include <cstdio>
 #include <iostream>
 
-#include "atomic_file.h"
-#include "best_creatures.h"
-#include "checkpoint.h"
 #include "cli.h"
 #include "commands.h"
-#include "development.h"
-#include "error.h"
-#include "run_dir.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "evolve/best_creatures.h"
+#include "evolve/checkpoint.h"
+#include "evolve/run_dir.h"
+#include "model/development.h"
 
 namespace flyer::cli {
 

@@ -1,10 +1,10 @@
 #include <cstdio>
 #include <string>
 
-#include "aero_coefficients.h"
 #include "cli.h"
 #include "commands.h"
-#include "error.h"
+#include "core/error.h"
+#include "model/aero_coefficients.h"
 
 namespace flyer::cli {
 

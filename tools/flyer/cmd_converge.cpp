@@ -5,11 +5,11 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "convergence.h"
-#include "error.h"
-#include "genome_io.h"
-#include "json_fields.h"
-#include "species.h"
+#include "core/error.h"
+#include "core/json_fields.h"
+#include "evolve/convergence.h"
+#include "model/genome_io.h"
+#include "model/species.h"
 
 namespace flyer::cli {
 namespace {

@@ -2,16 +2,16 @@
 #include <iostream>
 #include <sstream>
 
-#include "atomic_file.h"
 #include "cli.h"
 #include "commands.h"
-#include "development.h"
-#include "disturbance.h"
-#include "error.h"
-#include "filmstrip.h"
-#include "png_writer.h"
-#include "recording.h"
-#include "render_job.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "experiments/disturbance.h"
+#include "model/development.h"
+#include "recording/recording.h"
+#include "render/filmstrip.h"
+#include "render/png_writer.h"
+#include "render/render_job.h"
 
 namespace flyer::cli {
 

@@ -4,18 +4,18 @@
 #include <iostream>
 #include <thread>
 
-#include "atomic_file.h"
-#include "checkpoint.h"
 #include "cli.h"
 #include "commands.h"
-#include "error.h"
-#include "evolution.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "evolve/checkpoint.h"
+#include "evolve/evolution.h"
+#include "evolve/run_dir.h"
+#include "evolve/thread_pool_evaluator.h"
+#include "model/species.h"
 #include "progress.h"
-#include "run_dir.h"
-#include "species.h"
-#include "thread_pool_evaluator.h"
 #ifdef FLYER_HAVE_MPI
-#include "mpi_evaluator.h"
+#include "mpi/mpi_evaluator.h"
 #endif
 
 namespace flyer::cli {

@@ -2,9 +2,9 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "error.h"
-#include "recording.h"
-#include "recording_csv.h"
+#include "core/error.h"
+#include "recording/recording.h"
+#include "recording/recording_csv.h"
 
 namespace flyer::cli {
 

@@ -2,9 +2,9 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "error.h"
-#include "filmstrip.h"
-#include "png_writer.h"
+#include "core/error.h"
+#include "render/filmstrip.h"
+#include "render/png_writer.h"
 
 namespace flyer::cli {
 

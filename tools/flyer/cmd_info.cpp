@@ -3,8 +3,8 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "json_fields.h"
-#include "substeps.h"
+#include "core/json_fields.h"
+#include "model/substeps.h"
 
 namespace flyer::cli {
 

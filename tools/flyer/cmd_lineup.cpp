@@ -2,10 +2,10 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "error.h"
-#include "filmstrip.h"
-#include "png_writer.h"
-#include "recording_start.h"
+#include "core/error.h"
+#include "recording/recording_start.h"
+#include "render/filmstrip.h"
+#include "render/png_writer.h"
 
 namespace flyer::cli {
 

@@ -3,9 +3,9 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "error.h"
-#include "json_fields.h"
-#include "power_curve.h"
+#include "core/error.h"
+#include "core/json_fields.h"
+#include "model/power_curve.h"
 
 namespace flyer::cli {
 

@@ -3,10 +3,10 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "error.h"
-#include "png_writer.h"
+#include "core/error.h"
 #include "progress.h"
-#include "render_job.h"
+#include "render/png_writer.h"
+#include "render/render_job.h"
 
 namespace flyer::cli {
 namespace {

@@ -3,9 +3,9 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "error.h"
-#include "flight.h"
-#include "recording_csv.h"
+#include "core/error.h"
+#include "recording/recording_csv.h"
+#include "sim/flight.h"
 
 namespace flyer::cli {
 

@@ -3,9 +3,9 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "error.h"
-#include "json_fields.h"
-#include "strouhal.h"
+#include "core/error.h"
+#include "core/json_fields.h"
+#include "experiments/strouhal.h"
 
 namespace flyer::cli {
 

@@ -1,12 +1,12 @@
 #include <cstdio>
 #include <iostream>
 
-#include "best_creatures.h"
-#include "checkpoint.h"
 #include "cli.h"
 #include "commands.h"
-#include "creature_table.h"
-#include "error.h"
+#include "core/error.h"
+#include "evolve/best_creatures.h"
+#include "evolve/checkpoint.h"
+#include "experiments/creature_table.h"
 
 namespace flyer::cli {
 

@@ -2,9 +2,9 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "development.h"
-#include "error.h"
-#include "genome_io.h"
+#include "core/error.h"
+#include "model/development.h"
+#include "model/genome_io.h"
 
 namespace flyer::cli {
 

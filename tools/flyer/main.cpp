@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "cli.h"
-#include "error.h"
+#include "core/error.h"
 
 namespace {
 

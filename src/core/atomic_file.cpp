@@ -1,0 +1,80 @@
+#include "core/atomic_file.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace flyer {
+namespace {
+
+std::filesystem::path temp_sibling(const std::filesystem::path& path) {
+  // pid plus a counter keeps concurrent writers (threads or processes) apart.
+  static std::atomic<unsigned> counter{0};
+  std::string name = "." + path.filename().string() + ".tmp." + std::to_string(::getpid()) + "." +
+                     std::to_string(counter++);
+  return path.parent_path() / name;
+}
+
+}  // namespace
+
+PendingFile::PendingFile(std::filesystem::path path)
+    : path_(std::move(path)), temp_(temp_sibling(path_)) {}
+
+PendingFile::~PendingFile() {
+  if (!committed_) {
+    std::error_code ec;
+    std::filesystem::remove(temp_, ec);
+  }
+}
+
+void PendingFile::commit() {
+  std::error_code ec;
+  std::filesystem::rename(temp_, path_, ec);
+  if (ec) {
+    throw InputError(path_.string() +
+                     ": cannot move the finished file into place: " + ec.message());
+  }
+  committed_ = true;
+}
+
+void write_file_atomically(const std::filesystem::path& path, std::string_view contents) {
+  PendingFile pending(path);
+  {
+    std::FILE* f = std::fopen(pending.temp_path().c_str(), "wb");
+    if (f == nullptr) {
+      throw InputError(path.string() + ": cannot write: " + std::strerror(errno));
+    }
+    const bool ok = std::fwrite(contents.data(), 1, contents.size(), f) == contents.size() &&
+                    std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
+    const int saved = errno;
+    const bool closed = std::fclose(f) == 0;
+    if (!ok || !closed) {
+      throw InputError(path.string() + ": cannot write: " + std::strerror(saved));
+    }
+  }
+  pending.commit();
+}
+
+std::string read_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw InputError(path.string() + ": is a directory, expected a file");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw InputError(path.string() + ": cannot open: " + std::strerror(errno));
+  }
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw InputError(path.string() + ": read error");
+  return ss.str();
+}
+
+}  // namespace flyer
