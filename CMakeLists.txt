@@ -12,7 +12,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Determinism: no fused multiply-add contraction, no host-specific instructions.
 add_compile_options(-ffp-contract=off)
 # -Wno-restrict: GCC 12 reports a false positive for "literal" + std::string (GCC bug 105651).
-set(FLYER_WARNINGS -Wall -Wextra -Wno-restrict)
+set(FLYER_WARNINGS -Wall -Wextra -Wmissing-declarations -Wno-restrict)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)

@@ -9,6 +9,7 @@ extern "C" {
 
 #include <cstdlib>
 #include <cstring>
+#include <stdexcept>
 
 #include "core/error.h"
 
@@ -21,6 +22,16 @@ std::string av_message(int code) {
   return buf;
 }
 
+// Internal failures (out of memory, the encoder) are exit 1; only what the user gave (the
+// path, the dimensions) is InputError, exit 2.
+[[noreturn]] void internal(const std::string& where, const std::string& what, int code = 0) {
+  throw std::runtime_error(where + what + (code < 0 ? ": " + av_message(code) : ""));
+}
+
+void check(int code, const std::string& where, const std::string& what) {
+  if (code < 0) internal(where, what, code);
+}
+
 }  // namespace
 
 struct Mp4Writer::Av {
@@ -29,10 +40,8 @@ struct Mp4Writer::Av {
   AVStream* stream = nullptr;
   AVFrame* frame = nullptr;
   AVPacket* packet = nullptr;
-  SwsContext* sws = nullptr;
 
   ~Av() {
-    sws_freeContext(sws);
     av_packet_free(&packet);
     av_frame_free(&frame);
     avcodec_free_context(&codec);
@@ -52,13 +61,14 @@ Mp4Writer::Mp4Writer(const std::filesystem::path& path, int width, int height, c
   Av& a = *av_;
   av_log_set_level(AV_LOG_ERROR);
   const std::string temp = file_.temp_path().string();
-  if (avformat_alloc_output_context2(&a.format, nullptr, "mp4", temp.c_str()) < 0) {
-    throw InputError(where + "cannot create an MP4 container");
-  }
+  check(avformat_alloc_output_context2(&a.format, nullptr, "mp4", temp.c_str()), where,
+        "cannot create an MP4 container");
   const AVCodec* codec = avcodec_find_encoder_by_name("libx264");
-  if (codec == nullptr) throw InputError(where + "libavcodec has no libx264 encoder");
+  if (codec == nullptr) internal(where, "libavcodec has no libx264 encoder");
   a.stream = avformat_new_stream(a.format, nullptr);
+  if (a.stream == nullptr) internal(where, "out of memory for a stream");
   a.codec = avcodec_alloc_context3(codec);
+  if (a.codec == nullptr) internal(where, "out of memory for the encoder");
   a.codec->width = width;
   a.codec->height = height;
   a.codec->time_base = AVRational{1, o.fps};
@@ -71,72 +81,62 @@ Mp4Writer::Mp4Writer(const std::filesystem::path& path, int width, int height, c
   a.codec->color_primaries = AVCOL_PRI_SMPTE170M;
   a.codec->color_trc = AVCOL_TRC_SMPTE170M;
   if (a.format->oformat->flags & AVFMT_GLOBALHEADER) a.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
-  av_opt_set(a.codec->priv_data, "preset", o.preset.c_str(), 0);
-  av_opt_set(a.codec->priv_data, "crf", std::to_string(o.crf).c_str(), 0);
-  int err = avcodec_open2(a.codec, codec, nullptr);
-  if (err < 0) throw InputError(where + "cannot open libx264: " + av_message(err));
-  avcodec_parameters_from_context(a.stream->codecpar, a.codec);
+  check(av_opt_set(a.codec->priv_data, "preset", o.preset.c_str(), 0), where,
+        "libx264 refuses preset " + o.preset);
+  check(av_opt_set(a.codec->priv_data, "crf", std::to_string(o.crf).c_str(), 0), where,
+        "libx264 refuses crf " + std::to_string(o.crf));
+  check(avcodec_open2(a.codec, codec, nullptr), where, "cannot open libx264");
+  check(avcodec_parameters_from_context(a.stream->codecpar, a.codec), where,
+        "cannot copy the encoder's parameters");
   a.stream->time_base = a.codec->time_base;
-  err = avio_open(&a.format->pb, temp.c_str(), AVIO_FLAG_WRITE);
-  if (err < 0) throw InputError(where + "cannot write: " + av_message(err));
+  if (const int err = avio_open(&a.format->pb, temp.c_str(), AVIO_FLAG_WRITE); err < 0) {
+    throw InputError(where + "cannot write: " + av_message(err));
+  }
   AVDictionary* opts = nullptr;
-  av_dict_set(&opts, "movflags", "+faststart", 0);
-  err = avformat_write_header(a.format, &opts);
+  check(av_dict_set(&opts, "movflags", "+faststart", 0), where, "out of memory for options");
+  const int err = avformat_write_header(a.format, &opts);
   av_dict_free(&opts);
   if (err < 0) throw InputError(where + "cannot write the MP4 header: " + av_message(err));
   // The muxer may change the stream's time base in write_header: packets are rescaled to it.
   a.frame = av_frame_alloc();
+  if (a.frame == nullptr) internal(where, "out of memory for a frame");
   a.frame->format = AV_PIX_FMT_YUV420P;
   a.frame->width = width;
   a.frame->height = height;
-  if (av_frame_get_buffer(a.frame, 0) < 0) throw InputError(where + "out of memory for a frame");
+  check(av_frame_get_buffer(a.frame, 0), where, "out of memory for a frame");
   a.packet = av_packet_alloc();
-  a.sws = sws_getContext(width, height, AV_PIX_FMT_RGBA, width, height, AV_PIX_FMT_YUV420P,
-                         SWS_FAST_BILINEAR, nullptr, nullptr, nullptr);
-  if (a.sws == nullptr) throw InputError(where + "cannot convert RGBA to yuv420p");
+  if (a.packet == nullptr) internal(where, "out of memory for a packet");
 }
 
 Mp4Writer::~Mp4Writer() = default;  // without finish() the PendingFile removes the temporary
 
-void Mp4Writer::drain(bool flush) {
+void Mp4Writer::drain() {
   Av& a = *av_;
+  const std::string where = file_.path().string() + ": ";
   for (;;) {
     const int r = avcodec_receive_packet(a.codec, a.packet);
     if (r == AVERROR(EAGAIN) || r == AVERROR_EOF) return;
-    if (r < 0) throw InputError(file_.path().string() + ": encoding failed: " + av_message(r));
+    check(r, where, "encoding failed");
     // Every frame lasts 1/fps. Packets the encoder flushes at the end carry no duration; the
     // muxer would then give the last sample none and players would drop that frame.
     if (a.packet->duration == 0) a.packet->duration = 1;
     av_packet_rescale_ts(a.packet, a.codec->time_base, a.stream->time_base);
     a.packet->stream_index = a.stream->index;
+    // A failed write is the output's (a full disk, a removed folder): the user's to fix.
     const int w = av_interleaved_write_frame(a.format, a.packet);
-    if (w < 0) throw InputError(file_.path().string() + ": cannot write: " + av_message(w));
+    if (w < 0) throw InputError(where + "cannot write: " + av_message(w));
   }
-  (void)flush;
-}
-
-void Mp4Writer::add(const Image& img) {
-  Av& a = *av_;
-  if (img.width != width_ || img.height != height_) {
-    throw InputError(file_.path().string() + ": frame size differs from the movie's");
-  }
-  if (av_frame_make_writable(a.frame) < 0) throw InputError("out of memory for a frame");
-  // A bottom-up image is read from its last row with a negative stride.
-  const int row = width_ * 4;
-  const uint8_t* src[1] = {img.bottom_up
-                               ? img.rgba.data() + static_cast<std::size_t>(height_ - 1) * row
-                               : img.rgba.data()};
-  const int stride[1] = {img.bottom_up ? -row : row};
-  sws_scale(a.sws, src, stride, 0, height_, a.frame->data, a.frame->linesize);
-  send();
 }
 
 void Mp4Writer::add(const YuvImage& img) {
   Av& a = *av_;
+  const std::string where = file_.path().string() + ": ";
   if (img.width != width_ || img.height != height_) {
-    throw InputError(file_.path().string() + ": frame size differs from the movie's");
+    internal(where, "a frame of " + std::to_string(img.width) + "x" + std::to_string(img.height) +
+                        " for a movie of " + std::to_string(width_) + "x" +
+                        std::to_string(height_));
   }
-  if (av_frame_make_writable(a.frame) < 0) throw InputError("out of memory for a frame");
+  check(av_frame_make_writable(a.frame), where, "out of memory for a frame");
   const std::vector<std::uint8_t>* planes[3] = {&img.y, &img.u, &img.v};
   for (int p = 0; p < 3; ++p) {
     const int w = p == 0 ? width_ : width_ / 2, h = p == 0 ? height_ : height_ / 2;
@@ -153,7 +153,7 @@ YuvConverter::YuvConverter(int width, int height)
       height_(height),
       sws_(sws_getContext(width, height, AV_PIX_FMT_RGBA, width, height, AV_PIX_FMT_YUV420P,
                           SWS_FAST_BILINEAR, nullptr, nullptr, nullptr)) {
-  if (sws_ == nullptr) throw InputError("cannot convert RGBA to yuv420p");
+  if (sws_ == nullptr) internal("", "swscale cannot convert RGBA to yuv420p");
 }
 
 YuvConverter::~YuvConverter() {
@@ -173,26 +173,31 @@ void YuvConverter::convert(const Image& img, YuvImage& out) {
   const int stride[1] = {img.bottom_up ? -row : row};
   uint8_t* dst[3] = {out.y.data(), out.u.data(), out.v.data()};
   const int dst_stride[3] = {width_, width_ / 2, width_ / 2};
-  sws_scale(static_cast<SwsContext*>(sws_), src, stride, 0, height_, dst, dst_stride);
+  const int rows =
+      sws_scale(static_cast<SwsContext*>(sws_), src, stride, 0, height_, dst, dst_stride);
+  if (rows != height_) internal("", "swscale converted " + std::to_string(rows) + " rows", rows);
 }
 
 void Mp4Writer::send() {
   Av& a = *av_;
   a.frame->pts = frames_++;
-  const int r = avcodec_send_frame(a.codec, a.frame);
-  if (r < 0) throw InputError(file_.path().string() + ": encoding failed: " + av_message(r));
-  drain(false);
+  check(avcodec_send_frame(a.codec, a.frame), file_.path().string() + ": ", "encoding failed");
+  drain();
 }
 
 void Mp4Writer::finish() {
   if (finished_) return;
   Av& a = *av_;
-  avcodec_send_frame(a.codec, nullptr);  // flush: the encoder holds frames back
-  drain(true);
-  const int r = av_write_trailer(a.format);
-  if (r < 0)
-    throw InputError(file_.path().string() + ": cannot write the trailer: " + av_message(r));
-  avio_closep(&a.format->pb);
+  const std::string where = file_.path().string() + ": ";
+  // Flush: the encoder holds frames back until it is sent no frame.
+  check(avcodec_send_frame(a.codec, nullptr), where, "cannot flush the encoder");
+  drain();
+  if (const int r = av_write_trailer(a.format); r < 0) {
+    throw InputError(where + "cannot write the trailer: " + av_message(r));
+  }
+  if (const int r = avio_closep(&a.format->pb); r < 0) {
+    throw InputError(where + "cannot close: " + av_message(r));
+  }
   file_.commit();
   finished_ = true;
 }

@@ -40,15 +40,14 @@ class YuvConverter {
 /// temporary name and renamed by finish(); a writer destroyed before finish() leaves nothing.
 class Mp4Writer {
  public:
-  /// `width` and `height` must be even. Throws InputError when the file cannot be opened or
-  /// the encoder is missing.
+  /// `width` and `height` must be even (else InputError). Throws InputError when the file
+  /// cannot be written (the user's path), std::runtime_error for internal failures (out of
+  /// memory, a missing encoder, an encoder error).
   Mp4Writer(const std::filesystem::path& path, int width, int height, const Mp4Options& options);
   ~Mp4Writer();
   Mp4Writer(const Mp4Writer&) = delete;
   Mp4Writer& operator=(const Mp4Writer&) = delete;
 
-  /// Encodes one frame (RGBA, the writer's size; either row order).
-  void add(const Image& frame);
   /// Encodes one frame already converted by a YuvConverter.
   void add(const YuvImage& frame);
   /// Flushes the encoder, writes the trailer and moves the file into place.
@@ -58,7 +57,7 @@ class Mp4Writer {
 
  private:
   struct Av;
-  void drain(bool flush);
+  void drain();
   void send();
 
   PendingFile file_;

@@ -34,7 +34,7 @@ expect_status() {
   fi
 }
 
-# expect_user_error CMD...: exit 2, exactly one line on stderr naming flyer, no crash.
+# expect_user_error CMD...: exit 2, at least one line on stderr, starting with "flyer", no crash.
 expect_user_error() {
   expect_status 2 "$@"
   local lines

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -150,6 +151,13 @@ SimOptions sim_options_from(const cxxopts::ParseResult& r) {
     require_range("speed", *o.start_speed, -1000.0, 1000.0);
   }
   return o;
+}
+
+std::string species_prefix(const std::string& species) {
+  if (species == "small") return "S";
+  if (species == "medium") return "M";
+  if (species == "heavy") return "H";
+  return species.empty() ? "C" : std::string(1, static_cast<char>(std::toupper(species[0])));
 }
 
 void require_range(const std::string& name, double value, double lo, double hi) {

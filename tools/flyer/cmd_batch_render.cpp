@@ -25,8 +25,6 @@
 
 namespace flyer::cli {
 
-std::string species_prefix(const std::string& species);  // cmd_table.cpp
-
 namespace {
 
 // One creature to render.

@@ -27,8 +27,6 @@
 
 namespace flyer::cli {
 
-std::string species_prefix(const std::string& species);  // cmd_table.cpp
-
 namespace {
 
 struct Creature {

@@ -20,8 +20,6 @@ int even(int v, const char* name) {
   return v;
 }
 
-}  // namespace
-
 void add_picture_options(cxxopts::Options& options) {
   options.add_options("Picture")("width", "Image width (pixels)",
                                  cxxopts::value<int>()->default_value("1280"))(
@@ -34,6 +32,8 @@ void add_picture_options(cxxopts::Options& options) {
       cxxopts::value<std::string>())("render-threads", "Rasterizer threads (default: all cores)",
                                      cxxopts::value<int>());
 }
+
+}  // namespace
 
 int run_render(int argc, char** argv) {
   auto options = make_options(

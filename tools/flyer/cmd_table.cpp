@@ -10,12 +10,7 @@
 
 namespace flyer::cli {
 
-std::string species_prefix(const std::string& species) {
-  if (species == "small") return "S";
-  if (species == "medium") return "M";
-  if (species == "heavy") return "H";
-  return species.empty() ? "C" : std::string(1, static_cast<char>(std::toupper(species[0])));
-}
+namespace {
 
 std::vector<CreatureRow> best_rows(const std::vector<std::string>& runs, int top, double seconds,
                                    int substeps) {
@@ -36,6 +31,8 @@ std::vector<CreatureRow> best_rows(const std::vector<std::string>& runs, int top
   }
   return rows;
 }
+
+}  // namespace
 
 int run_table(int argc, char** argv) {
   auto options = make_options(
