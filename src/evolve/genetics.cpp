@@ -17,10 +17,9 @@ double perturb(double x, Range r, Random& rng) {
   return r.clamp(x + rng.normal() * kMutationScale * r.width());
 }
 
-bool spaced(const ControlPoints& pts, std::size_t skip = SIZE_MAX) {
+bool spaced(const ControlPoints& pts) {
   for (std::size_t i = 0; i < pts.size(); ++i) {
     for (std::size_t j = i + 1; j < pts.size(); ++j) {
-      if (i == skip && j == skip) continue;
       if (phase_distance(pts[i].phase, pts[j].phase) < kMinPhaseSpacing) return false;
     }
   }

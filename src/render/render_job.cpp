@@ -34,12 +34,6 @@ int movie_frames(const FlightRecording& r, const RenderOptions& o) {
 
 namespace {
 
-struct Rig {
-  Rig(const FlightRecording& r, const RenderOptions& o)
-      : rig(o.camera, r.morphometrics.half_span_m, r.com_at(0)) {}
-  CameraRig rig;
-};
-
 SceneOptions scene_options(const RenderOptions& o) {
   SceneOptions s;
   s.trail_seconds = o.trail_seconds;

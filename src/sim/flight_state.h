@@ -63,7 +63,6 @@ class FlightState {
   /// Physics sub-steps per recorded step (resolved: never 0) and the physics step dt / n (s).
   int substeps() const { return substeps_; }
   double physics_dt() const { return dt_ / substeps_; }
-  int total_steps() const { return total_steps_; }
   bool ended() const { return ended_; }
   EndReason end_reason() const { return end_reason_; }
   const std::string& end_detail() const { return end_detail_; }
@@ -72,8 +71,6 @@ class FlightState {
   /// The state of every body after the last step (empty for a creature that never flew).
   const std::vector<BodyKinematics>& bodies() const { return bodies_; }
   Pose body_pose(int body) const { return {bodies_[body].position, bodies_[body].orientation}; }
-  Vec3 body_velocity(int body) const { return bodies_[body].velocity; }
-  Vec3 body_angular_velocity(int body) const { return bodies_[body].angular_velocity; }
   /// World position of a body-fixed point.
   Vec3 point(const BodyPoint& p) const { return bodies_[p.body].point(p.local); }
   /// Whole-creature centre of mass and its velocity.

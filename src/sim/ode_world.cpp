@@ -140,30 +140,6 @@ BodyKinematics OdeWorld::kinematics(int body) const {
   return k;
 }
 
-Pose OdeWorld::pose(int body) const {
-  const dReal* p = dBodyGetPosition(bodies_[body]);
-  const dReal* q = dBodyGetQuaternion(bodies_[body]);
-  return {to_vec(p), Quat(q[0], q[1], q[2], q[3])};
-}
-
-Vec3 OdeWorld::velocity(int body) const {
-  return to_vec(dBodyGetLinearVel(bodies_[body]));
-}
-
-Vec3 OdeWorld::angular_velocity(int body) const {
-  return to_vec(dBodyGetAngularVel(bodies_[body]));
-}
-
-Vec3 OdeWorld::point_velocity(int body, const Vec3& p) const {
-  dVector3 v;
-  dBodyGetPointVel(bodies_[body], p.x(), p.y(), p.z(), v);
-  return to_vec(v);
-}
-
-void OdeWorld::add_force_at(int body, const Vec3& f, const Vec3& p) {
-  dBodyAddForceAtPos(bodies_[body], f.x(), f.y(), f.z(), p.x(), p.y(), p.z());
-}
-
 void OdeWorld::add_force(int body, const Vec3& f) {
   dBodyAddForce(bodies_[body], f.x(), f.y(), f.z());
 }

@@ -37,13 +37,6 @@ class OdeWorld {
   int body_count() const { return static_cast<int>(bodies_.size()); }
   /// The state of body `body`.
   BodyKinematics kinematics(int body) const;
-  Pose pose(int body) const;
-  Vec3 velocity(int body) const;
-  Vec3 angular_velocity(int body) const;
-  /// Velocity (m/s) of the body-fixed point currently at world position `p`.
-  Vec3 point_velocity(int body, const Vec3& p) const;
-  /// A force (N) at world point `p`; its torque about the centre of mass follows.
-  void add_force_at(int body, const Vec3& force, const Vec3& p);
   void add_force(int body, const Vec3& force);
   void add_torque(int body, const Vec3& torque);
 
