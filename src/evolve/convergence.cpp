@@ -79,14 +79,9 @@ std::vector<std::string> convergence_differences(const ConvergenceFlight& a,
 
 ConvergenceCheck check_convergence(const Genome& genome, const Species& species, double seconds,
                                    int substeps, const EvalOptions& how) {
-  ConvergenceCheck c;
-  c.flights.push_back(fly_for_convergence(genome, species, seconds, substeps, how));
-  const int n = c.flights[0].substeps;
-  c.flights.push_back(fly_for_convergence(genome, species, seconds, 2 * n, how));
-  c.flights.push_back(fly_for_convergence(genome, species, seconds, 4 * n, how));
-  c.differences = convergence_differences(c.flights[0], c.flights[1]);
-  c.fine_differences = convergence_differences(c.flights[1], c.flights[2]);
-  return c;
+  return check_convergence(std::vector<Genome>{genome}, std::vector<Species>{species}, seconds,
+                           substeps, 1, how)
+      .front();
 }
 
 std::vector<ConvergenceCheck> check_convergence(const std::vector<Genome>& genomes,
