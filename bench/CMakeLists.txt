@@ -8,7 +8,7 @@ target_compile_definitions(bench_step PRIVATE FLYER_ASSETS_DIR="${PROJECT_SOURCE
 
 # Frames per second of the renderer alone and with H.264 encoding.
 add_executable(bench_render bench_render.cpp)
-target_link_libraries(bench_render PRIVATE flyer_render)
+target_link_libraries(bench_render PRIVATE flyer_render flyer_gl)
 target_compile_options(bench_render PRIVATE ${FLYER_WARNINGS})
 
 # Evaluations per second on the thread pool and the GA's bookkeeping share.

@@ -9,7 +9,7 @@
 #include <cstdlib>
 
 #include "evolve/checkpoint.h"
-#include "mpi/mpi_evaluator.h"
+#include "evolve/mpi/mpi_evaluator.h"
 
 using namespace flyer;
 using Clock = std::chrono::steady_clock;

@@ -10,7 +10,7 @@
 
 #include "recording/recording.h"
 #include "render/font.h"
-#include "render/gl_context.h"
+#include "render/gl/gl_context.h"
 #include "render/render_job.h"
 #include "render/renderer.h"
 

@@ -9,7 +9,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 build="${FLYER_BUILD_DIR:-build}"
 cmake --build "$build" --target bench_render flyer -j "$(nproc)" >/dev/null
-flyer="$build/tools/flyer/flyer"
+flyer="$build/apps/flyer/flyer"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 "$flyer" simulate assets/creatures/medium/flapper.json --seconds 30 --out "$work/m.rec" >/dev/null

@@ -16,7 +16,7 @@ add_executable(flyer_tests
   test_render.cpp
   test_helpers.cpp
 )
-target_link_libraries(flyer_tests PRIVATE flyer_evolve flyer_render flyer_experiments GTest::gtest_main)
+target_link_libraries(flyer_tests PRIVATE flyer_evolve flyer_render flyer_gl flyer_experiments GTest::gtest_main)
 target_compile_options(flyer_tests PRIVATE ${FLYER_WARNINGS})
 target_compile_definitions(flyer_tests PRIVATE
   FLYER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -39,7 +39,7 @@ find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)
   file(GLOB_RECURSE FLYER_SOURCES CONFIGURE_DEPENDS
        ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/src/*.h
-       ${PROJECT_SOURCE_DIR}/tools/*.cpp ${PROJECT_SOURCE_DIR}/tools/*.h
+       ${PROJECT_SOURCE_DIR}/apps/*.cpp ${PROJECT_SOURCE_DIR}/apps/*.h
        ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.h
        ${PROJECT_SOURCE_DIR}/bench/*.cpp ${PROJECT_SOURCE_DIR}/bench/*.h)
   add_test(NAME SourcesAreClangFormatted

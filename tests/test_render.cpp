@@ -6,9 +6,9 @@
 
 #include "core/error.h"
 #include "recording/recording.h"
-#include "render/gl_context.h"
-#include "render/png_writer.h"
+#include "render/gl/gl_context.h"
 #include "render/render_job.h"
+#include "render/video/png_writer.h"
 #include "test_helpers.h"
 
 namespace flyer {

@@ -10,7 +10,7 @@ tools/bootstrap.sh
 build="${FLYER_BUILD_DIR:-build}"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$build" -j "$(nproc)" --target flyer >/dev/null
-flyer="$build/tools/flyer/flyer"
+flyer="$build/apps/flyer/flyer"
 out="out/demo"
 mkdir -p "$out"
 

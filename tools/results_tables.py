@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Markdown tables for docs/RESULTS.md, from evolution run directories and shipped genomes.
 
-usage: tools/results_tables.py --flyer build/tools/flyer/flyer --run small=runs/small \
+usage: tools/results_tables.py --flyer build/apps/flyer/flyer --run small=runs/small \
            --run medium=runs/medium --run heavy=runs/heavy > tables.md
 
 Every number comes from the run directories (config.json, stats.csv) or from running the
@@ -61,7 +61,7 @@ def creature_table(flyer, assets, species_list):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--flyer", default="build/tools/flyer/flyer")
+    ap.add_argument("--flyer", default="build/apps/flyer/flyer")
     ap.add_argument("--assets", default="assets")
     ap.add_argument("--run", action="append", default=[], help="SPECIES=RUN_DIR")
     a = ap.parse_args()

@@ -13,7 +13,7 @@ keeps the best. The scores:
            glide and steadiest attitude.
 Wing loading and aspect ratio must stay in the species' ranges.
 
-usage: tools/tune_creature.py --flyer build/tools/flyer/flyer --species medium --kind flapper
+usage: tools/tune_creature.py --flyer build/apps/flyer/flyer --species medium --kind flapper
                               --evals 600 --seed 1 --out assets/creatures/medium/flapper.json
 """
 import argparse
@@ -160,7 +160,7 @@ def save(path, g, x):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--flyer", default="build/tools/flyer/flyer")
+    ap.add_argument("--flyer", default="build/apps/flyer/flyer")
     ap.add_argument("--species", required=True, choices=sorted(DESIGNS))
     ap.add_argument("--kind", required=True, choices=["flapper", "glider"])
     ap.add_argument("--evals", type=int, default=600)

@@ -6,7 +6,7 @@
 
 #include "core/error.h"
 #include "render/font.h"
-#include "render/gl_context.h"
+#include "render/gl/gl_context.h"
 #include "render/scene.h"
 
 namespace flyer {

@@ -13,8 +13,8 @@
 #include "core/error.h"
 #include "render/font.h"
 #include "render/frame_queue.h"
-#include "render/gl_context.h"
-#include "render/png_writer.h"
+#include "render/gl/gl_context.h"
+#include "render/video/png_writer.h"
 
 namespace flyer {
 

@@ -8,9 +8,9 @@
 
 #include "recording/recording.h"
 #include "render/camera.h"
-#include "render/mp4_writer.h"
 #include "render/renderer.h"
 #include "render/scene.h"
+#include "render/video/mp4_writer.h"
 
 namespace flyer {
 

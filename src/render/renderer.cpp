@@ -6,8 +6,8 @@
 #include <stdexcept>
 
 #include "core/error.h"
-#include "render/gl.h"
-#include "render/shaders.h"
+#include "render/gl/gl.h"
+#include "render/gl/shaders.h"
 
 namespace flyer {
 

@@ -11,6 +11,7 @@
 
 #include "render/font.h"
 #include "render/scene.h"
+#include "render/video/image.h"
 
 namespace flyer {
 
@@ -19,20 +20,6 @@ namespace flyer {
 enum class AntiAliasing { kNone, kFxaa, kMsaa };
 const char* anti_aliasing_name(AntiAliasing aa);
 AntiAliasing anti_aliasing_from_name(const std::string& name);
-
-/// An RGBA image, rows top to bottom unless `bottom_up` (GL's order, kept for the encoder
-/// to save a copy).
-struct Image {
-  int width = 0, height = 0;
-  std::vector<std::uint8_t> rgba;
-  bool bottom_up = false;
-};
-
-/// A frame in yuv420p (planes top to bottom): what the H.264 encoder takes.
-struct YuvImage {
-  int width = 0, height = 0;
-  std::vector<std::uint8_t> y, u, v;  ///< width x height, and half that each way
-};
 
 class Renderer {
  public:

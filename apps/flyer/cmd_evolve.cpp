@@ -15,7 +15,7 @@
 #include "model/species.h"
 #include "progress.h"
 #ifdef FLYER_HAVE_MPI
-#include "mpi/mpi_evaluator.h"
+#include "evolve/mpi/mpi_evaluator.h"
 #endif
 
 namespace flyer::cli {

@@ -1,4 +1,4 @@
-#include "mpi/mpi_evaluator.h"
+#include "evolve/mpi/mpi_evaluator.h"
 
 #include <mpi.h>
 #include <unistd.h>

@@ -22,7 +22,7 @@
 #include "model/species.h"
 #include "recording/recording_start.h"
 #include "render/filmstrip.h"
-#include "render/png_writer.h"
+#include "render/video/png_writer.h"
 #include "sim/flight.h"
 
 namespace flyer::cli {

@@ -5,8 +5,8 @@
 #include "commands.h"
 #include "core/error.h"
 #include "progress.h"
-#include "render/png_writer.h"
 #include "render/render_job.h"
+#include "render/video/png_writer.h"
 
 namespace flyer::cli {
 namespace {

@@ -20,8 +20,8 @@
 #include "model/genome_io.h"
 #include "progress.h"
 #include "render/filmstrip.h"
-#include "render/png_writer.h"
 #include "render/render_job.h"
+#include "render/video/png_writer.h"
 
 namespace flyer::cli {
 

@@ -5,7 +5,7 @@
 #include "core/error.h"
 #include "recording/recording_start.h"
 #include "render/filmstrip.h"
-#include "render/png_writer.h"
+#include "render/video/png_writer.h"
 
 namespace flyer::cli {
 

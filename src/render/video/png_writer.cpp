@@ -1,4 +1,4 @@
-#include "render/png_writer.h"
+#include "render/video/png_writer.h"
 
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>

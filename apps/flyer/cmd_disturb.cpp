@@ -10,8 +10,8 @@
 #include "model/development.h"
 #include "recording/recording.h"
 #include "render/filmstrip.h"
-#include "render/png_writer.h"
 #include "render/render_job.h"
+#include "render/video/png_writer.h"
 
 namespace flyer::cli {
 

@@ -4,7 +4,7 @@
 #include "commands.h"
 #include "core/error.h"
 #include "render/filmstrip.h"
-#include "render/png_writer.h"
+#include "render/video/png_writer.h"
 
 namespace flyer::cli {
 

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <string>
 
-#include "render/renderer.h"
+#include "render/video/image.h"
 
 namespace flyer {
 

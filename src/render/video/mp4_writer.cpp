@@ -1,4 +1,4 @@
-#include "render/mp4_writer.h"
+#include "render/video/mp4_writer.h"
 
 extern "C" {
 #include <libavcodec/avcodec.h>

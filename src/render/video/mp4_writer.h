@@ -7,7 +7,7 @@
 #include <string>
 
 #include "core/atomic_file.h"
-#include "render/renderer.h"
+#include "render/video/image.h"
 
 namespace flyer {
 
