@@ -15,6 +15,7 @@ add_executable(flyer_tests
   test_substeps.cpp
   test_render.cpp
   test_helpers.cpp
+  image_compare.cpp
 )
 target_link_libraries(flyer_tests PRIVATE flyer_evolve flyer_render flyer_gl flyer_experiments GTest::gtest_main)
 target_compile_options(flyer_tests PRIVATE ${FLYER_WARNINGS})

@@ -1,8 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 #include "core/error.h"
+#include "core/hash.h"
 #include "experiments/disturbance.h"
 #include "experiments/strouhal.h"
 #include "model/development.h"
@@ -101,18 +103,121 @@ TEST(Disturbance, PitchDownTurnsTheNoseDown) {
   EXPECT_LT(run_disturbance(m, spec).metrics["deviation_at_release_deg"].get<double>(), -2.0);
 }
 
-TEST(Disturbance, RollClassifiesThePath) {
-  const CreatureModel m = test::shipped_creature("heavy", "H1");
+// Two hand-made flights of one body for measure_disturbance: both fly level along x at 10 m and
+// 5 m/s; from the impulse at step kStart the disturbed one rolls (right wing down) by
+// roll_deg(k), turns its heading by yaw_rate_deg per step and sinks linearly by `drop_m` over
+// the window. Every metric has an answer worked out by hand.
+constexpr int kStart = 100, kAfter = 200;
+constexpr double kDt = 0.01;
+
+FlightRecording one_body_flight(int frames, const std::function<double(int)>& roll_deg,
+                                double yaw_rate_deg, double drop_m, double yaw0_deg = 0.0) {
+  FlightRecording r;
+  r.time_step_s = kDt;
+  r.cycle_period_s = 0.5;
+  r.bodies.push_back({"body", Side::kCentre, {}});
+  r.right_tip = {0, Vec3(0, -1, 0)};
+  r.left_tip = {0, Vec3(0, 1, 0)};
+  for (int f = 0; f < frames; ++f) {
+    const int k = std::max(0, f - kStart);
+    const double z = 10.0 - drop_m * k / kAfter;
+    const Quat q = Quat(Eigen::AngleAxisd(deg_to_rad(yaw0_deg + yaw_rate_deg * k), Vec3::UnitZ())) *
+                   Quat(Eigen::AngleAxisd(deg_to_rad(roll_deg(k)), Vec3::UnitX()));
+    r.time.push_back(f * kDt);
+    r.com.insert(r.com.end(), {5.0 * f * kDt, 0.0, z});
+    r.com_velocity.insert(r.com_velocity.end(), {5.0, 0.0, 0.0});
+    r.poses.insert(r.poses.end(), {float(5.0 * f * kDt), 0.0f, float(z), float(q.w()), float(q.x()),
+                                   float(q.y()), float(q.z())});
+    r.aero_forces.insert(r.aero_forces.end(), {0.0f, 0.0f, 0.0f});
+  }
+  r.summary.end_reason = EndReason::kCompleted;
+  return r;
+}
+
+DisturbanceSpec roll_spec() {
   DisturbanceSpec spec;
   spec.axis = DisturbanceAxis::kRoll;
   spec.torque = 100.0;
   spec.steps = 1;
+  spec.after_steps = kAfter;
+  return spec;
+}
+
+// 2 degrees a step up to 20 at step 10, back to 0 at step 60.
+double roll_and_return(int k) {
+  return k <= 10 ? 2.0 * k : std::max(0.0, 20.0 * (60 - k) / 50.0);
+}
+
+TEST(Disturbance, MetricsOfAHandMadeRollAreTheWorkedOutOnes) {
+  const int frames = kStart + kAfter + 1;
+  const FlightRecording level = one_body_flight(
+      frames, [](int) { return 0.0; }, 0.0, 0.0);
+  const DisturbanceResult r = measure_disturbance(
+      roll_spec(), kStart, kDt, one_body_flight(frames, roll_and_return, 0.0, 3.0), level);
+  ASSERT_EQ(r.profile.size(), std::size_t(kAfter + 1));
+  EXPECT_NEAR(r.metrics["deviation_at_release_deg"].get<double>(), 2.0, 1e-4);
+  EXPECT_NEAR(r.metrics["peak_deviation_deg"].get<double>(), 20.0, 1e-4);
+  EXPECT_EQ(r.metrics["peak_step"].get<int>(), 10);
+  // Within 10% of the 20 degree peak (2 degrees) from step 55 on.
+  EXPECT_NEAR(r.metrics["return_within_10pct_s"].get<double>(), 0.55, 1e-12);
+  EXPECT_NEAR(r.metrics["altitude_lost_m"].get<double>(), 3.0, 1e-6);
+  EXPECT_NEAR(r.metrics["heading_change_deg"].get<double>(), 0.0, 1e-3);
+  EXPECT_EQ(r.metrics["path"].get<std::string>(), "falling_spiral");  // 3 m of 10 > a quarter
+  EXPECT_FALSE(r.metrics["crashed"].get<bool>());
+  EXPECT_NEAR(r.profile[30].deviation_deg, 12.0, 1e-4);
+}
+
+TEST(Disturbance, HeadingChangeIsTheTurnSummedOverTheWindow) {
+  // Half a degree a step for 200 steps: 100 degrees, through the +-180 wrap of the yaw angle
+  // when it starts at 120 (the sum must not jump by 360).
+  const int frames = kStart + kAfter + 1;
+  const FlightRecording level = one_body_flight(
+      frames, [](int) { return 0.0; }, 0.0, 0.0);
+  FlightRecording turning = one_body_flight(
+      frames, [](int) { return 0.0; }, 0.5, 1.0, 120.0);
+  const DisturbanceResult r = measure_disturbance(roll_spec(), kStart, kDt, turning, level);
+  EXPECT_NEAR(r.metrics["heading_change_deg"].get<double>(), 100.0, 1e-3);
+  EXPECT_EQ(r.metrics["path"].get<std::string>(), "flat_spiral");  // 1 m of 10 is kept height
+}
+
+TEST(Disturbance, AFlightThatEndsEarlyIsACrashWithNoReturn) {
+  const int frames = kStart + kAfter + 1;
+  const FlightRecording level = one_body_flight(
+      frames, [](int) { return 0.0; }, 0.0, 0.0);
+  FlightRecording fell = one_body_flight(kStart + 40, roll_and_return, 0.0, 0.0);
+  fell.summary.end_reason = EndReason::kCrashed;
+  const DisturbanceResult r = measure_disturbance(roll_spec(), kStart, kDt, fell, level);
+  EXPECT_EQ(r.metrics["path"].get<std::string>(), "crash");
+  EXPECT_TRUE(r.metrics["crashed"].get<bool>());
+  EXPECT_TRUE(r.metrics["return_within_10pct_s"].is_null());
+  EXPECT_NEAR(r.metrics["flown_after_impulse_s"].get<double>(), 0.39, 1e-12);
+  EXPECT_THROW(measure_disturbance(roll_spec(), kStart, kDt,
+                                   one_body_flight(kStart, roll_and_return, 0.0, 0.0), level),
+               InputError);
+}
+
+TEST(Disturbance, RollPathRuleSplitsAtAQuarterOfTheStartingHeight) {
+  EXPECT_EQ(classify_roll_path(true, 0.0, 10.0), RollPath::kCrash);
+  EXPECT_EQ(classify_roll_path(false, 2.5, 10.0), RollPath::kFlatSpiral);
+  EXPECT_EQ(classify_roll_path(false, 2.51, 10.0), RollPath::kFallingSpiral);
+  EXPECT_EQ(classify_roll_path(false, -4.0, 10.0), RollPath::kFlatSpiral);  // it climbed
+  EXPECT_STREQ(roll_path_name(RollPath::kFallingSpiral), "falling_spiral");
+}
+
+// Pinned outcome of a shipped creature: M1 (a converged 45 s flyer) rolled by 100 N m for one
+// step. A change of the physics or of the experiment moves these on purpose, and then the
+// pins are updated with the reason in the commit.
+TEST(Disturbance, RollOfTheShippedM1IsPinned) {
+  const CreatureModel m = test::shipped_creature("medium", "M1");
+  DisturbanceSpec spec = roll_spec();
   spec.after_steps = 500;
   const DisturbanceResult r = run_disturbance(m, spec);
-  const std::string path = r.metrics["path"].get<std::string>();
-  EXPECT_TRUE(path == "flat_spiral" || path == "falling_spiral" || path == "crash") << path;
-  EXPECT_EQ(path == "crash", r.metrics["crashed"].get<bool>());
-  EXPECT_GT(r.metrics["deviation_at_release_deg"].get<double>(), 0.0);  // right wing down
+  // 100 N m is the smallest of Fig. 21's torques, meant for the heavy species: it throws the
+  // 1.75 kg M1 over (4.4 degrees at release) and it crashes.
+  EXPECT_EQ(r.metrics["path"].get<std::string>(), "crash");
+  EXPECT_EQ(r.metrics["crashed"].get<bool>(), true);
+  EXPECT_NEAR(r.metrics["deviation_at_release_deg"].get<double>(), 4.41785729, 1e-6);
+  EXPECT_EQ(fnv1a(encode_recording(r.disturbed)), 7522277971383994007ULL);
 }
 
 }  // namespace

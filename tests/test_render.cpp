@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "image_compare.h"
 #include "recording/recording.h"
 #include "render/gl/gl_context.h"
 #include "render/render_job.h"
@@ -30,26 +31,6 @@ RenderOptions small_options(CameraMode camera) {
   return o;
 }
 
-struct Difference {
-  int max = 0;
-  double mean = 0.0;
-  Image diff;  // |a - b| amplified, for inspection
-};
-
-Difference compare(const Image& a, const Image& b) {
-  Difference d;
-  d.diff = a;
-  double sum = 0.0;
-  for (std::size_t i = 0; i < a.rgba.size(); ++i) {
-    const int e = std::abs(int(a.rgba[i]) - int(b.rgba[i]));
-    d.max = std::max(d.max, e);
-    sum += e;
-    d.diff.rgba[i] = (i % 4 == 3) ? 255 : static_cast<std::uint8_t>(std::min(255, 8 * e));
-  }
-  d.mean = sum / a.rgba.size();
-  return d;
-}
-
 std::filesystem::path output_dir() {
   const auto dir = std::filesystem::current_path() / "render_test_output";
   std::filesystem::create_directories(dir);
@@ -72,16 +53,13 @@ TEST_P(Golden, CameraMatchesGoldenImage) {
   }
   ASSERT_TRUE(std::filesystem::exists(golden)) << golden;
   const Image want = read_png(golden);
-  ASSERT_EQ(want.width, img.width);
-  ASSERT_EQ(want.height, img.height);
-  const Difference d = compare(img, want);
-  const bool ok = d.max <= 64 && d.mean <= 0.5;
-  if (!ok) {
+  const test::ImageComparison d = test::compare_images(img, want);
+  const bool ok = d.within(test::kGoldenTolerance);
+  if (!ok && d.same_size) {
     write_png(output_dir() / (name + ".actual.png"), img);
     write_png(output_dir() / (name + ".diff.png"), d.diff);
   }
-  EXPECT_TRUE(ok) << name << ": max difference " << d.max << ", mean " << d.mean
-                  << " (images saved in " << output_dir() << ")";
+  EXPECT_TRUE(ok) << name << ": " << d.describe() << " (images saved in " << output_dir() << ")";
 }
 
 INSTANTIATE_TEST_SUITE_P(AllCameras, Golden,
@@ -92,17 +70,31 @@ INSTANTIATE_TEST_SUITE_P(AllCameras, Golden,
                          });
 
 TEST(Render, GoldenComparisonCatchesAChangedImage) {
-  // The thresholds must fail for a different picture: the chase golden against the side one,
-  // and against itself with one small patch painted over.
+  // The thresholds in use must fail for a different picture: the chase golden against the
+  // side one, and against itself with one small patch painted over; and pass it against itself.
   const Image chase = read_png(std::filesystem::path(FLYER_GOLDEN_DIR) / "chase.png");
   const Image side = read_png(std::filesystem::path(FLYER_GOLDEN_DIR) / "side.png");
-  const Difference d = compare(chase, side);
-  EXPECT_TRUE(d.max > 64 || d.mean > 0.5);
+  EXPECT_TRUE(test::compare_images(chase, chase).within(test::kGoldenTolerance));
+  EXPECT_FALSE(test::compare_images(chase, side).within(test::kGoldenTolerance));
   Image patched = chase;
   for (int y = 100; y < 120; ++y) {
     for (int x = 150; x < 170; ++x) patched.rgba[(y * chase.width + x) * 4] ^= 0xff;
   }
-  EXPECT_GT(compare(chase, patched).max, 64);
+  EXPECT_FALSE(test::compare_images(chase, patched).within(test::kGoldenTolerance));
+}
+
+TEST(ImageCompare, ThresholdsAreInclusiveAndSizesMustAgree) {
+  Image a{2, 2, std::vector<std::uint8_t>(16, 100), false};
+  Image b = a;
+  b.rgba[0] = 100 + 64;  // one channel at the largest difference allowed
+  const test::ImageComparison at = test::compare_images(b, a);
+  EXPECT_EQ(at.max_channel, 64);
+  EXPECT_DOUBLE_EQ(at.mean_channel, 4.0);
+  EXPECT_TRUE(at.within({64, 4.0}));
+  EXPECT_FALSE(at.within({63, 4.0}));
+  EXPECT_FALSE(at.within({64, 3.99}));
+  Image wide{4, 1, std::vector<std::uint8_t>(16, 100), false};
+  EXPECT_FALSE(test::compare_images(wide, a).within({255, 255.0}));
 }
 
 TEST(Render, ContextIsLlvmpipe) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "core/error.h"
 #include "sim/flight.h"
@@ -58,26 +59,47 @@ double wrap_deg(double d) {
 
 }  // namespace
 
+const char* roll_path_name(RollPath p) {
+  return enum_name(kRollPathNames, p);
+}
+
+RollPath classify_roll_path(bool crashed, double altitude_lost_m, double start_altitude_m) {
+  if (crashed) return RollPath::kCrash;
+  return altitude_lost_m > 0.25 * start_altitude_m ? RollPath::kFallingSpiral
+                                                   : RollPath::kFlatSpiral;
+}
+
 DisturbanceResult run_disturbance(const CreatureModel& model, const DisturbanceSpec& spec) {
   if (!model.viable) throw InputError("the creature is not viable: " + model.problems.front());
-  DisturbanceResult out;
-  out.spec = spec;
   const double dt = model.species.time_step_s;
   const int start = static_cast<int>(std::lround(spec.settle_s / dt));
   SimOptions o;
   o.gravity = spec.gravity;
   o.substeps = spec.substeps;
   o.seconds = (start + spec.after_steps) * dt;
-  simulate_flight(model, o, &out.undisturbed);
+  FlightRecording undisturbed, disturbed;
+  simulate_flight(model, o, &undisturbed);
   o.impulses.push_back({Impulse::Kind::kTorque, start, spec.steps, disturbance_torque(spec), true});
-  simulate_flight(model, o, &out.disturbed);
-  if (out.undisturbed.frame_count() <= start) {
+  simulate_flight(model, o, &disturbed);
+  if (undisturbed.frame_count() <= start) {
     throw InputError("the creature does not fly the " + format_number(spec.settle_s) +
                      " s before the impulse even undisturbed (it " +
-                     end_reason_name(out.undisturbed.summary.end_reason) + " after " +
-                     format_number(out.undisturbed.summary.flight_time_s) + " s)");
+                     end_reason_name(undisturbed.summary.end_reason) + " after " +
+                     format_number(undisturbed.summary.flight_time_s) + " s)");
   }
+  return measure_disturbance(spec, start, dt, std::move(disturbed), std::move(undisturbed));
+}
 
+DisturbanceResult measure_disturbance(const DisturbanceSpec& spec, int start, double dt,
+                                      FlightRecording disturbed, FlightRecording undisturbed) {
+  if (start < 0 || disturbed.frame_count() <= start || undisturbed.frame_count() <= start) {
+    throw InputError("a disturbance needs both flights to reach the impulse at step " +
+                     std::to_string(start));
+  }
+  DisturbanceResult out;
+  out.spec = spec;
+  out.disturbed = std::move(disturbed);
+  out.undisturbed = std::move(undisturbed);
   // Profiles aligned at the impulse; a flight that ended early keeps its last state.
   const bool pitch = spec.axis != DisturbanceAxis::kRoll;
   double peak = 0.0;
@@ -132,9 +154,7 @@ DisturbanceResult run_disturbance(const CreatureModel& model, const DisturbanceS
     }
     const double start_altitude = out.profile.front().disturbed.altitude_m;
     m["heading_change_deg"] = turned;
-    m["path"] = crashed                                 ? "crash"
-                : altitude_lost > 0.25 * start_altitude ? "falling_spiral"
-                                                        : "flat_spiral";
+    m["path"] = roll_path_name(classify_roll_path(crashed, altitude_lost, start_altitude));
   }
   out.metrics = m;
   return out;

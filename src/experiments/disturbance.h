@@ -55,6 +55,23 @@ Vec3 disturbance_torque(const DisturbanceSpec& spec);
 /// Flies the creature twice, with and without the impulse, and measures the response.
 DisturbanceResult run_disturbance(const CreatureModel& model, const DisturbanceSpec& spec);
 
+/// The response measured from two flights already flown, `disturbed` having received the
+/// impulse of `spec` from step `impulse_step` on (steps of `time_step_s`). InputError unless
+/// both reach that step.
+DisturbanceResult measure_disturbance(const DisturbanceSpec& spec, int impulse_step,
+                                      double time_step_s, FlightRecording disturbed,
+                                      FlightRecording undisturbed);
+
+/// The path after a roll: a crash, a falling spiral (more than a quarter of the starting
+/// height lost against the undisturbed flight), or a flat spiral.
+enum class RollPath { kFlatSpiral, kFallingSpiral, kCrash };
+inline constexpr EnumName<RollPath> kRollPathNames[] = {
+    {RollPath::kFlatSpiral, "flat_spiral"},
+    {RollPath::kFallingSpiral, "falling_spiral"},
+    {RollPath::kCrash, "crash"}};
+const char* roll_path_name(RollPath path);
+RollPath classify_roll_path(bool crashed, double altitude_lost_m, double start_altitude_m);
+
 /// profile.csv: step, time and the two flights' altitude, pitch, roll, yaw, speed, centre of
 /// mass and wingtips.
 std::string profile_csv(const DisturbanceResult& result);

@@ -31,6 +31,14 @@ for attempt in 1 2 3; do
   sleep "$($PY -c "import random; random.seed($attempt); print(round(random.uniform(0.05, 0.9) * $elapsed, 3))")"
   kill -9 "$pid" 2>/dev/null
   wait "$pid" 2>/dev/null
+  killed=$?
+  # The kill must have landed inside the run: the process died of SIGKILL (128 + 9), before
+  # the checkpoint of the last generation (a resume of a finished run would prove nothing).
+  [ "$killed" -eq 137 ] || fail "attempt $attempt: the run was not killed (exit $killed)"
+  if [ -f run/checkpoint.json ]; then
+    at=$(json_get run/checkpoint.json 'j["generation"]')
+    [ "$at" -lt 8 ] || fail "attempt $attempt: killed after the last generation ($at)"
+  fi
   expect_status 0 "$FLYER" evolve --resume run --threads 1
   digest run
   cmp -s ref.stats run.stats || { diff ref.stats run.stats | head; fail "attempt $attempt: stats differ"; }
