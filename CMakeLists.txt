@@ -29,6 +29,7 @@ add_subdirectory(src/sim)
 add_subdirectory(src/evolve)
 add_subdirectory(src/render)
 add_subdirectory(src/experiments)
+add_subdirectory(src/jobs)
 
 # The MPI evaluator: on when OpenMPI is found (tools/bootstrap.sh installs it).
 find_package(MPI COMPONENTS CXX QUIET)

@@ -3,6 +3,7 @@ find_package(GTest REQUIRED)
 add_executable(flyer_tests
   test_aero.cpp
   test_controller.cpp
+  test_core.cpp
   test_development.cpp
   test_evolution.cpp
   test_experiments.cpp
@@ -15,9 +16,10 @@ add_executable(flyer_tests
   test_substeps.cpp
   test_render.cpp
   test_helpers.cpp
+  test_jobs.cpp
   image_compare.cpp
 )
-target_link_libraries(flyer_tests PRIVATE flyer_evolve flyer_render flyer_gl flyer_experiments GTest::gtest_main)
+target_link_libraries(flyer_tests PRIVATE flyer_jobs flyer_gl flyer_experiments GTest::gtest_main)
 target_compile_options(flyer_tests PRIVATE ${FLYER_WARNINGS})
 target_compile_definitions(flyer_tests PRIVATE
   FLYER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -21,10 +21,8 @@ add_executable(flyer
   cmd_validate.cpp
   progress.cpp
 )
-target_link_libraries(flyer PRIVATE flyer_evolve flyer_render flyer_experiments cxxopts::cxxopts)
+target_link_libraries(flyer PRIVATE flyer_jobs cxxopts::cxxopts)
 target_compile_options(flyer PRIVATE ${FLYER_WARNINGS})
-target_compile_definitions(flyer PRIVATE FLYER_VERSION="${PROJECT_VERSION}"
-  FLYER_SOURCE_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 if(FLYER_WITH_MPI)
   target_link_libraries(flyer PRIVATE flyer_mpi)
 endif()

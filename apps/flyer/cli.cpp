@@ -105,9 +105,7 @@ int substeps_from(const cxxopts::ParseResult& r) {
 }
 
 Servo parse_servo(const std::string& text) {
-  if (text == "exact") return Servo::kExact;
-  if (text == "euler") return Servo::kEuler;
-  throw InputError("--servo: \"" + text + "\" is not exact or euler");
+  return enum_from_name(kServoNames, "--servo", text);
 }
 
 int parse_substeps(const std::string& text) {
@@ -125,12 +123,7 @@ int parse_substeps(const std::string& text) {
 
 SimOptions sim_options_from(const cxxopts::ParseResult& r) {
   SimOptions o;
-  const std::string stepper = r["stepper"].as<std::string>();
-  if (stepper == "quick") {
-    o.stepper = Stepper::kQuickStep;
-  } else if (stepper != "world") {
-    throw InputError("--stepper: \"" + stepper + "\" is not world or quick");
-  }
+  o.stepper = enum_from_name(kStepperNames, "--stepper", r["stepper"].as<std::string>());
   o.gravity = r.count("no-gravity") == 0;
   o.aerodynamics = r.count("no-aero") == 0;
   o.motors = r.count("no-motors") == 0;
@@ -151,13 +144,6 @@ SimOptions sim_options_from(const cxxopts::ParseResult& r) {
     require_range("speed", *o.start_speed, -1000.0, 1000.0);
   }
   return o;
-}
-
-std::string species_prefix(const std::string& species) {
-  if (species == "small") return "S";
-  if (species == "medium") return "M";
-  if (species == "heavy") return "H";
-  return species.empty() ? "C" : std::string(1, static_cast<char>(std::toupper(species[0])));
 }
 
 void require_range(const std::string& name, double value, double lo, double hi) {

@@ -69,9 +69,6 @@ Servo parse_servo(const std::string& text);
 /// Writes `text` to `path` atomically, or to standard output when `path` is "-".
 void write_output(const std::string& path, const std::string& text);
 
-/// The letter that names a species' creatures like the article's: S, M, H (else its initial).
-std::string species_prefix(const std::string& species);
-
 /// Throws InputError "--NAME: VALUE is out of range ..." unless lo <= value <= hi.
 void require_range(const std::string& name, double value, double lo, double hi);
 

@@ -1,4 +1,3 @@
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -6,11 +5,10 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "core/atomic_file.h"
 #include "core/error.h"
 #include "evolve/checkpoint.h"
 #include "evolve/evolution.h"
-#include "evolve/run_dir.h"
+#include "evolve/run.h"
 #include "evolve/thread_pool_evaluator.h"
 #include "model/species.h"
 #include "progress.h"
@@ -19,8 +17,6 @@
 #endif
 
 namespace flyer::cli {
-
-int evolve_with(const cxxopts::ParseResult& r, Evaluator& evaluator, int threads);
 
 namespace {
 
@@ -53,18 +49,59 @@ std::pair<int, int> grid_for(int population) {
                    " cells do not form a grid with both sides at least 5 (give --grid WxH)");
 }
 
-std::string status_line(const EvolutionState& s, int target, double rate, double eta) {
-  const GenerationStats& g = s.stats.back();
-  char buf[256];
-  std::snprintf(buf, sizeof buf,
-                "gen %d/%d  evals %lld  %.1f evals/s  ETA %s  best %.4f  mean %.4f  "
-                "best flight %.1f s",
-                s.generation, target, s.evaluations, rate, format_duration(eta).c_str(),
-                g.best_fitness, g.mean_fitness, g.best_flight_time_s);
-  return buf;
+// The settings of a new run from the options (ranges checked here, once).
+EvolutionConfig config_from(const cxxopts::ParseResult& r) {
+  EvolutionConfig c;
+  c.species = load_species(r["species"].as<std::string>());
+  int w = 20, h = 20;
+  if (r.count("grid")) std::tie(w, h) = parse_grid(r["grid"].as<std::string>());
+  if (r.count("population")) {
+    const int p = parse_count(r, "population", 25, 1000000);
+    if (r.count("grid") && p != w * h) {
+      throw InputError("--population: " + std::to_string(p) + " does not fit the grid " +
+                       std::to_string(w) + "x" + std::to_string(h) + " (" + std::to_string(w * h) +
+                       " cells)");
+    }
+    if (!r.count("grid")) std::tie(w, h) = grid_for(p);
+  }
+  c.width = w;
+  c.height = h;
+  c.generations = parse_count(r, "generations", 1, 1000000);
+  c.seed = r["seed"].as<unsigned long long>();
+  if (r.count("matings")) c.matings = parse_count(r, "matings", 1, 1000000);
+  c.eval.fitness.eval_seconds = r["eval-seconds"].as<double>();
+  require_range("eval-seconds", c.eval.fitness.eval_seconds, 0.01, 100000);
+  c.eval.fitness.morph_penalty = r["morph-penalty"].as<double>();
+  require_range("morph-penalty", c.eval.fitness.morph_penalty, 0, 1e6);
+  c.eval.fitness.target =
+      enum_from_name(kTargetSpeedNames, "--target", r["target"].as<std::string>());
+  c.eval.fitness.mean_over =
+      enum_from_name(kFitnessMeanNames, "--fitness-mean", r["fitness-mean"].as<std::string>());
+  c.eval.stepper = enum_from_name(kStepperNames, "--stepper", r["stepper"].as<std::string>());
+  c.eval.substeps = parse_substeps(r["substeps"].as<std::string>());
+  c.eval.servo = parse_servo(r["servo"].as<std::string>());
+  const std::string picks = r["neighbour-picks"].as<std::string>();
+  if (picks != "distinct" && picks != "independent") {
+    throw InputError("--neighbour-picks: \"" + picks + "\" is not distinct or independent");
+  }
+  c.distinct_neighbours = picks == "distinct";
+  c.eval.fitness.early_reference = enum_from_name(kEarlyReferenceOptionNames, "--early-reference",
+                                                  r["early-reference"].as<std::string>());
+  c.eval.fitness.early_percentile = r["early-percentile"].as<double>();
+  require_range("early-percentile", c.eval.fitness.early_percentile, 0, 1);
+  return c;
 }
 
+// Progress lines of a run on stderr.
+struct ProgressObserver : RunObserver {
+  Progress progress;
+  void log(const std::string& line) override { progress.log(line); }
+  void show(const std::string& line) override { progress.show(line); }
+};
+
 }  // namespace
+
+int evolve_with(const cxxopts::ParseResult& r, Evaluator& evaluator, int threads);
 
 int run_evolve(int argc, char** argv) {
   auto options = make_options(
@@ -171,12 +208,9 @@ int run_evolve(int argc, char** argv) {
 }
 
 int evolve_with(const cxxopts::ParseResult& r, Evaluator& evaluator, int threads) {
-  std::filesystem::path dir;
-  EvolutionState state;
-  Json config_file;
-  Progress progress;
-  const bool resume = r.count("resume") > 0;
-  if (resume) {
+  RunRequest req;
+  req.threads = threads;
+  if (r.count("resume")) {
     for (const char* k : {"species", "population", "grid", "eval-seconds", "seed", "matings",
                           "morph-penalty", "target", "fitness-mean", "stepper", "substeps", "servo",
                           "neighbour-picks", "early-reference", "early-percentile", "out"}) {
@@ -187,160 +221,25 @@ int evolve_with(const cxxopts::ParseResult& r, Evaluator& evaluator, int threads
                          "--generations, --threads and --evaluator may change)");
       }
     }
-    dir = r["resume"].as<std::string>();
-    config_file = parse_json(read_file(dir / "config.json"), (dir / "config.json").string());
-    std::error_code ec;
-    if (std::filesystem::exists(dir / "checkpoint.json", ec)) {
-      state = read_checkpoint(dir);
-    } else {
-      // Killed before its first checkpoint: start again from the settings in config.json.
-      if (!config_file.is_object() || !config_file.contains("run")) {
-        throw InputError((dir / "config.json").string() +
-                         ": field run: missing (not a flyer evolve run directory)");
-      }
-      const EvolutionConfig c =
-          evolution_config_from_json(config_file["run"], (dir / "config.json").string());
-      progress.log("no checkpoint yet in " + dir.string() + ": starting the run again");
-      state = start_evolution(c, evaluator);
-    }
-    if (r.count("generations")) {
-      state.config.generations = parse_count(r, "generations", 1, 1000000);
-      if (state.config.generations < state.generation) {
-        throw InputError("--generations: " + std::to_string(state.config.generations) +
-                         " is below the " + std::to_string(state.generation) +
-                         " generations already run");
-      }
-    }
-    progress.log("resuming " + dir.string() + " at generation " + std::to_string(state.generation) +
-                 " of " + std::to_string(state.config.generations));
+    req.dir = r["resume"].as<std::string>();
+    if (r.count("generations")) req.generations = parse_count(r, "generations", 1, 1000000);
   } else {
     if (!r.count("out")) throw InputError("--out: required (a new run directory), or --resume DIR");
     if (!r.count("species")) throw InputError("--species: required (small, medium or heavy)");
     if (!r.count("generations")) throw InputError("--generations: required");
-    EvolutionConfig c;
-    c.species = load_species(r["species"].as<std::string>());
-    int w = 20, h = 20;
-    if (r.count("grid")) std::tie(w, h) = parse_grid(r["grid"].as<std::string>());
-    if (r.count("population")) {
-      const int p = parse_count(r, "population", 25, 1000000);
-      if (r.count("grid") && p != w * h) {
-        throw InputError("--population: " + std::to_string(p) + " does not fit the grid " +
-                         std::to_string(w) + "x" + std::to_string(h) + " (" +
-                         std::to_string(w * h) + " cells)");
-      }
-      if (!r.count("grid")) std::tie(w, h) = grid_for(p);
-    }
-    c.width = w;
-    c.height = h;
-    c.generations = parse_count(r, "generations", 1, 1000000);
-    c.seed = r["seed"].as<unsigned long long>();
-    if (r.count("matings")) c.matings = parse_count(r, "matings", 1, 1000000);
-    c.eval.fitness.eval_seconds = r["eval-seconds"].as<double>();
-    require_range("eval-seconds", c.eval.fitness.eval_seconds, 0.01, 100000);
-    c.eval.fitness.morph_penalty = r["morph-penalty"].as<double>();
-    require_range("morph-penalty", c.eval.fitness.morph_penalty, 0, 1e6);
-    const std::string target = r["target"].as<std::string>();
-    if (target != "vmp" && target != "vobs")
-      throw InputError("--target: \"" + target + "\" is not vmp or vobs");
-    c.eval.fitness.target = target == "vobs" ? TargetSpeed::kObserved : TargetSpeed::kMinimumPower;
-    const std::string mean = r["fitness-mean"].as<std::string>();
-    if (mean != "flown" && mean != "evaluation") {
-      throw InputError("--fitness-mean: \"" + mean + "\" is not flown or evaluation");
-    }
-    c.eval.fitness.mean_over =
-        mean == "evaluation" ? FitnessMean::kEvaluationSteps : FitnessMean::kFlownSteps;
-    const std::string stepper = r["stepper"].as<std::string>();
-    if (stepper != "world" && stepper != "quick")
-      throw InputError("--stepper: \"" + stepper + "\" is not world or quick");
-    c.eval.stepper = stepper == "quick" ? Stepper::kQuickStep : Stepper::kWorldStep;
-    c.eval.substeps = parse_substeps(r["substeps"].as<std::string>());
-    c.eval.servo = parse_servo(r["servo"].as<std::string>());
-    const std::string picks = r["neighbour-picks"].as<std::string>();
-    if (picks != "distinct" && picks != "independent") {
-      throw InputError("--neighbour-picks: \"" + picks + "\" is not distinct or independent");
-    }
-    c.distinct_neighbours = picks == "distinct";
-    const std::string early = r["early-reference"].as<std::string>();
-    if (early != "percentile" && early != "least") {
-      throw InputError("--early-reference: \"" + early + "\" is not percentile or least");
-    }
-    c.eval.fitness.early_reference =
-        early == "least" ? EarlyReference::kLeast : EarlyReference::kPenaltyFreePercentile;
-    c.eval.fitness.early_percentile = r["early-percentile"].as<double>();
-    require_range("early-percentile", c.eval.fitness.early_percentile, 0, 1);
-    dir = r["out"].as<std::string>();
-    config_file = {{"format", "flyer-run-config"},
-                   {"version", 1},
-                   {"program", std::string("flyer ") + FLYER_VERSION},
-                   {"species", c.species.name},
-                   {"population", c.population()},
-                   {"grid", std::to_string(w) + "x" + std::to_string(h)},
-                   {"generations", c.generations},
-                   {"eval_seconds", c.eval.fitness.eval_seconds},
-                   {"substeps", c.eval.substeps == 0 ? Json("auto") : Json(c.eval.substeps)},
-                   {"seed", c.seed},
-                   {"threads", threads},
-                   {"evaluator", evaluator.describe()},
-                   {"run", evolution_config_to_json(c)}};
-    create_run_dir(dir, config_file);
-    progress.log("evolving " + std::to_string(c.population()) + " " + c.species.name +
-                 " creatures on a " + std::to_string(w) + "x" + std::to_string(h) + " grid for " +
-                 std::to_string(c.generations) + " generations, " + std::to_string(threads) +
-                 " threads, into " + dir.string());
-    const auto t0 = std::chrono::steady_clock::now();
-    state = start_evolution(c, evaluator, [&](int done, int total) {
-      progress.show("initial population: " + std::to_string(done) + "/" + std::to_string(total) +
-                    " evaluated");
-    });
-    save_generation(dir, state);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    progress.log(status_line(state, c.generations, state.evaluations / s, 0.0));
+    req.dir = r["out"].as<std::string>();
+    req.config = config_from(r);
   }
-  if (resume) {
-    // Files derived from the checkpoint may be a generation ahead of it: rewrite them.
-    save_generation(dir, state);
-    config_file["generations"] = state.config.generations;
-    config_file["threads"] = threads;
-    config_file["evaluator"] = evaluator.describe();
-    if (!config_file.contains("resumed")) config_file["resumed"] = Json::array();
-    config_file["resumed"].push_back(
-        {{"at_generation", state.generation}, {"evaluator", evaluator.describe()}});
-    write_file_atomically(dir / "config.json", config_file.dump(2) + "\n");
-  }
-
-  const int target = state.config.generations;
-  const auto run_start = std::chrono::steady_clock::now();
-  const int first = state.generation;
-  long long evals_start = state.evaluations;
-  while (state.generation < target) {
-    const int per_gen = state.config.matings_per_generation();
-    run_generation(state, evaluator, [&](int done, int total) {
-      const double el =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
-      const double rate = (state.evaluations - evals_start + done) / std::max(el, 1e-9);
-      const double left = (target - state.generation - 1) * double(per_gen) + (total - done);
-      char buf[200];
-      std::snprintf(buf, sizeof buf, "gen %d/%d  [%d/%d]  %.1f evals/s  ETA %s  best %.4f",
-                    state.generation + 1, target, done, total, rate,
-                    format_duration(left / std::max(rate, 1e-9)).c_str(),
-                    state.stats.back().best_fitness);
-      progress.show(buf);
-    });
-    save_generation(dir, state);
-    const double el =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
-    const double rate = (state.evaluations - evals_start) / std::max(el, 1e-9);
-    const double eta = el / (state.generation - first) * (target - state.generation);
-    progress.log(status_line(state, target, rate, eta));
-  }
-  progress.finish();
-  const Individual& best = state.best();
+  ProgressObserver observer;
+  const RunSummary s = run_evolution(req, evaluator, observer);
+  observer.progress.finish();
   std::printf(
       "%s: %d generations, %lld evaluations; best fitness %.4f (flight %.1f s, V/V_mp %.2f)\n",
-      dir.c_str(), state.generation, state.evaluations, best.result.fitness,
-      best.result.flight_time_s, best.result.speed_ratio);
-  std::printf("  stats: %s\n  best genomes: %s\n  hall of fame: %s\n", (dir / "stats.csv").c_str(),
-              (dir / "best").c_str(), (dir / "hall_of_fame.json").c_str());
+      s.dir.c_str(), s.generations, s.evaluations, s.best.result.fitness,
+      s.best.result.flight_time_s, s.best.result.speed_ratio);
+  std::printf("  stats: %s\n  best genomes: %s\n  hall of fame: %s\n",
+              (s.dir / "stats.csv").c_str(), (s.dir / "best").c_str(),
+              (s.dir / "hall_of_fame.json").c_str());
   return 0;
 }
 

@@ -6,6 +6,7 @@
 
 #include "cli.h"
 #include "core/error.h"
+#include "core/version.h"
 
 namespace {
 
@@ -36,7 +37,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (name == "--version") {
-    std::cout << "flyer " << FLYER_VERSION << "\n";
+    std::cout << "flyer " << flyer::flyer_version() << "\n";
     return 0;
   }
   for (const auto& c : flyer::cli::commands()) {

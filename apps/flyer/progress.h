@@ -6,6 +6,8 @@
 #include <mutex>
 #include <string>
 
+#include "core/format.h"
+
 namespace flyer::cli {
 
 /// Shows progress on stderr. On a terminal one line is redrawn at most five times a second;
@@ -27,8 +29,5 @@ class Progress {
   std::chrono::steady_clock::time_point last_{};
   std::string bar_;
 };
-
-/// "1h02m", "3m05s", "12s".
-std::string format_duration(double seconds);
 
 }  // namespace flyer::cli

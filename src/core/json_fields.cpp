@@ -32,6 +32,16 @@ void FieldReader::problem(const std::string& path, const std::string& what) {
   problems_.push_back(source_ + ": field " + path + ": " + what);
 }
 
+void FieldReader::expect_format(const Json& doc, const std::string& format, int version) {
+  const auto f = string(doc, "", "format");
+  if (f && *f != format) problem("format", "\"" + *f + "\" is not \"" + format + "\"");
+  const auto v = integer(doc, "", "version");
+  if (v && *v != version) {
+    problem("version",
+            std::to_string(*v) + " is not supported (expected " + std::to_string(version) + ")");
+  }
+}
+
 void FieldReader::throw_if_problems() const {
   if (problems_.empty()) return;
   std::string all;

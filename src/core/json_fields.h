@@ -1,11 +1,13 @@
 // Reading fields of a parsed JSON document with messages that name the file and the field.
 #pragma once
 
+#include <cstddef>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/enum_names.h"
 #include "core/range.h"
 
 namespace flyer {
@@ -48,6 +50,23 @@ class FieldReader {
                                     const std::string& key);
   /// A [lo, hi] pair with lo <= hi.
   std::optional<Range> range(const Json& obj, const std::string& path, const std::string& key);
+  /// One of the names of an enum's table (core/enum_names.h); nullopt (with a problem naming
+  /// the choices) otherwise.
+  template <typename E, std::size_t N>
+  std::optional<E> choice(const Json& obj, const std::string& path, const std::string& key,
+                          const EnumName<E> (&table)[N]) {
+    const auto text = string(obj, path, key);
+    if (!text) return std::nullopt;
+    for (const auto& e : table) {
+      if (*text == e.name) return e.value;
+    }
+    problem(path.empty() ? key : path + "." + key,
+            "\"" + *text + "\" is not " + enum_choices(table));
+    return std::nullopt;
+  }
+  /// The header of a document of ours: "format" must be `format` and "version" `version`.
+  /// Records problems otherwise (check ok() before reading a foreign file's other fields).
+  void expect_format(const Json& doc, const std::string& format, int version);
   /// Records a problem for every member of `obj` whose name is not in `known`.
   void reject_unknown(const Json& obj, const std::string& path,
                       const std::vector<std::string>& known);

@@ -11,6 +11,7 @@ add_library(flyer_evolve STATIC
   genetics.cpp
   grid.cpp
   random.cpp
+  run.cpp
   run_dir.cpp
   selection.cpp
   thread_pool_evaluator.cpp

@@ -24,14 +24,7 @@ Json checkpoint_to_json(const EvolutionState& s) {
 
 EvolutionState checkpoint_from_json(const Json& j, const std::string& source) {
   FieldReader r(source);
-  const auto format = r.string(j, "", "format");
-  if (format && *format != "flyer-checkpoint") {
-    r.problem("format", "\"" + *format + "\" is not \"flyer-checkpoint\"");
-  }
-  const auto version = r.integer(j, "", "version");
-  if (version && *version != 1) {
-    r.problem("version", std::to_string(*version) + " is not supported (expected 1)");
-  }
+  r.expect_format(j, "flyer-checkpoint", 1);
   r.throw_if_problems();
   EvolutionState s;
   const Json* config = r.object(j, "", "config");

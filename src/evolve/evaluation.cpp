@@ -10,7 +10,7 @@ namespace flyer {
 
 Json eval_options_to_json(const EvalOptions& o) {
   Json j = {{"fitness", fitness_params_to_json(o.fitness)},
-            {"stepper", o.stepper == Stepper::kWorldStep ? "world" : "quick"}};
+            {"stepper", enum_name(kStepperNames, o.stepper)}};
   put_step_fields(j, o.substeps, o.servo);  // absent in runs made before sub-steps
   return j;
 }
@@ -19,13 +19,7 @@ EvalOptions eval_options_from_json(const Json& j, const std::string& source) {
   FieldReader r(source);
   EvalOptions o;
   if (const Json* f = r.object(j, "", "fitness")) o.fitness = fitness_params_from_json(*f, source);
-  if (auto s = r.string(j, "", "stepper")) {
-    if (*s == "quick") {
-      o.stepper = Stepper::kQuickStep;
-    } else if (*s != "world") {
-      r.problem("stepper", "\"" + *s + "\" is not world or quick");
-    }
-  }
+  if (auto s = r.choice(j, "", "stepper", kStepperNames)) o.stepper = *s;
   read_step_fields(r, j, o.substeps, o.servo);
   r.throw_if_problems();
   return o;

@@ -101,8 +101,8 @@ EvolutionState start_evolution(const EvolutionConfig& config, Evaluator& evaluat
 
 /// Runs one breeding generation: draws config.matings_per_generation() matings and their
 /// children from the run's random stream, evaluates the children as one batch (early
-/// termination against the previous generation's least fit), then applies the mutation-rate
-/// updates and replacements in the order drawn.
+/// termination against the threshold of the previous generation, `early_threshold`), then
+/// applies the mutation-rate updates and replacements in the order drawn.
 void run_generation(EvolutionState& state, Evaluator& evaluator,
                     const EvalProgress& progress = nullptr);
 

@@ -16,12 +16,11 @@ Json fitness_params_to_json(const FitnessParams& p) {
           {"k3", p.k3},
           {"k4", p.k4},
           {"morph_penalty", p.morph_penalty},
-          {"target", p.target == TargetSpeed::kMinimumPower ? "vmp" : "vobs"},
-          {"mean_over", p.mean_over == FitnessMean::kFlownSteps ? "flown" : "evaluation"},
+          {"target", enum_name(kTargetSpeedNames, p.target)},
+          {"mean_over", enum_name(kFitnessMeanNames, p.mean_over)},
           {"early_fraction", p.early_fraction},
           {"early_ratio", p.early_ratio},
-          {"early_reference",
-           p.early_reference == EarlyReference::kLeast ? "least" : "penalty_free_percentile"},
+          {"early_reference", enum_name(kEarlyReferenceNames, p.early_reference)},
           {"early_percentile", p.early_percentile}};
 }
 
@@ -43,30 +42,13 @@ FitnessParams fitness_params_from_json(const Json& j, const std::string& source)
   // Runs made before the reference was a choice used the SPEC's least fitness.
   p.early_reference = EarlyReference::kLeast;
   if (j.is_object() && j.contains("early_reference")) {
-    const auto e = r.string(j, "", "early_reference");
-    if (e && *e == "penalty_free_percentile") {
-      p.early_reference = EarlyReference::kPenaltyFreePercentile;
-    } else if (e && *e != "least") {
-      r.problem("early_reference", "\"" + *e + "\" is not least or penalty_free_percentile");
-    }
+    if (auto e = r.choice(j, "", "early_reference", kEarlyReferenceNames)) p.early_reference = *e;
   }
   if (j.is_object() && j.contains("early_percentile")) {
     get("early_percentile", p.early_percentile, {0, 1});
   }
-  if (auto t = r.string(j, "", "target")) {
-    if (*t == "vobs") {
-      p.target = TargetSpeed::kObserved;
-    } else if (*t != "vmp") {
-      r.problem("target", "\"" + *t + "\" is not vmp or vobs");
-    }
-  }
-  if (auto m = r.string(j, "", "mean_over")) {
-    if (*m == "evaluation") {
-      p.mean_over = FitnessMean::kEvaluationSteps;
-    } else if (*m != "flown") {
-      r.problem("mean_over", "\"" + *m + "\" is not flown or evaluation");
-    }
-  }
+  if (auto t = r.choice(j, "", "target", kTargetSpeedNames)) p.target = *t;
+  if (auto m = r.choice(j, "", "mean_over", kFitnessMeanNames)) p.mean_over = *m;
   r.throw_if_problems();
   return p;
 }

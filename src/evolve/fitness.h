@@ -28,6 +28,18 @@ enum class EarlyReference {
                            ///< generation's creatures without a morphological penalty.
 };
 
+/// Names in run files and options.
+inline constexpr EnumName<TargetSpeed> kTargetSpeedNames[] = {{TargetSpeed::kMinimumPower, "vmp"},
+                                                              {TargetSpeed::kObserved, "vobs"}};
+inline constexpr EnumName<FitnessMean> kFitnessMeanNames[] = {
+    {FitnessMean::kFlownSteps, "flown"}, {FitnessMean::kEvaluationSteps, "evaluation"}};
+inline constexpr EnumName<EarlyReference> kEarlyReferenceNames[] = {
+    {EarlyReference::kLeast, "least"},
+    {EarlyReference::kPenaltyFreePercentile, "penalty_free_percentile"}};
+/// The shorter spelling of --early-reference.
+inline constexpr EnumName<EarlyReference> kEarlyReferenceOptionNames[] = {
+    {EarlyReference::kPenaltyFreePercentile, "percentile"}, {EarlyReference::kLeast, "least"}};
+
 /// Weights and constants of the fitness.
 struct FitnessParams {
   double eval_seconds = 45.0;  ///< T_eval (s); ours: 45.

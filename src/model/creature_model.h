@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/enum_names.h"
 #include "core/math.h"
 #include "core/range.h"
 #include "model/aero_coefficients.h"
@@ -26,6 +27,8 @@ struct Capsule {
 
 /// Which side of the plane of symmetry a body belongs to.
 enum class Side { kCentre, kRight, kLeft };
+inline constexpr EnumName<Side> kSideNames[] = {
+    {Side::kCentre, "centre"}, {Side::kRight, "right"}, {Side::kLeft, "left"}};
 
 /// One rigid body. Its frame has its origin at the body's centre of mass and, at the neutral
 /// pose, the axes of the creature frame (f, l, u).

@@ -5,10 +5,14 @@
 #include <string>
 #include <vector>
 
+#include "core/enum_names.h"
+
 namespace flyer {
 
 /// The degrees of freedom of a segment's joint with its parent.
 enum class JointType { kDihedral, kSweep, kBoth };
+inline constexpr EnumName<JointType> kJointTypeNames[] = {
+    {JointType::kDihedral, "dihedral"}, {JointType::kSweep, "sweep"}, {JointType::kBoth, "both"}};
 
 /// "dihedral", "sweep" or "both".
 const char* joint_type_name(JointType type);

@@ -11,15 +11,7 @@
 namespace flyer {
 
 const char* joint_type_name(JointType type) {
-  switch (type) {
-    case JointType::kDihedral:
-      return "dihedral";
-    case JointType::kSweep:
-      return "sweep";
-    case JointType::kBoth:
-      return "both";
-  }
-  return "?";
+  return enum_name(kJointTypeNames, type);
 }
 
 namespace {
@@ -136,14 +128,7 @@ Genome read_structure(const Json& doc, FieldReader& r) {
     r.problem("(top level)", "expected a JSON object");
     return g;
   }
-  const auto format = r.string(doc, "", "format");
-  if (format && *format != "flyer-genome") {
-    r.problem("format", "\"" + *format + "\" is not \"flyer-genome\"");
-  }
-  const auto version = r.integer(doc, "", "version");
-  if (version && *version != 1) {
-    r.problem("version", std::to_string(*version) + " is not supported (expected 1)");
-  }
+  r.expect_format(doc, "flyer-genome", 1);
   // A foreign file: its other fields mean nothing to us.
   if (!r.ok()) r.throw_if_problems();
 
@@ -195,18 +180,8 @@ Genome read_structure(const Json& doc, FieldReader& r) {
     s.length = num(js, p, "length");
     s.ap = static_cast<int>(r.integer(js, p, "ap").value_or(0));
     s.psi = num(js, p, "psi");
-    const auto joint = r.string(js, p, "joint");
-    if (joint) {
-      if (*joint == "dihedral") {
-        s.joint = JointType::kDihedral;
-      } else if (*joint == "sweep") {
-        s.joint = JointType::kSweep;
-      } else if (*joint == "both") {
-        s.joint = JointType::kBoth;
-      } else {
-        r.problem(p + ".joint", "\"" + *joint + "\" is not dihedral, sweep or both");
-      }
-    }
+    const auto joint = r.choice(js, p, "joint", kJointTypeNames);
+    if (joint) s.joint = *joint;
     auto controller = [&](const char* key, ControlPoints& out) {
       const std::string cp = p + "." + key;
       if (!js.contains(key)) {

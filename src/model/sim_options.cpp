@@ -49,7 +49,7 @@ void put_step_fields(Json& j, int substeps, Servo servo) {
   // Euler servo is stored exactly as before sub-steps existed; a file without the keys was
   // flown (or evolved) that way.
   if (substeps != 1) j["substeps"] = substeps == 0 ? Json("auto") : Json(substeps);
-  if (servo != Servo::kEuler) j["servo"] = "exact";
+  if (servo != Servo::kEuler) j["servo"] = enum_name(kServoNames, servo);
 }
 
 void read_step_fields(FieldReader& r, const Json& j, int& substeps, Servo& servo) {
@@ -70,19 +70,14 @@ void read_step_fields(FieldReader& r, const Json& j, int& substeps, Servo& servo
     }
   }
   if (j.contains("servo")) {
-    const auto name = r.string(j, "", "servo");
-    if (name && *name == "exact") {
-      servo = Servo::kExact;
-    } else if (name && *name != "euler") {
-      r.problem("servo", "\"" + *name + "\" is not exact or euler");
-    }
+    if (auto s = r.choice(j, "", "servo", kServoNames)) servo = *s;
   }
 }
 
 Json sim_options_to_json(const SimOptions& o) {
   Json j;
   j["seconds"] = o.seconds;
-  j["stepper"] = o.stepper == Stepper::kWorldStep ? "world" : "quick";
+  j["stepper"] = enum_name(kStepperNames, o.stepper);
   j["quick_iterations"] = o.quick_iterations;
   j["gravity"] = o.gravity;
   j["aerodynamics"] = o.aerodynamics;
@@ -110,11 +105,7 @@ SimOptions sim_options_from_json(const Json& j, const std::string& source) {
   FieldReader r(source);
   SimOptions o;
   o.seconds = r.number_in(j, "", "seconds", {0.0, 1e7}).value_or(0.0);
-  const auto stepper = r.string(j, "", "stepper");
-  if (stepper && *stepper != "world" && *stepper != "quick") {
-    r.problem("stepper", "\"" + *stepper + "\" is not world or quick");
-  }
-  o.stepper = stepper && *stepper == "quick" ? Stepper::kQuickStep : Stepper::kWorldStep;
+  o.stepper = r.choice(j, "", "stepper", kStepperNames).value_or(Stepper::kWorldStep);
   o.quick_iterations = static_cast<int>(r.integer(j, "", "quick_iterations").value_or(20));
   o.gravity = boolean(r, j, "gravity");
   o.aerodynamics = boolean(r, j, "aerodynamics");

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/enum_names.h"
 #include "core/json_fields.h"
 #include "core/math.h"
 
@@ -23,6 +24,12 @@ enum class Servo {
   kExact,  ///< Ours, the default: the servo's exact solution towards the mid-step target.
   kEuler,  ///< The first runs': the angle error at the step's start times the gain.
 };
+
+/// Names in files and options.
+inline constexpr EnumName<Stepper> kStepperNames[] = {{Stepper::kWorldStep, "world"},
+                                                      {Stepper::kQuickStep, "quick"}};
+inline constexpr EnumName<Servo> kServoNames[] = {{Servo::kExact, "exact"},
+                                                  {Servo::kEuler, "euler"}};
 
 /// An external torque or force on the central body during a range of steps.
 struct Impulse {

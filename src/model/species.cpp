@@ -1,5 +1,6 @@
 #include "model/species.h"
 
+#include <cctype>
 #include <cstdlib>
 
 #include "core/atomic_file.h"
@@ -23,14 +24,7 @@ Species parse_species(const std::string& text, const std::string& source) {
   const Json doc = parse_json(text, source);
   FieldReader r(source);
   Species s;
-  const auto format = r.string(doc, "", "format");
-  if (format && *format != "flyer-species") {
-    r.problem("format", "\"" + *format + "\" is not \"flyer-species\"");
-  }
-  const auto version = r.integer(doc, "", "version");
-  if (version && *version != 1) {
-    r.problem("version", std::to_string(*version) + " is not supported (expected 1)");
-  }
+  r.expect_format(doc, "flyer-species", 1);
   r.throw_if_problems();
 
   auto range = [&](const char* key, Range& out) {
@@ -162,6 +156,13 @@ Species load_species(const std::string& name_or_path) {
     }
   }
   return parse_species(read_file(path), path.string());
+}
+
+std::string species_prefix(const std::string& species) {
+  if (species == "small") return "S";
+  if (species == "medium") return "M";
+  if (species == "heavy") return "H";
+  return species.empty() ? "C" : std::string(1, static_cast<char>(std::toupper(species[0])));
 }
 
 }  // namespace flyer

@@ -57,4 +57,7 @@ Species parse_species(const std::string& text, const std::string& source);
 /// The species as the JSON text of a species file (parse_species reads it back exactly).
 std::string species_to_text(const Species& species);
 
+/// The letter that names a species' creatures like the article's: S, M, H (else its initial).
+std::string species_prefix(const std::string& species);
+
 }  // namespace flyer

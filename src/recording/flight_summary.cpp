@@ -5,22 +5,11 @@
 namespace flyer {
 
 const char* end_reason_name(EndReason reason) {
-  switch (reason) {
-    case EndReason::kCompleted:
-      return "completed";
-    case EndReason::kCrashed:
-      return "crashed";
-    case EndReason::kNonviable:
-      return "nonviable";
-  }
-  return "?";
+  return enum_name(kEndReasonNames, reason);
 }
 
 EndReason end_reason_from_name(const std::string& name) {
-  if (name == "completed") return EndReason::kCompleted;
-  if (name == "crashed") return EndReason::kCrashed;
-  if (name == "nonviable") return EndReason::kNonviable;
-  throw InputError("\"" + name + "\" is not completed, crashed or nonviable");
+  return enum_from_name(kEndReasonNames, "", name);
 }
 
 Json flight_summary_to_json(const FlightSummary& s) {

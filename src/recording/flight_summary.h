@@ -14,6 +14,10 @@ enum class EndReason {
   kNonviable,  ///< Not viable at development, a non-finite state, or a body above max speed.
 };
 
+inline constexpr EnumName<EndReason> kEndReasonNames[] = {{EndReason::kCompleted, "completed"},
+                                                          {EndReason::kCrashed, "crashed"},
+                                                          {EndReason::kNonviable, "nonviable"}};
+
 /// "completed", "crashed" or "nonviable".
 const char* end_reason_name(EndReason reason);
 /// The reason named `name`; throws InputError for another name.

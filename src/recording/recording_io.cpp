@@ -64,10 +64,6 @@ void get_array(const std::string& in, std::size_t& at, T* data, std::size_t coun
   at += count * sizeof(T);
 }
 
-const char* side_name(Side s) {
-  return s == Side::kRight ? "right" : s == Side::kLeft ? "left" : "centre";
-}
-
 Json vec_json(const Vec3& v) {
   return Json::array({v.x(), v.y(), v.z()});
 }
@@ -89,7 +85,8 @@ Json metadata(const FlightRecording& r) {
       caps.push_back(
           {{"start", vec_json(c.start)}, {"end", vec_json(c.end)}, {"radius", c.radius}});
     }
-    bodies.push_back({{"name", b.name}, {"side", side_name(b.side)}, {"capsules", caps}});
+    bodies.push_back(
+        {{"name", b.name}, {"side", enum_name(kSideNames, b.side)}, {"capsules", caps}});
   }
   j["bodies"] = bodies;
   j["membrane_owners"] = r.membrane_owner;
@@ -145,8 +142,7 @@ void read_metadata(const Json& j, FieldReader& fr, FlightRecording& r) {
       const std::string p = "bodies[" + std::to_string(i) + "]";
       RecordedBody b;
       b.name = fr.string(jb, p, "name").value_or("");
-      const std::string side = fr.string(jb, p, "side").value_or("centre");
-      b.side = side == "right" ? Side::kRight : side == "left" ? Side::kLeft : Side::kCentre;
+      b.side = fr.choice(jb, p, "side", kSideNames).value_or(Side::kCentre);
       if (const Json* caps = fr.member(jb, p, "capsules"); caps && caps->is_array()) {
         for (std::size_t k = 0; k < caps->size(); ++k) {
           const std::string cp = p + ".capsules[" + std::to_string(k) + "]";

@@ -7,27 +7,11 @@
 namespace flyer {
 
 const char* camera_mode_name(CameraMode m) {
-  switch (m) {
-    case CameraMode::kChase:
-      return "chase";
-    case CameraMode::kSide:
-      return "side";
-    case CameraMode::kTop:
-      return "top";
-    case CameraMode::kFront:
-      return "front";
-    case CameraMode::kFixed:
-      return "fixed";
-  }
-  return "?";
+  return enum_name(kCameraModeNames, m);
 }
 
 CameraMode camera_mode_from_name(const std::string& name) {
-  for (CameraMode m : {CameraMode::kChase, CameraMode::kSide, CameraMode::kTop, CameraMode::kFront,
-                       CameraMode::kFixed}) {
-    if (name == camera_mode_name(m)) return m;
-  }
-  throw InputError("--camera: \"" + name + "\" is not chase, side, top, front or fixed");
+  return enum_from_name(kCameraModeNames, "--camera", name);
 }
 
 CameraRig::CameraRig(CameraMode mode, double half_span, const Vec3& start)

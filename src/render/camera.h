@@ -3,11 +3,17 @@
 
 #include <string>
 
+#include "core/enum_names.h"
 #include "core/math.h"
 
 namespace flyer {
 
 enum class CameraMode { kChase, kSide, kTop, kFront, kFixed };
+inline constexpr EnumName<CameraMode> kCameraModeNames[] = {{CameraMode::kChase, "chase"},
+                                                            {CameraMode::kSide, "side"},
+                                                            {CameraMode::kTop, "top"},
+                                                            {CameraMode::kFront, "front"},
+                                                            {CameraMode::kFixed, "fixed"}};
 
 /// "chase", "side", "top", "front", "fixed".
 const char* camera_mode_name(CameraMode mode);

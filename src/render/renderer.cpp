@@ -12,22 +12,11 @@
 namespace flyer {
 
 const char* anti_aliasing_name(AntiAliasing aa) {
-  switch (aa) {
-    case AntiAliasing::kNone:
-      return "none";
-    case AntiAliasing::kFxaa:
-      return "fxaa";
-    case AntiAliasing::kMsaa:
-      return "msaa";
-  }
-  return "?";
+  return enum_name(kAntiAliasingNames, aa);
 }
 
 AntiAliasing anti_aliasing_from_name(const std::string& name) {
-  if (name == "none") return AntiAliasing::kNone;
-  if (name == "fxaa") return AntiAliasing::kFxaa;
-  if (name == "msaa") return AntiAliasing::kMsaa;
-  throw InputError("--aa: \"" + name + "\" is not fxaa, msaa or none");
+  return enum_from_name(kAntiAliasingNames, "--aa", name);
 }
 
 namespace {

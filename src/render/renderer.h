@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/enum_names.h"
 #include "render/font.h"
 #include "render/scene.h"
 #include "render/video/image.h"
@@ -18,6 +19,8 @@ namespace flyer {
 /// Anti-aliasing: none, a post-process FXAA pass (cheap: the default for movies), or a 4x
 /// multisampled framebuffer (slower on llvmpipe: for stills).
 enum class AntiAliasing { kNone, kFxaa, kMsaa };
+inline constexpr EnumName<AntiAliasing> kAntiAliasingNames[] = {
+    {AntiAliasing::kFxaa, "fxaa"}, {AntiAliasing::kMsaa, "msaa"}, {AntiAliasing::kNone, "none"}};
 const char* anti_aliasing_name(AntiAliasing aa);
 AntiAliasing anti_aliasing_from_name(const std::string& name);
 

@@ -1,0 +1,42 @@
+// A run of `flyer evolve` from start to finish: a new run directory or a resumed one, its
+// generations, a checkpoint after each, and what it reports on the way. The command only
+// parses options into a RunRequest and prints the RunSummary.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "evolve/evaluator.h"
+#include "evolve/evolution.h"
+
+namespace flyer {
+
+/// What to run: a new run (`config` set) into `dir`, or the run in `dir` resumed.
+struct RunRequest {
+  std::filesystem::path dir;
+  std::optional<EvolutionConfig> config;  ///< A new run: its settings. Empty: resume `dir`.
+  std::optional<int> generations;         ///< Resume only: a new total of generations.
+  int threads = 1;  ///< Recorded in config.json (results do not depend on it).
+};
+
+/// Where a run reports: permanent lines, and a status line redrawn while a generation runs.
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  virtual void log(const std::string& line) = 0;
+  virtual void show(const std::string& line) = 0;
+};
+
+struct RunSummary {
+  std::filesystem::path dir;
+  int generations = 0;
+  long long evaluations = 0;
+  Individual best;
+};
+
+/// Runs the request to its last generation, saving every generation (SPEC section 10).
+/// InputError for a directory that is not a run, or settings that do not fit it.
+RunSummary run_evolution(const RunRequest& request, Evaluator& evaluator, RunObserver& observer);
+
+}  // namespace flyer

@@ -1,0 +1,48 @@
+// Batch renders (SPEC section 12): for the best distinct creatures of every run, a movie, a
+// still and a film strip each, with the same camera and size, in parallel, skipping what is up
+// to date, listed in index.csv and index.md. Shards split one batch over machines.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "jobs/index.h"
+#include "render/render_job.h"
+
+namespace flyer {
+
+struct BatchRequest {
+  std::vector<std::filesystem::path> runs;  ///< flyer evolve run directories
+  int top = 4;                              ///< Creatures per run.
+  std::filesystem::path out;
+  int jobs = 1;               ///< Creatures rendered at once.
+  int shard = 1, shards = 1;  ///< Render every shards-th creature from the shard-th.
+  RenderOptions render;       ///< Size, camera and length of every movie.
+  int substeps = 0;           ///< Physics sub-steps of the flights (0: automatic).
+};
+
+struct BatchResult {
+  std::vector<IndexRow> rows;  ///< This shard's creatures.
+  std::size_t rendered = 0, up_to_date = 0;
+  std::filesystem::path index;  ///< index.csv, or index.shard-K-of-N.csv
+};
+
+/// Called with a status line after each creature.
+using BatchProgress = std::function<void(const std::string&)>;
+
+/// Renders the batch. InputError for a run that cannot be read or a folder that cannot be made.
+BatchResult batch_render(const BatchRequest& request, const BatchProgress& progress = nullptr);
+
+struct MergeResult {
+  int shards = 0;
+  std::size_t creatures = 0;
+};
+
+/// Joins the shard indexes in `dir` into index.csv and index.md and removes them; InputError
+/// unless every shard of one split has finished.
+MergeResult merge_index(const std::filesystem::path& dir);
+
+}  // namespace flyer

@@ -1,0 +1,26 @@
+// The figures of SPEC section 11 from evolution runs: CSV data in OUT/data, images from the
+// renderer, and the charts and PDFs drawn by tools/figures.py (matplotlib).
+#pragma once
+
+#include <filesystem>
+#include <vector>
+
+namespace flyer {
+
+struct FiguresRequest {
+  std::vector<std::filesystem::path> runs;       ///< flyer evolve run directories
+  std::vector<std::filesystem::path> creatures;  ///< Genomes standing in for the runs' best
+  std::filesystem::path out;
+  int top = 4;       ///< Creatures per run in tables and line-ups.
+  int substeps = 0;  ///< Physics sub-steps of every flight (0: automatic).
+};
+
+struct FiguresResult {
+  std::filesystem::path out, data;
+};
+
+/// Writes every figure. InputError when matplotlib is missing, a run cannot be read, the
+/// folder cannot be made, or tools/figures.py fails.
+FiguresResult make_figures(const FiguresRequest& request);
+
+}  // namespace flyer
