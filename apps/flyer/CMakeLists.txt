@@ -19,6 +19,7 @@ add_executable(flyer
   cmd_strouhal.cpp
   cmd_table.cpp
   cmd_validate.cpp
+  options.cpp
   progress.cpp
 )
 target_link_libraries(flyer PRIVATE flyer_jobs cxxopts::cxxopts)

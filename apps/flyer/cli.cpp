@@ -17,37 +17,6 @@
 
 namespace flyer::cli {
 
-cxxopts::Options make_options(const std::string& name, const std::string& usage,
-                              const std::string& description) {
-  cxxopts::Options options("flyer " + name, description);
-  options.custom_help(usage);
-  options.positional_help("");
-  options.add_options()("h,help", "Show this help");
-  return options;
-}
-
-cxxopts::ParseResult parse(cxxopts::Options& options, int argc, char** argv) {
-  auto result = options.parse(argc, argv);
-  if (result.count("help")) {
-    std::cout << options.help() << std::flush;
-    throw HelpShown{};
-  }
-  return result;
-}
-
-std::vector<std::string> positionals(const cxxopts::ParseResult& result, std::size_t min,
-                                     std::size_t max, const std::string& what) {
-  std::vector<std::string> args = result.unmatched();
-  for (const auto& a : args) {
-    if (a.size() > 1 && a[0] == '-') throw InputError("unknown option " + a);
-  }
-  if (args.size() < min) throw InputError("missing " + what);
-  if (args.size() > max) {
-    throw InputError("too many arguments: expected " + what + ", got \"" + args[max] + "\" too");
-  }
-  return args;
-}
-
 CreatureModel load_creature(const std::filesystem::path& genome_path) {
   const Genome genome = read_genome_file(genome_path);
   return develop(genome, load_species(genome.species));
@@ -60,11 +29,18 @@ bool is_recording_file(const std::filesystem::path& path) {
   return in.gcount() == 8 && std::string(magic, 8) == "FLYERREC";
 }
 
-FlightRecording recording_or_simulation(const std::string& path, const cxxopts::ParseResult& r,
-                                        double seconds) {
-  if (is_recording_file(path)) return read_recording_file(path);
+FlightRecording recording_or_simulation(const std::string& path, const Args& args, double seconds) {
+  if (is_recording_file(path)) {
+    for (const Opt& o : flight_options()) {
+      if (args.given(o.name)) {
+        throw InputError("--" + std::string(o.name) + ": " + path +
+                         " is a recording, flown already: flight options act only on a genome");
+      }
+    }
+    return read_recording_file(path);
+  }
   const CreatureModel model = load_creature(path);
-  SimOptions sim = sim_options_from(r);
+  SimOptions sim = sim_options_from(args);
   sim.seconds = seconds;
   FlightRecording recording;
   simulate_flight(model, sim, &recording);
@@ -74,34 +50,33 @@ FlightRecording recording_or_simulation(const std::string& path, const cxxopts::
   return recording;
 }
 
-void add_sim_options(cxxopts::Options& options) {
-  options.add_options("Flight")("stepper",
-                                "ODE stepper: world (dWorldStep) or quick (dWorldQuickStep)",
-                                cxxopts::value<std::string>()->default_value("world"))(
-      "no-gravity", "Switch gravity off")("no-aero", "Switch aerodynamic forces off")(
-      "no-motors", "Leave the joints limp (no controllers)")("wind", "Constant wind X,Y,Z (m/s)",
-                                                             cxxopts::value<std::string>())(
-      "impulse", "torque|force:STEP:COUNT:X,Y,Z[:body|world] on the central body (repeatable)",
-      cxxopts::value<std::vector<std::string>>())(
-      "altitude", "Launch altitude (m); default eq. (14)", cxxopts::value<double>())(
-      "speed", "Launch speed (m/s); default V_mp", cxxopts::value<double>());
-  add_substeps_option(options, "Flight");
-  options.add_options("Flight")(
-      "servo",
-      "Joint servo integration: exact (the default) or euler (the first runs', for comparison)",
-      cxxopts::value<std::string>()->default_value("exact"));
+Opt substeps_option() {
+  return text_opt("substeps", "auto",
+                  "Physics sub-steps per species step: auto (the converged default) or 1 to 1000 "
+                  "(1 is the bare species step)");
 }
 
-void add_substeps_option(cxxopts::Options& options, const std::string& group) {
-  options.add_options(group)(
-      "substeps",
-      "Physics sub-steps per species step: auto (the converged default) or 1 to 1000 "
-      "(1 is the bare species step)",
-      cxxopts::value<std::string>()->default_value("auto"));
+std::vector<Opt> flight_options() {
+  std::vector<Opt> opts = {
+      text_opt("stepper", "world", "ODE stepper: world (dWorldStep) or quick (dWorldQuickStep)"),
+      flag_opt("no-gravity", "Switch gravity off"),
+      flag_opt("no-aero", "Switch aerodynamic forces off"),
+      flag_opt("no-motors", "Leave the joints limp (no controllers)"),
+      text_opt("wind", nullptr, "Constant wind X,Y,Z (m/s)"),
+      list_opt("impulse",
+               "torque|force:STEP:COUNT:X,Y,Z[:body|world] on the central body (repeatable)"),
+      real_opt("altitude", nullptr, 1e-9, 1e6, "Launch altitude (m); default eq. (14)"),
+      real_opt("speed", nullptr, -1000.0, 1000.0, "Launch speed (m/s); default V_mp"),
+      substeps_option(),
+      text_opt("servo", "exact",
+               "Joint servo integration: exact (the default) or euler (the first runs', for "
+               "comparison)")};
+  for (Opt& o : opts) o.group = "Flight";
+  return opts;
 }
 
-int substeps_from(const cxxopts::ParseResult& r) {
-  return parse_substeps(r["substeps"].as<std::string>());
+int substeps_from(const Args& args) {
+  return parse_substeps(args.text("substeps"));
 }
 
 Servo parse_servo(const std::string& text) {
@@ -121,28 +96,18 @@ int parse_substeps(const std::string& text) {
   return n;
 }
 
-SimOptions sim_options_from(const cxxopts::ParseResult& r) {
+SimOptions sim_options_from(const Args& args) {
   SimOptions o;
-  o.stepper = enum_from_name(kStepperNames, "--stepper", r["stepper"].as<std::string>());
-  o.gravity = r.count("no-gravity") == 0;
-  o.aerodynamics = r.count("no-aero") == 0;
-  o.motors = r.count("no-motors") == 0;
-  o.substeps = substeps_from(r);
-  o.servo = parse_servo(r["servo"].as<std::string>());
-  if (r.count("wind")) o.wind = parse_vec3(r["wind"].as<std::string>(), "--wind");
-  if (r.count("impulse")) {
-    for (const auto& text : r["impulse"].as<std::vector<std::string>>()) {
-      o.impulses.push_back(parse_impulse(text));
-    }
-  }
-  if (r.count("altitude")) {
-    o.start_altitude = r["altitude"].as<double>();
-    require_range("altitude", *o.start_altitude, 1e-9, 1e6);
-  }
-  if (r.count("speed")) {
-    o.start_speed = r["speed"].as<double>();
-    require_range("speed", *o.start_speed, -1000.0, 1000.0);
-  }
+  o.stepper = enum_from_name(kStepperNames, "--stepper", args.text("stepper"));
+  o.gravity = !args.flag("no-gravity");
+  o.aerodynamics = !args.flag("no-aero");
+  o.motors = !args.flag("no-motors");
+  o.substeps = substeps_from(args);
+  o.servo = parse_servo(args.text("servo"));
+  if (args.given("wind")) o.wind = parse_vec3(args.text("wind"), "--wind");
+  for (const auto& text : args.list("impulse")) o.impulses.push_back(parse_impulse(text));
+  if (args.given("altitude")) o.start_altitude = args.real("altitude");
+  if (args.given("speed")) o.start_speed = args.real("speed");
   return o;
 }
 

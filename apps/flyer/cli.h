@@ -11,11 +11,12 @@
 
 #include "model/creature_model.h"
 #include "model/sim_options.h"
+#include "options.h"
 #include "recording/recording.h"
 
 namespace flyer::cli {
 
-/// Thrown by parse() after printing --help; main() exits with status 0.
+/// Thrown by OptionTable::parse after printing --help; main() exits with status 0.
 struct HelpShown {};
 
 /// A subcommand: its name, one line of description and its entry point.
@@ -28,17 +29,6 @@ struct Command {
 /// Every subcommand, in the order `flyer --help` lists them.
 const std::vector<Command>& commands();
 
-/// Options for subcommand `name` with the usage line `usage` (after "flyer NAME").
-cxxopts::Options make_options(const std::string& name, const std::string& usage,
-                              const std::string& description);
-
-/// Parses argv; prints help and throws HelpShown for --help. Unknown options are errors.
-cxxopts::ParseResult parse(cxxopts::Options& options, int argc, char** argv);
-
-/// The positional arguments; throws InputError unless there are between `min` and `max`.
-std::vector<std::string> positionals(const cxxopts::ParseResult& result, std::size_t min,
-                                     std::size_t max, const std::string& what);
-
 /// Reads a genome file and develops it with its species.
 CreatureModel load_creature(const std::filesystem::path& genome_path);
 
@@ -46,20 +36,21 @@ CreatureModel load_creature(const std::filesystem::path& genome_path);
 bool is_recording_file(const std::filesystem::path& path);
 
 /// A recording read from FLIGHT.rec, or simulated from GENOME.json for `seconds` with the
-/// flight options of `result` (the same code as `flyer simulate`).
-FlightRecording recording_or_simulation(const std::string& path, const cxxopts::ParseResult& result,
-                                        double seconds);
+/// flight options of `args` (the same code as `flyer simulate`). A flight option given with a
+/// recording, which was flown already, is refused (InputError).
+FlightRecording recording_or_simulation(const std::string& path, const Args& args, double seconds);
 
-/// Adds the options that shape a flight (stepper, gravity, wind, impulses, launch state).
-void add_sim_options(cxxopts::Options& options);
+/// The options that shape a flight (stepper, gravity, wind, impulses, launch state, sub-steps,
+/// servo), in the --help section "Flight".
+std::vector<Opt> flight_options();
 /// Builds SimOptions from them; `seconds` is set by the caller.
-SimOptions sim_options_from(const cxxopts::ParseResult& result);
+SimOptions sim_options_from(const Args& args);
 
-/// Adds --substeps (auto or 1-1000) to `options` in `group`: the one definition of the option,
-/// for commands that fly creatures without the other flight options.
-void add_substeps_option(cxxopts::Options& options, const std::string& group = "");
-/// --substeps of `result`: 0 for auto; InputError out of range.
-int substeps_from(const cxxopts::ParseResult& result);
+/// --substeps (auto or 1-1000) alone: for commands that fly creatures without the other
+/// flight options.
+Opt substeps_option();
+/// --substeps of `args`: 0 for auto; InputError out of range.
+int substeps_from(const Args& args);
 
 /// The value of --substeps: 0 for "auto", else 1 to kMaxSubsteps; InputError otherwise.
 int parse_substeps(const std::string& text);

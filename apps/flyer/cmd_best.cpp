@@ -9,32 +9,37 @@
 #include "evolve/checkpoint.h"
 #include "evolve/run_dir.h"
 #include "model/development.h"
+#include "model/species.h"
 
 namespace flyer::cli {
 
 int run_best(int argc, char** argv) {
-  auto options = make_options(
+  OptionTable table(
       "best", "RUN_DIR [--top N] [--out DIR --prefix P] [--json]",
       "The best distinct creatures of an evolution run (hall of fame and final population; "
       "designs differing by under 2% in mass, span, wing area and frequency count once). "
       "--out writes them as genome files P1.json ... PN.json.");
-  options.add_options()("top", "How many", cxxopts::value<int>()->default_value("4"))(
-      "out", "Folder for the genome files", cxxopts::value<std::string>())(
-      "prefix", "File and creature name prefix (default: S, M or H by species)",
-      cxxopts::value<std::string>())("json", "Print a JSON array");
-  const auto r = parse(options, argc, argv);
-  const auto args = positionals(r, 1, 1, "RUN_DIR (a flyer evolve run directory)");
-  const int top = r["top"].as<int>();
-  require_range("top", top, 1, 1000);
+  table.add({text_opt("runs", nullptr, "The run directory (or give it as RUN_DIR)"),
+             int_opt("top", "4", 1, 1000, "How many"),
+             text_opt("out", nullptr, "Folder for the genome files"),
+             text_opt("prefix", nullptr,
+                      "File and creature name prefix (default: S, M or H by "
+                      "species)"),
+             flag_opt("json", "Print a JSON array")});
+  const Args r = table.parse(argc, argv);
+  std::vector<std::string> args = r.positionals(0, 1, "RUN_DIR (a flyer evolve run directory)");
+  if (r.given("runs")) {
+    if (!args.empty()) throw InputError("--runs: give the run directory once");
+    args.push_back(r.text("runs"));
+  }
+  if (args.empty()) throw InputError("missing RUN_DIR (a flyer evolve run directory)");
+  const int top = static_cast<int>(r.integer("top"));
   const EvolutionState state = read_checkpoint(args[0]);
-  const std::string species = state.config.species.name;
   const std::string prefix =
-      r.count("prefix")
-          ? r["prefix"].as<std::string>()
-          : std::string(1, static_cast<char>(std::toupper(species.empty() ? 'c' : species[0])));
+      r.given("prefix") ? r.text("prefix") : species_prefix(state.config.species.name);
   std::filesystem::path out;
-  if (r.count("out")) {
-    out = r["out"].as<std::string>();
+  if (r.given("out")) {
+    out = r.text("out");
     std::error_code ec;
     std::filesystem::create_directories(out, ec);
     if (ec || !std::filesystem::is_directory(out)) {
@@ -43,7 +48,7 @@ int run_best(int argc, char** argv) {
   }
   const std::vector<Individual> best = best_distinct(state, top);
   Json list = Json::array();
-  if (!r.count("json")) {
+  if (!r.flag("json")) {
     std::printf("%s: generation %d, %zu distinct creatures\n", args[0].c_str(), state.generation,
                 best.size());
     std::printf("%-5s %7s %6s %8s %8s %7s %9s %8s %9s %7s\n", "name", "id", "born", "fitness",
@@ -56,7 +61,7 @@ int run_best(int argc, char** argv) {
     if (!out.empty()) {
       write_file_atomically(out / (name + ".json"), individual_genome_text(i, name));
     }
-    if (r.count("json")) {
+    if (r.flag("json")) {
       Json j = individual_to_json(i);
       j["name"] = name;
       j["morphometrics"] = morphometrics_to_json(m);
@@ -68,8 +73,8 @@ int run_best(int argc, char** argv) {
                   m.wing_loading_g_cm2(), m.aspect_ratio);
     }
   }
-  if (r.count("json")) std::cout << list.dump(2) << "\n";
-  if (!out.empty() && !r.count("json"))
+  if (r.flag("json")) std::cout << list.dump(2) << "\n";
+  if (!out.empty() && !r.flag("json"))
     std::printf("wrote %zu genomes to %s\n", best.size(), out.c_str());
   return 0;
 }

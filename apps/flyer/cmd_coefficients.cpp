@@ -1,4 +1,5 @@
 #include <cstdio>
+#include <cstring>
 #include <string>
 
 #include "cli.h"
@@ -9,27 +10,36 @@
 namespace flyer::cli {
 
 int run_coefficients(int argc, char** argv) {
-  auto options = make_options("coefficients", "--ar A [--csv]",
-                              "Lift and drag coefficients of a membrane patch (SPEC section 6, "
-                              "the article's Figure 8).");
-  options.add_options()("ar", "Aspect ratio", cxxopts::value<double>())(
-      "csv", "Write alpha_deg,cl,cd from -180 to 180 degrees in 0.5 degree steps to stdout");
-  const auto result = parse(options, argc, argv);
-  positionals(result, 0, 0, "no arguments");
-  if (!result.count("ar")) throw InputError("--ar: required (the aspect ratio, e.g. --ar 7.25)");
-  const double ar = result["ar"].as<double>();
-  require_range("ar", ar, 0.01, 1000.0);
-  const LiftDragCurves curves(ar);
-  if (result.count("csv")) {
-    std::string out = "alpha_deg,cl,cd\n";
-    char line[96];
-    for (int i = -360; i <= 360; ++i) {
-      const double deg = 0.5 * i;
-      const LiftDrag c = curves.at(deg_to_rad(deg));
-      std::snprintf(line, sizeof line, "%.1f,%.9g,%.9g\n", deg, c.cl, c.cd);
-      out += line;
+  // Before --csv took a path it was a flag that wrote to stdout: a bare --csv (last, or
+  // followed by another option) is still read so for one release, with a note.
+  std::vector<char*> args(argv, argv + argc);
+  static char stdout_name[] = "-";
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (std::strcmp(args[i], "--csv") == 0 &&
+        (i + 1 == args.size() || (args[i + 1][0] == '-' && args[i + 1][1] != '\0'))) {
+      std::fprintf(stderr,
+                   "flyer coefficients: note: --csv without a file is deprecated and goes in the "
+                   "next release: use --csv - (standard output) or --csv FILE\n");
+      args.insert(args.begin() + static_cast<std::ptrdiff_t>(i) + 1, stdout_name);
     }
-    write_output("-", out);
+  }
+  OptionTable table("coefficients", "--ar A [--csv OUT]",
+                    "Lift and drag coefficients of a membrane patch (SPEC section 6, the "
+                    "article's Figure 8).");
+  table.add({required(real_opt("ar", nullptr, 0.01, 1000.0, "Aspect ratio"),
+                      "the aspect ratio, e.g. --ar 7.25"),
+             text_opt("csv", nullptr,
+                      "Write alpha_deg,cl,cd from -180 to 180 degrees in 0.5 degree steps to OUT "
+                      "('-' for stdout)")});
+  const Args result = table.parse(static_cast<int>(args.size()), args.data());
+  result.positionals(0, 0, "no arguments");
+  const double ar = result.real("ar");
+  const LiftDragCurves curves(ar);
+  if (result.given("csv")) {
+    const std::string csv = result.text("csv");
+    if (csv != "-") require_writable_parent(csv, "--csv");
+    write_output(csv, lift_drag_csv(ar));
+    if (csv != "-") std::printf("%s: alpha_deg,cl,cd for AR %g\n", csv.c_str(), ar);
     return 0;
   }
   std::printf("aspect ratio           %g\n", ar);
@@ -38,7 +48,7 @@ int run_coefficients(int argc, char** argv) {
   std::printf("C_L,max                %.6g\n", curves.cl_max());
   std::printf("stall angles           %.6g deg, %.6g deg\n",
               rad_to_deg(curves.stall_angle_negative()), rad_to_deg(curves.stall_angle_positive()));
-  std::printf("(--csv writes the whole curve)\n");
+  std::printf("(--csv OUT writes the whole curve)\n");
   return 0;
 }
 

@@ -24,32 +24,28 @@ Json flight_json(const ConvergenceFlight& f) {
 }  // namespace
 
 int run_converge(int argc, char** argv) {
-  auto options = make_options(
+  OptionTable table(
       "converge", "GENOME... [--substeps N] [--seconds S] [--threads T] [--json]",
       "Flies each creature at its physics sub-steps and at twice and four times them, and says "
       "whether the flight is converged (SPEC section 7): with twice the sub-steps it must end the "
       "same way (crash times within 5%), with mean speed within 2%, end altitude within "
       "max(2.5 m, 20% of the altitude change) and fitness within 2%. Exit 0 when every creature "
       "converges, 3 when one does not.");
-  options.add_options()("substeps",
-                        "Sub-steps of the flight under test: auto (the default rule) or 1 to "
-                        "1000 (1: the bare species step)",
-                        cxxopts::value<std::string>()->default_value("auto"))(
-      "seconds", "Seconds to fly", cxxopts::value<double>()->default_value("45"))(
-      "threads", "Flights at once (default: all cores)", cxxopts::value<long long>())(
-      "servo", "Joint servo integration: exact (the default) or euler (the first runs')",
-      cxxopts::value<std::string>()->default_value("exact"))("json", "Print one JSON array");
-  const auto r = parse(options, argc, argv);
-  const auto args = positionals(r, 1, 100000, "GENOME... (genome files)");
-  const int substeps = parse_substeps(r["substeps"].as<std::string>());
-  const double seconds = r["seconds"].as<double>();
-  require_range("seconds", seconds, 0.01, 1e5);
-  int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  if (r.count("threads")) {
-    const long long t = r["threads"].as<long long>();
-    require_range("threads", static_cast<double>(t), 1, 4096);
-    threads = static_cast<int>(t);
-  }
+  table.add({text_opt("substeps", "auto",
+                      "Sub-steps of the flight under test: auto (the default rule) or 1 to 1000 "
+                      "(1: the bare species step)"),
+             real_opt("seconds", "45", 0.01, 1e5, "Seconds to fly"),
+             int_opt("threads", nullptr, 1, 4096, "Flights at once (default: all cores)"),
+             text_opt("servo", "exact",
+                      "Joint servo integration: exact (the default) or euler (the first runs')"),
+             flag_opt("json", "Print one JSON array")});
+  const Args r = table.parse(argc, argv);
+  const auto args = r.positionals(1, 100000, "GENOME... (genome files)");
+  const int substeps = substeps_from(r);
+  const double seconds = r.real("seconds");
+  const int threads = r.given("threads")
+                          ? static_cast<int>(r.integer("threads"))
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::vector<Genome> genomes;
   std::vector<Species> species;
   for (const std::string& path : args) {
@@ -57,7 +53,7 @@ int run_converge(int argc, char** argv) {
     species.push_back(load_species(genomes.back().species));
   }
   EvalOptions how;
-  how.servo = parse_servo(r["servo"].as<std::string>());
+  how.servo = parse_servo(r.text("servo"));
   const std::vector<ConvergenceCheck> checks =
       check_convergence(genomes, species, seconds, substeps, threads, how);
 
@@ -67,7 +63,7 @@ int run_converge(int argc, char** argv) {
     const ConvergenceCheck& c = checks[g];
     all = all && c.converged();
     const std::string name = genomes[g].name.empty() ? args[g] : genomes[g].name;
-    if (r.count("json")) {
+    if (r.flag("json")) {
       Json j = {{"file", args[g]},
                 {"name", genomes[g].name},
                 {"species", species[g].name},
@@ -103,7 +99,7 @@ int run_converge(int argc, char** argv) {
       std::printf("\n");
     }
   }
-  if (r.count("json")) std::cout << out.dump(2) << "\n";
+  if (r.flag("json")) std::cout << out.dump(2) << "\n";
   return all ? 0 : 3;
 }
 

@@ -39,7 +39,7 @@ std::vector<double> parse_torques(const std::string& text) {
 }  // namespace
 
 int run_disturb(int argc, char** argv) {
-  auto options = make_options(
+  OptionTable table(
       "disturb",
       "GENOME (--pitch up|down [--torque 10 --steps 10] [--no-gravity] | --roll [--torque "
       "100,200,300 --steps 1]) --out DIR",
@@ -47,50 +47,44 @@ int run_disturb(int argc, char** argv) {
       "undisturbed (SPEC section 11). DIR receives per run a folder with both recordings, "
       "profile.csv (2000 steps after the impulse), metrics.json, an MP4 and consecutive images; "
       "DIR/metrics.json lists every run.");
-  options.add_options()("pitch", "up or down", cxxopts::value<std::string>())(
-      "roll", "A roll impulse (right wing down)")(
-      "torque", "Torque (N m); for --roll a list, one run each", cxxopts::value<std::string>())(
-      "steps", "Steps the torque acts", cxxopts::value<int>())(
-      "no-gravity", "Gravity off (the article's pitch experiment)")(
-      "settle", "Seconds of steady flight before the impulse",
-      cxxopts::value<double>()->default_value("2"))(
-      "after-steps", "Steps recorded after the impulse",
-      cxxopts::value<int>()->default_value("2000"))("no-render", "Skip the MP4 and the images")(
-      "width", "Movie width", cxxopts::value<int>()->default_value("960"))(
-      "height", "Movie height", cxxopts::value<int>()->default_value("540"))(
-      "out", "Output folder", cxxopts::value<std::string>());
-  add_substeps_option(options);
-  const auto r = parse(options, argc, argv);
-  const auto args = positionals(r, 1, 1, "GENOME (a genome file)");
-  if (!r.count("out")) throw InputError("--out: required (a folder for the results)");
-  if (r.count("pitch") == r.count("roll"))
+  table.add({text_opt("pitch", nullptr, "up or down"),
+             flag_opt("roll", "A roll impulse (right wing down)"),
+             text_opt("torque", nullptr, "Torque (N m); for --roll a list, one run each"),
+             int_opt("steps", nullptr, 1, 1e6, "Steps the torque acts (default: 10 pitch, 1 roll)"),
+             flag_opt("no-gravity", "Gravity off (the article's pitch experiment)"),
+             real_opt("settle", "2", 0, 1e4, "Seconds of steady flight before the impulse"),
+             int_opt("after-steps", "2000", 10, 1e7, "Steps recorded after the impulse"),
+             flag_opt("no-render", "Skip the MP4 and the images"),
+             int_opt("width", "960", 16, 8192, "Movie width"),
+             int_opt("height", "540", 16, 8192, "Movie height"),
+             required(text_opt("out", nullptr, "Output folder"), "a folder for the results"),
+             substeps_option()});
+  const Args r = table.parse(argc, argv);
+  const auto args = r.positionals(1, 1, "GENOME (a genome file)");
+  r.require("out");
+  if (r.given("pitch") == r.given("roll"))
     throw InputError("give exactly one of --pitch up|down and --roll");
   DisturbanceSpec base;
   std::vector<double> torques;
-  if (r.count("pitch")) {
-    const std::string p = r["pitch"].as<std::string>();
+  if (r.given("pitch")) {
+    const std::string p = r.text("pitch");
     if (p != "up" && p != "down") throw InputError("--pitch: \"" + p + "\" is not up or down");
     base.axis = p == "up" ? DisturbanceAxis::kPitchUp : DisturbanceAxis::kPitchDown;
-    base.steps = r.count("steps") ? r["steps"].as<int>() : 10;
-    torques = r.count("torque") ? parse_torques(r["torque"].as<std::string>())
-                                : std::vector<double>{10.0};
+    base.steps = r.given("steps") ? static_cast<int>(r.integer("steps")) : 10;
+    torques = r.given("torque") ? parse_torques(r.text("torque")) : std::vector<double>{10.0};
   } else {
     base.axis = DisturbanceAxis::kRoll;
-    base.steps = r.count("steps") ? r["steps"].as<int>() : 1;
-    torques = r.count("torque") ? parse_torques(r["torque"].as<std::string>())
+    base.steps = r.given("steps") ? static_cast<int>(r.integer("steps")) : 1;
+    torques = r.given("torque") ? parse_torques(r.text("torque"))
                                 : std::vector<double>{100.0, 200.0, 300.0};
   }
-  require_range("steps", base.steps, 1, 1e6);
-  base.gravity = r.count("no-gravity") == 0;
+  base.gravity = !r.flag("no-gravity");
   base.substeps = substeps_from(r);
-  base.settle_s = r["settle"].as<double>();
-  require_range("settle", base.settle_s, 0, 1e4);
-  base.after_steps = r["after-steps"].as<int>();
-  require_range("after-steps", base.after_steps, 10, 1e7);
-  const int width = r["width"].as<int>(), height = r["height"].as<int>();
-  require_range("width", width, 32, 8192);
-  require_range("height", height, 32, 8192);
-  const std::filesystem::path dir = r["out"].as<std::string>();
+  base.settle_s = r.real("settle");
+  base.after_steps = static_cast<int>(r.integer("after-steps"));
+  const int width = static_cast<int>(r.integer("width"));
+  const int height = static_cast<int>(r.integer("height"));
+  const std::filesystem::path dir = r.text("out");
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir))
@@ -114,7 +108,7 @@ int run_disturb(int argc, char** argv) {
     m["creature"] = model.genome.name;
     m["folder"] = name;
     write_file_atomically(sub / "metrics.json", m.dump(2) + "\n");
-    if (!r.count("no-render")) {
+    if (!r.flag("no-render")) {
       RenderOptions ro;
       ro.width = width - width % 2;
       ro.height = height - height % 2;

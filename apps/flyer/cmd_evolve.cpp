@@ -20,13 +20,19 @@ namespace flyer::cli {
 
 namespace {
 
-int parse_count(const cxxopts::ParseResult& r, const char* name, int lo, int hi) {
-  const long long v = r[name].as<long long>();
-  if (v < lo || v > hi) {
-    throw InputError(std::string("--") + name + ": " + std::to_string(v) + " is out of range [" +
-                     std::to_string(lo) + ", " + std::to_string(hi) + "]");
+// --seed: any 64-bit number (too wide for the table's numbers, which are doubles).
+std::uint64_t parse_seed(const std::string& text) {
+  std::size_t used = 0;
+  unsigned long long v = 0;
+  try {
+    v = std::stoull(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
   }
-  return static_cast<int>(v);
+  if (used == 0 || used != text.size() || text[0] == '-') {
+    throw InputError("--seed: \"" + text + "\" is not a whole number from 0 to 2^64 - 1");
+  }
+  return v;
 }
 
 // "20x20" -> (20, 20).
@@ -50,45 +56,41 @@ std::pair<int, int> grid_for(int population) {
 }
 
 // The settings of a new run from the options (ranges checked here, once).
-EvolutionConfig config_from(const cxxopts::ParseResult& r) {
+EvolutionConfig config_from(const Args& r) {
   EvolutionConfig c;
-  c.species = load_species(r["species"].as<std::string>());
+  c.species = load_species(r.text("species"));
   int w = 20, h = 20;
-  if (r.count("grid")) std::tie(w, h) = parse_grid(r["grid"].as<std::string>());
-  if (r.count("population")) {
-    const int p = parse_count(r, "population", 25, 1000000);
-    if (r.count("grid") && p != w * h) {
+  if (r.given("grid")) std::tie(w, h) = parse_grid(r.text("grid"));
+  if (r.given("population")) {
+    const int p = static_cast<int>(r.integer("population"));
+    if (r.given("grid") && p != w * h) {
       throw InputError("--population: " + std::to_string(p) + " does not fit the grid " +
                        std::to_string(w) + "x" + std::to_string(h) + " (" + std::to_string(w * h) +
                        " cells)");
     }
-    if (!r.count("grid")) std::tie(w, h) = grid_for(p);
+    if (!r.given("grid")) std::tie(w, h) = grid_for(p);
   }
   c.width = w;
   c.height = h;
-  c.generations = parse_count(r, "generations", 1, 1000000);
-  c.seed = r["seed"].as<unsigned long long>();
-  if (r.count("matings")) c.matings = parse_count(r, "matings", 1, 1000000);
-  c.eval.fitness.eval_seconds = r["eval-seconds"].as<double>();
-  require_range("eval-seconds", c.eval.fitness.eval_seconds, 0.01, 100000);
-  c.eval.fitness.morph_penalty = r["morph-penalty"].as<double>();
-  require_range("morph-penalty", c.eval.fitness.morph_penalty, 0, 1e6);
-  c.eval.fitness.target =
-      enum_from_name(kTargetSpeedNames, "--target", r["target"].as<std::string>());
+  c.generations = static_cast<int>(r.integer("generations"));
+  c.seed = parse_seed(r.text("seed"));
+  if (r.given("matings")) c.matings = static_cast<int>(r.integer("matings"));
+  c.eval.fitness.eval_seconds = r.real("eval-seconds");
+  c.eval.fitness.morph_penalty = r.real("morph-penalty");
+  c.eval.fitness.target = enum_from_name(kTargetSpeedNames, "--target", r.text("target"));
   c.eval.fitness.mean_over =
-      enum_from_name(kFitnessMeanNames, "--fitness-mean", r["fitness-mean"].as<std::string>());
-  c.eval.stepper = enum_from_name(kStepperNames, "--stepper", r["stepper"].as<std::string>());
-  c.eval.substeps = parse_substeps(r["substeps"].as<std::string>());
-  c.eval.servo = parse_servo(r["servo"].as<std::string>());
-  const std::string picks = r["neighbour-picks"].as<std::string>();
+      enum_from_name(kFitnessMeanNames, "--fitness-mean", r.text("fitness-mean"));
+  c.eval.stepper = enum_from_name(kStepperNames, "--stepper", r.text("stepper"));
+  c.eval.substeps = substeps_from(r);
+  c.eval.servo = parse_servo(r.text("servo"));
+  const std::string picks = r.text("neighbour-picks");
   if (picks != "distinct" && picks != "independent") {
     throw InputError("--neighbour-picks: \"" + picks + "\" is not distinct or independent");
   }
   c.distinct_neighbours = picks == "distinct";
-  c.eval.fitness.early_reference = enum_from_name(kEarlyReferenceOptionNames, "--early-reference",
-                                                  r["early-reference"].as<std::string>());
-  c.eval.fitness.early_percentile = r["early-percentile"].as<double>();
-  require_range("early-percentile", c.eval.fitness.early_percentile, 0, 1);
+  c.eval.fitness.early_reference =
+      enum_from_name(kEarlyReferenceOptionNames, "--early-reference", r.text("early-reference"));
+  c.eval.fitness.early_percentile = r.real("early-percentile");
   return c;
 }
 
@@ -101,64 +103,64 @@ struct ProgressObserver : RunObserver {
 
 }  // namespace
 
-int evolve_with(const cxxopts::ParseResult& r, Evaluator& evaluator, int threads);
+int evolve_with(const Args& r, Evaluator& evaluator, int threads);
 
 int run_evolve(int argc, char** argv) {
-  auto options = make_options(
+  OptionTable table(
       "evolve",
       "--species S [--population P] [--grid WxH] --generations G [--eval-seconds E] [--seed N] "
       "[--threads T] --out DIR\n  or: flyer evolve --resume DIR [--generations G] [--threads T]",
       "Evolves creatures with the cellular genetic algorithm of SPEC sections 9 and 10. DIR "
       "receives config.json, stats.csv, best/gen_NNNN.json, hall_of_fame.json and a checkpoint "
       "after every generation; a killed run continues with --resume.");
-  options.add_options()("species", "small, medium, heavy or a species file",
-                        cxxopts::value<std::string>())(
-      "population", "Individuals (default: the grid's cells, 400)", cxxopts::value<long long>())(
-      "grid", "Grid WxH, wrapping at the edges (default 20x20)", cxxopts::value<std::string>())(
-      "generations", "Breeding generations after the initial population (total, with --resume)",
-      cxxopts::value<long long>())("eval-seconds", "Evaluation time T_eval (s)",
-                                   cxxopts::value<double>()->default_value("45"))(
-      "seed", "Random seed", cxxopts::value<unsigned long long>()->default_value("1"))(
-      "threads", "Evaluation threads (default: all cores)", cxxopts::value<long long>())(
-      "matings", "Matings per generation (default: population / 2)", cxxopts::value<long long>())(
-      "morph-penalty", "Penalty per unit of relative morphological deviation",
-      cxxopts::value<double>()->default_value("1"))(
-      "target", "Speed the fitness rewards: vmp or vobs",
-      cxxopts::value<std::string>()->default_value("vmp"))(
-      "fitness-mean",
-      "Eq. (12)'s mean over all T_eval steps (evaluation) or the flown steps only (flown, "
-      "the SPEC's choice; see docs/RESULTS.md)",
-      cxxopts::value<std::string>()->default_value("evaluation"))(
-      "stepper", "ODE stepper: world or quick",
-      cxxopts::value<std::string>()->default_value("world"))(
-      "substeps", "Physics sub-steps per species step: auto (the converged default) or 1 to 1000",
-      cxxopts::value<std::string>()->default_value("auto"))(
-      "servo", "Joint servo integration: exact (the default) or euler (the first runs')",
-      cxxopts::value<std::string>()->default_value("exact"))(
-      "neighbour-picks",
-      "A mating's three neighbour picks: distinct cells (the default) or independent (the "
-      "first runs', where the best could be replaced by its own child)",
-      cxxopts::value<std::string>()->default_value("distinct"))(
-      "early-reference",
-      "Early termination compares against early-ratio times: percentile (of the previous "
-      "generation's creatures without a morphological penalty; the default) or least (its "
-      "least fitness, the SPEC's words, negative once a creature is penalised)",
-      cxxopts::value<std::string>()->default_value("percentile"))(
-      "early-percentile", "The percentile for --early-reference percentile (0-1)",
-      cxxopts::value<double>()->default_value("0.5"))(
-      "evaluator", "Where evaluations run: threads, or mpi (under mpirun or srun)",
-      cxxopts::value<std::string>()->default_value("threads"))("out", "New run directory",
-                                                               cxxopts::value<std::string>())(
-      "resume", "Continue the run in this directory", cxxopts::value<std::string>());
-  const auto r = parse(options, argc, argv);
-  positionals(r, 0, 0, "no arguments");
-  const std::string backend = r["evaluator"].as<std::string>();
+  table.add(
+      {required(text_opt("species", nullptr, "small, medium, heavy or a species file"),
+                "small, medium or heavy"),
+       int_opt("population", nullptr, 25, 1000000, "Individuals (default: the grid's cells, 400)"),
+       text_opt("grid", nullptr, "Grid WxH, wrapping at the edges (default 20x20)"),
+       required(int_opt("generations", nullptr, 1, 1000000,
+                        "Breeding generations after the initial population (total, with --resume)"),
+                "the breeding generations"),
+       real_opt("eval-seconds", "45", 0.01, 100000, "Evaluation time T_eval (s)"),
+       text_opt("seed", "1", "Random seed"),
+       int_opt("threads", nullptr, 1, 4096, "Evaluation threads (default: all cores)"),
+       int_opt("matings", nullptr, 1, 1000000, "Matings per generation (default: population / 2)"),
+       real_opt("morph-penalty", "1", 0, 1e6,
+                "Penalty per unit of relative morphological deviation"),
+       text_opt("target", "vmp", "Speed the fitness rewards: vmp or vobs"),
+       text_opt(
+           "fitness-mean", "evaluation",
+           "Eq. (12)'s mean over all T_eval steps (evaluation) or the flown steps only (flown, "
+           "the SPEC's choice; see docs/RESULTS.md)"),
+       text_opt("stepper", "world", "ODE stepper: world or quick"),
+       text_opt("substeps", "auto",
+                "Physics sub-steps per species step: auto (the converged default) or 1 to 1000"),
+       text_opt("servo", "exact",
+                "Joint servo integration: exact (the default) or euler (the first runs')"),
+       text_opt("neighbour-picks", "distinct",
+                "A mating's three neighbour picks: distinct cells (the default) or independent "
+                "(the first runs', where the best could be replaced by its own child)"),
+       text_opt("early-reference", "percentile",
+                "Early termination compares against early-ratio times: percentile (of the "
+                "previous generation's creatures without a morphological penalty; the default) or "
+                "least (its least fitness, the SPEC's words, negative once a creature is "
+                "penalised)"),
+       real_opt("early-percentile", "0.5", 0, 1,
+                "The percentile for --early-reference percentile (0-1)"),
+       text_opt("evaluator", "threads",
+                "Where evaluations run: threads, or mpi (under mpirun or srun)"),
+       required(text_opt("out", nullptr, "New run directory"),
+                "a new run directory, or --resume DIR"),
+       text_opt("resume", nullptr, "Continue the run in this directory")});
+  const Args r = table.parse(argc, argv);
+  r.positionals(0, 0, "no arguments");
+  const std::string backend = r.text("evaluator");
   if (backend != "threads" && backend != "mpi") {
     throw InputError("--evaluator: \"" + backend + "\" is not threads or mpi");
   }
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
   // Under MPI every rank is a process of its own: one thread each unless asked.
-  const int threads = r.count("threads") ? parse_count(r, "threads", 1, 4096)
+  const int threads = r.given("threads") ? static_cast<int>(r.integer("threads"))
                       : backend == "mpi" ? 1
                                          : static_cast<int>(hw);
 #ifdef FLYER_HAVE_MPI
@@ -207,27 +209,21 @@ int run_evolve(int argc, char** argv) {
   }
 }
 
-int evolve_with(const cxxopts::ParseResult& r, Evaluator& evaluator, int threads) {
+int evolve_with(const Args& r, Evaluator& evaluator, int threads) {
   RunRequest req;
   req.threads = threads;
-  if (r.count("resume")) {
-    for (const char* k : {"species", "population", "grid", "eval-seconds", "seed", "matings",
-                          "morph-penalty", "target", "fitness-mean", "stepper", "substeps", "servo",
-                          "neighbour-picks", "early-reference", "early-percentile", "out"}) {
-      // --evaluator may change on resume, like --threads.
-      if (r.count(k)) {
-        throw InputError(std::string("--") + k +
-                         ": not allowed with --resume (the run keeps its settings; only "
-                         "--generations, --threads and --evaluator may change)");
-      }
-    }
-    req.dir = r["resume"].as<std::string>();
-    if (r.count("generations")) req.generations = parse_count(r, "generations", 1, 1000000);
+  if (r.given("resume")) {
+    // --evaluator may change on resume, like --threads.
+    r.forbid({"species", "population", "grid", "eval-seconds", "seed", "matings", "morph-penalty",
+              "target", "fitness-mean", "stepper", "substeps", "servo", "neighbour-picks",
+              "early-reference", "early-percentile", "out"},
+             "with --resume (the run keeps its settings; only --generations, --threads and "
+             "--evaluator may change)");
+    req.dir = r.text("resume");
+    if (r.given("generations")) req.generations = static_cast<int>(r.integer("generations"));
   } else {
-    if (!r.count("out")) throw InputError("--out: required (a new run directory), or --resume DIR");
-    if (!r.count("species")) throw InputError("--species: required (small, medium or heavy)");
-    if (!r.count("generations")) throw InputError("--generations: required");
-    req.dir = r["out"].as<std::string>();
+    for (const char* k : {"out", "species", "generations"}) r.require(k);
+    req.dir = r.text("out");
     req.config = config_from(r);
   }
   ProgressObserver observer;

@@ -9,14 +9,14 @@
 namespace flyer::cli {
 
 int run_export(int argc, char** argv) {
-  auto options = make_options("export", "FLIGHT.rec --csv OUT.csv",
-                              "Writes a recording's trajectories (centre of mass, wingtips, "
-                              "attitude, speed, joint angles and torques) as CSV.");
-  options.add_options()("csv", "Output CSV file ('-' for stdout)", cxxopts::value<std::string>());
-  const auto result = parse(options, argc, argv);
-  const auto args = positionals(result, 1, 1, "FLIGHT.rec (a flight recording)");
-  if (!result.count("csv")) throw InputError("--csv: required (where to write the CSV)");
-  const std::string csv = result["csv"].as<std::string>();
+  OptionTable table("export", "FLIGHT.rec --csv OUT.csv",
+                    "Writes a recording's trajectories (centre of mass, wingtips, attitude, speed, "
+                    "joint angles and torques) as CSV.");
+  table.add({required(text_opt("csv", nullptr, "Output CSV file ('-' for stdout)"),
+                      "where to write the CSV")});
+  const Args r = table.parse(argc, argv);
+  const auto args = r.positionals(1, 1, "FLIGHT.rec (a flight recording)");
+  const std::string csv = r.text("csv");
   if (csv != "-") require_writable_parent(csv, "--csv");
   const FlightRecording recording = read_recording_file(args[0]);
   write_output(csv, recording_to_csv(recording));

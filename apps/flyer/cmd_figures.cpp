@@ -6,33 +6,28 @@
 namespace flyer::cli {
 
 int run_figures(int argc, char** argv) {
-  auto options =
-      make_options("figures", "--runs RUN_DIR... --out FIG_DIR [--creatures GENOME...]",
-                   "Every figure of SPEC section 11 as PNG and PDF: charts drawn by matplotlib "
-                   "(tools/figures.py) "
-                   "from CSV files written beside them in FIG_DIR/data, images from the renderer.");
-  options.add_options()("runs", "Run directories of flyer evolve",
-                        cxxopts::value<std::vector<std::string>>())(
-      "creatures", "Genomes for the disturbance and sequence figures (default: the runs' best)",
-      cxxopts::value<std::vector<std::string>>())("out", "Folder for the figures",
-                                                  cxxopts::value<std::string>())(
-      "top", "Creatures per run in tables and line-ups", cxxopts::value<int>()->default_value("4"));
-  add_substeps_option(options);
-  const auto r = parse(options, argc, argv);
-  std::vector<std::string> runs;
-  if (r.count("runs")) runs = r["runs"].as<std::vector<std::string>>();
-  for (const auto& extra : positionals(r, 0, 100, "run directories")) runs.push_back(extra);
-  if (runs.empty()) throw InputError("--runs: required (one or more flyer evolve run directories)");
-  if (!r.count("out")) throw InputError("--out: required (a folder for the figures)");
-  const int top = r["top"].as<int>();
-  require_range("top", top, 1, 20);
+  OptionTable table("figures", "--runs RUN_DIR... --out FIG_DIR [--creatures GENOME...]",
+                    "Every figure of SPEC section 11 as PNG and PDF: charts drawn by matplotlib "
+                    "(tools/figures.py) from CSV files written beside them in FIG_DIR/data, "
+                    "images from the renderer.");
+  table.add(
+      {required(list_opt("runs",
+                         "Run directories of flyer evolve (or give them as "
+                         "RUN_DIR...)"),
+                "one or more flyer evolve run directories"),
+       list_opt("creatures",
+                "Genomes for the disturbance and sequence figures (default: the runs' best)"),
+       required(text_opt("out", nullptr, "Folder for the figures"), "a folder for the figures"),
+       int_opt("top", "4", 1, 20, "Creatures per run in tables and line-ups"), substeps_option()});
+  const Args r = table.parse(argc, argv);
   FiguresRequest req;
-  req.runs.assign(runs.begin(), runs.end());
-  if (r.count("creatures")) {
-    for (const auto& c : r["creatures"].as<std::vector<std::string>>()) req.creatures.push_back(c);
-  }
-  req.out = r["out"].as<std::string>();
-  req.top = top;
+  for (const auto& d : r.list("runs")) req.runs.push_back(d);
+  for (const auto& d : r.positionals(0, 100, "run directories")) req.runs.push_back(d);
+  if (req.runs.empty()) r.require("runs");
+  r.require("out");
+  for (const auto& c : r.list("creatures")) req.creatures.push_back(c);
+  req.out = r.text("out");
+  req.top = static_cast<int>(r.integer("top"));
   req.substeps = substeps_from(r);
   const FiguresResult res = make_figures(req);
   std::printf("figures in %s (data in %s)\n", res.out.c_str(), res.data.c_str());

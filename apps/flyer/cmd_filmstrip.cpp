@@ -9,41 +9,45 @@
 namespace flyer::cli {
 
 int run_filmstrip(int argc, char** argv) {
-  auto options = make_options(
+  OptionTable table(
       "filmstrip", "(FLIGHT.rec | GENOME.json) --every N --count K --out STRIP.png",
       "Consecutive images of a flight side by side, the wingtip trajectory drawn over them "
       "(the article's Figures 24-26).");
-  options.add_options()("every", "Recorded steps between images",
-                        cxxopts::value<int>()->default_value("10"))(
-      "count", "Images", cxxopts::value<int>()->default_value("8"))(
-      "start", "First recorded step", cxxopts::value<int>()->default_value("0"))(
-      "columns", "Images per row (default: one row)", cxxopts::value<int>()->default_value("0"))(
-      "size", "Size of each image (pixels, square)", cxxopts::value<int>()->default_value("320"))(
-      "camera", "side, chase, top, front or fixed",
-      cxxopts::value<std::string>()->default_value("side"))(
-      "seconds", "Seconds to simulate when given a genome",
-      cxxopts::value<double>()->default_value("10"))("out", "PNG to write",
-                                                     cxxopts::value<std::string>());
-  add_sim_options(options);
-  const auto r = parse(options, argc, argv);
-  const auto args = positionals(r, 1, 1, "FLIGHT.rec or GENOME.json");
-  if (!r.count("out")) throw InputError("--out: required (the PNG to write)");
-  const std::string out = r["out"].as<std::string>();
+  table
+      .add({int_opt("every", "10", 1, 1e7, "Recorded steps between images"),
+            int_opt("count", "8", 1, 1000, "Images"),
+            int_opt("start", "0", 0, 1e9, "First recorded step"),
+            int_opt("columns", "0", 0, 1000, "Images per row (default: one row)"),
+            int_opt("width", "320", 16, 4096, "Width of each image (pixels)"),
+            int_opt("height", "320", 16, 4096, "Height of each image (pixels)"),
+            in_group(int_opt("size", nullptr, 16, 4096, "Deprecated: use --width and --height"),
+                     "Deprecated"),
+            text_opt("camera", "side", "side, chase, top, front or fixed"),
+            real_opt("seconds", "10", 1e-6, 1e5, "Seconds to simulate when given a genome"),
+            required(text_opt("out", nullptr, "PNG to write"), "the PNG to write")})
+      .add(flight_options());
+  const Args r = table.parse(argc, argv);
+  const auto args = r.positionals(1, 1, "FLIGHT.rec or GENOME.json");
+  const std::string out = r.text("out");
   require_writable_parent(out, "--out");
   FilmstripOptions o;
-  o.every = r["every"].as<int>();
-  o.count = r["count"].as<int>();
-  o.start = r["start"].as<int>();
-  o.columns = r["columns"].as<int>();
-  require_range("every", o.every, 1, 1e7);
-  require_range("count", o.count, 1, 1000);
-  require_range("start", o.start, 0, 1e9);
-  require_range("columns", o.columns, 0, 1000);
-  o.panel_width = o.panel_height = r["size"].as<int>();
-  require_range("size", o.panel_width, 32, 4096);
-  o.camera = camera_mode_from_name(r["camera"].as<std::string>());
-  const double seconds = r["seconds"].as<double>();
-  require_range("seconds", seconds, 1e-6, 1e5);
+  o.every = static_cast<int>(r.integer("every"));
+  o.count = static_cast<int>(r.integer("count"));
+  o.start = static_cast<int>(r.integer("start"));
+  o.columns = static_cast<int>(r.integer("columns"));
+  o.panel_width = static_cast<int>(r.integer("width"));
+  o.panel_height = static_cast<int>(r.integer("height"));
+  if (r.given("size")) {
+    if (r.given("width") || r.given("height")) {
+      throw InputError("--size: give --width and --height instead, not both");
+    }
+    std::fprintf(stderr,
+                 "flyer filmstrip: note: --size is deprecated and goes in the next release: use "
+                 "--width and --height\n");
+    o.panel_width = o.panel_height = static_cast<int>(r.integer("size"));
+  }
+  o.camera = camera_mode_from_name(r.text("camera"));
+  const double seconds = r.real("seconds");
   const FlightRecording rec = recording_or_simulation(args[0], r, seconds);
   std::string renderer;
   const Image strip = render_filmstrip(rec, o, &renderer);

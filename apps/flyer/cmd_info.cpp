@@ -9,16 +9,16 @@
 namespace flyer::cli {
 
 int run_info(int argc, char** argv) {
-  auto options = make_options("info", "GENOME [--json]",
-                              "Morphometrics of a genome's creature at the neutral pose (SPEC "
-                              "section 4) and its characteristic speeds.");
-  options.add_options()("json", "Print one JSON object");
-  const auto result = parse(options, argc, argv);
-  const auto args = positionals(result, 1, 1, "GENOME (a genome file)");
+  OptionTable table("info", "GENOME [--json]",
+                    "Morphometrics of a genome's creature at the neutral pose (SPEC section 4) "
+                    "and its characteristic speeds.");
+  table.add({flag_opt("json", "Print one JSON object")});
+  const Args result = table.parse(argc, argv);
+  const auto args = result.positionals(1, 1, "GENOME (a genome file)");
   const CreatureModel m = load_creature(args[0]);
   const Morphometrics& mm = m.morphometrics;
   const SubstepNeeds needs = substep_needs(m);
-  if (result.count("json")) {
+  if (result.flag("json")) {
     Json j;
     j["name"] = m.genome.name;
     j["species"] = m.species.name;

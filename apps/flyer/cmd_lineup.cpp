@@ -10,22 +10,19 @@
 namespace flyer::cli {
 
 int run_lineup(int argc, char** argv) {
-  auto options = make_options("lineup", "GENOME... --out LINEUP.png",
-                              "Creatures at their neutral pose, side by side to scale and "
-                              "labelled (the article's Figure 16).");
-  options.add_options()("out", "PNG to write", cxxopts::value<std::string>())(
-      "width", "Width (pixels)", cxxopts::value<int>()->default_value("1600"))(
-      "height", "Height (pixels)", cxxopts::value<int>()->default_value("600"));
-  const auto r = parse(options, argc, argv);
-  const auto args = positionals(r, 1, 100, "GENOME... (genome files)");
-  if (!r.count("out")) throw InputError("--out: required (the PNG to write)");
-  const std::string out = r["out"].as<std::string>();
+  OptionTable table("lineup", "GENOME... --out LINEUP.png",
+                    "Creatures at their neutral pose, side by side to scale and labelled (the "
+                    "article's Figure 16).");
+  table.add({required(text_opt("out", nullptr, "PNG to write"), "the PNG to write"),
+             int_opt("width", "1600", 16, 8192, "Width (pixels)"),
+             int_opt("height", "600", 16, 8192, "Height (pixels)")});
+  const Args r = table.parse(argc, argv);
+  const auto args = r.positionals(1, 100, "GENOME... (genome files)");
+  const std::string out = r.text("out");
   require_writable_parent(out, "--out");
   LineupOptions o;
-  o.width = r["width"].as<int>();
-  o.height = r["height"].as<int>();
-  require_range("width", o.width, 64, 8192);
-  require_range("height", o.height, 64, 8192);
+  o.width = static_cast<int>(r.integer("width"));
+  o.height = static_cast<int>(r.integer("height"));
   std::vector<FlightRecording> creatures;
   for (const auto& path : args) {
     const CreatureModel m = load_creature(path);

@@ -20,71 +20,65 @@ int even(int v, const char* name) {
   return v;
 }
 
-void add_picture_options(cxxopts::Options& options) {
-  options.add_options("Picture")("width", "Image width (pixels)",
-                                 cxxopts::value<int>()->default_value("1280"))(
-      "height", "Image height (pixels)", cxxopts::value<int>()->default_value("720"))(
-      "camera", "chase, side, top, front or fixed",
-      cxxopts::value<std::string>()->default_value("chase"))(
-      "trails", "Length of the wingtip and centre-of-mass trails (s); 0 for none",
-      cxxopts::value<double>()->default_value("1.5"))("no-hud", "No text line")(
-      "aa", "Anti-aliasing: fxaa (movies' default), msaa (stills' default) or none",
-      cxxopts::value<std::string>())("render-threads", "Rasterizer threads (default: all cores)",
-                                     cxxopts::value<int>());
+// The picture options of render: image size, camera, trails, text line, anti-aliasing.
+std::vector<Opt> picture_options() {
+  std::vector<Opt> opts = {
+      int_opt("width", "1280", 16, 8192, "Image width (pixels)"),
+      int_opt("height", "720", 16, 8192, "Image height (pixels)"),
+      text_opt("camera", "chase", "chase, side, top, front or fixed"),
+      real_opt("trails", "1.5", 0, 1e4,
+               "Length of the wingtip and centre-of-mass trails (s); 0 for none"),
+      flag_opt("no-hud", "No text line"),
+      text_opt("aa", nullptr,
+               "Anti-aliasing: fxaa (movies' default), msaa (stills' default) or none"),
+      int_opt("threads", nullptr, 1, 256, "Rasterizer threads (default: all cores)")};
+  for (Opt& o : opts) o.group = "Picture";
+  return opts;
 }
 
 }  // namespace
 
 int run_render(int argc, char** argv) {
-  auto options = make_options(
+  OptionTable table(
       "render",
       "(FLIGHT.rec | GENOME.json) [--out MOVIE.mp4] [--frames DIR] [--still OUT.png --at T] "
       "[--width W --height H --fps F --seconds S --camera C --trails SECONDS --no-hud]",
       "Renders a flight offline (OSMesa): an H.264 MP4, PNG frames, or one still. From a genome "
       "it simulates first, as flyer simulate does.");
-  options.add_options()("out", "MP4 movie to write", cxxopts::value<std::string>())(
-      "frames", "Folder for PNG frames frame_00000.png ...", cxxopts::value<std::string>())(
-      "still", "Write one frame to this PNG", cxxopts::value<std::string>())(
-      "at", "Time of the still (s)", cxxopts::value<double>()->default_value("0"))(
-      "fps", "Frames per second", cxxopts::value<int>()->default_value("30"))(
-      "seconds", "Movie length (s); default: the whole recording (10 s simulated from a genome)",
-      cxxopts::value<double>())("crf", "H.264 quality (0-51, lower is better)",
-                                cxxopts::value<int>()->default_value("23"))(
-      "preset", "libx264 preset (veryfast: half the file size, two thirds of the speed)",
-      cxxopts::value<std::string>()->default_value("ultrafast"));
-  add_picture_options(options);
-  add_sim_options(options);
-  const auto r = parse(options, argc, argv);
-  const auto args = positionals(r, 1, 1, "FLIGHT.rec or GENOME.json");
-  const std::string out = r.count("out") ? r["out"].as<std::string>() : "";
-  const std::string frames = r.count("frames") ? r["frames"].as<std::string>() : "";
-  const std::string still = r.count("still") ? r["still"].as<std::string>() : "";
+  table
+      .add({text_opt("out", nullptr, "MP4 movie to write"),
+            text_opt("frames", nullptr, "Folder for PNG frames frame_00000.png ..."),
+            text_opt("still", nullptr, "Write one frame to this PNG"),
+            real_opt("at", "0", 0, 1e5, "Time of the still (s)"),
+            int_opt("fps", "30", 1, 240, "Frames per second"),
+            real_opt("seconds", nullptr, 1e-6, 1e5,
+                     "Movie length (s); default: the whole recording (10 s simulated from a "
+                     "genome)"),
+            int_opt("crf", "23", 0, 51, "H.264 quality (0-51, lower is better)"),
+            text_opt("preset", "ultrafast",
+                     "libx264 preset (veryfast: half the file size, two thirds of the speed)")})
+      .add(picture_options())
+      .add(flight_options())
+      .alias("render-threads", "threads");
+  const Args r = table.parse(argc, argv);
+  const auto args = r.positionals(1, 1, "FLIGHT.rec or GENOME.json");
+  const std::string out = r.given("out") ? r.text("out") : "";
+  const std::string frames = r.given("frames") ? r.text("frames") : "";
+  const std::string still = r.given("still") ? r.text("still") : "";
   if (out.empty() && frames.empty() && still.empty()) {
     throw InputError("nothing to write: give --out MOVIE.mp4, --frames DIR or --still OUT.png");
   }
   RenderOptions o;
-  o.width = r["width"].as<int>();
-  o.height = r["height"].as<int>();
-  require_range("width", o.width, 16, 8192);
-  require_range("height", o.height, 16, 8192);
-  o.fps = r["fps"].as<int>();
-  require_range("fps", o.fps, 1, 240);
-  o.camera = camera_mode_from_name(r["camera"].as<std::string>());
-  o.trail_seconds = r["trails"].as<double>();
-  require_range("trails", o.trail_seconds, 0, 1e4);
-  o.hud = r.count("no-hud") == 0;
-  o.mp4.crf = r["crf"].as<int>();
-  require_range("crf", o.mp4.crf, 0, 51);
-  o.mp4.preset = r["preset"].as<std::string>();
-  if (r.count("render-threads")) {
-    o.threads = r["render-threads"].as<int>();
-    require_range("render-threads", o.threads, 1, 256);
-  }
-  double seconds = 0.0;
-  if (r.count("seconds")) {
-    seconds = r["seconds"].as<double>();
-    require_range("seconds", seconds, 1e-6, 1e5);
-  }
+  o.width = static_cast<int>(r.integer("width"));
+  o.height = static_cast<int>(r.integer("height"));
+  o.fps = static_cast<int>(r.integer("fps"));
+  o.camera = camera_mode_from_name(r.text("camera"));
+  o.trail_seconds = r.real("trails");
+  o.hud = !r.flag("no-hud");
+  o.mp4.crf = static_cast<int>(r.integer("crf"));
+  o.mp4.preset = r.text("preset");
+  if (r.given("threads")) o.threads = static_cast<int>(r.integer("threads"));
+  const double seconds = r.given("seconds") ? r.real("seconds") : 0.0;
   for (const auto& [path, option] : {std::pair{out, "--out"}, std::pair{still, "--still"}}) {
     if (!path.empty()) require_writable_parent(path, option);
   }
@@ -100,15 +94,15 @@ int run_render(int argc, char** argv) {
   Progress progress;
   if (!still.empty()) {
     RenderOptions so = o;
-    so.aa = anti_aliasing_from_name(r.count("aa") ? r["aa"].as<std::string>() : "msaa");
+    so.aa = anti_aliasing_from_name(r.given("aa") ? r.text("aa") : "msaa");
     std::string renderer;
-    const Image img = render_still(rec, so, r["at"].as<double>(), &renderer);
+    const Image img = render_still(rec, so, r.real("at"), &renderer);
     write_png(still, img);
     std::printf("renderer: %s\n%s: %dx%d still at t = %.3f s\n", renderer.c_str(), still.c_str(),
-                img.width, img.height, r["at"].as<double>());
+                img.width, img.height, r.real("at"));
   }
   if (!out.empty() || !frames.empty()) {
-    o.aa = anti_aliasing_from_name(r.count("aa") ? r["aa"].as<std::string>() : "fxaa");
+    o.aa = anti_aliasing_from_name(r.given("aa") ? r.text("aa") : "fxaa");
     if (!out.empty()) {
       o.width = even(o.width, "width");
       o.height = even(o.height, "height");

@@ -10,24 +10,23 @@
 namespace flyer::cli {
 
 int run_simulate(int argc, char** argv) {
-  auto options = make_options(
+  OptionTable table(
       "simulate", "GENOME --seconds S [--out FLIGHT.rec] [--csv TRAJ.csv] [--json]",
       "Simulates a creature's flight (SPEC section 7) and records it for rendering and analysis.");
-  options.add_options()("seconds", "Simulated time (s)",
-                        cxxopts::value<double>()->default_value("10"))(
-      "out", "Write the flight recording here", cxxopts::value<std::string>())(
-      "csv", "Write the trajectories as CSV here", cxxopts::value<std::string>())(
-      "json", "Print the summary as one JSON object");
-  add_sim_options(options);
-  const auto result = parse(options, argc, argv);
-  const auto args = positionals(result, 1, 1, "GENOME (a genome file)");
+  table
+      .add({real_opt("seconds", "10", 1e-9, 1e5, "Simulated time (s)"),
+            text_opt("out", nullptr, "Write the flight recording here"),
+            text_opt("csv", nullptr, "Write the trajectories as CSV here ('-' for stdout)"),
+            flag_opt("json", "Print the summary as one JSON object")})
+      .add(flight_options());
+  const Args result = table.parse(argc, argv);
+  const auto args = result.positionals(1, 1, "GENOME (a genome file)");
   SimOptions sim = sim_options_from(result);
-  sim.seconds = result["seconds"].as<double>();
-  require_range("seconds", sim.seconds, 1e-9, 1e5);
-  const std::string out = result.count("out") ? result["out"].as<std::string>() : "";
-  const std::string csv = result.count("csv") ? result["csv"].as<std::string>() : "";
+  sim.seconds = result.real("seconds");
+  const std::string out = result.given("out") ? result.text("out") : "";
+  const std::string csv = result.given("csv") ? result.text("csv") : "";
   if (!out.empty()) require_writable_parent(out, "--out");
-  if (!csv.empty()) require_writable_parent(csv, "--csv");
+  if (!csv.empty() && csv != "-") require_writable_parent(csv, "--csv");
 
   const CreatureModel model = load_creature(args[0]);
   FlightRecording recording;
@@ -36,7 +35,7 @@ int run_simulate(int argc, char** argv) {
   if (!out.empty()) write_recording_file(out, recording);
   if (!csv.empty()) write_output(csv, recording_to_csv(recording));
 
-  if (result.count("json")) {
+  if (result.flag("json")) {
     Json j = flight_summary_to_json(summary);
     j["name"] = model.genome.name;
     j["species"] = model.species.name;

@@ -10,24 +10,22 @@
 namespace flyer::cli {
 
 int run_strouhal(int argc, char** argv) {
-  auto options = make_options("strouhal", "(FLIGHT.rec | GENOME.json) [--skip S] [--json]",
-                              "The Strouhal number St = f A / U of a flight (SPEC section 11): "
-                              "f = 1/T, A the wingtip's vertical peak-to-peak excursion about the "
-                              "centre of mass, U the mean forward speed, over steady cruise.");
-  options.add_options()("skip", "Seconds of launch transient to leave out",
-                        cxxopts::value<double>()->default_value("3"))(
-      "seconds", "Seconds to simulate when given a genome",
-      cxxopts::value<double>()->default_value("45"))("json", "Print one JSON object");
-  add_sim_options(options);
-  const auto r = parse(options, argc, argv);
-  const auto args = positionals(r, 1, 1, "FLIGHT.rec or GENOME.json");
-  const double skip = r["skip"].as<double>();
-  require_range("skip", skip, 0, 1e5);
-  const double seconds = r["seconds"].as<double>();
-  require_range("seconds", seconds, 1e-3, 1e5);
+  OptionTable table("strouhal", "(FLIGHT.rec | GENOME.json) [--skip S] [--json]",
+                    "The Strouhal number St = f A / U of a flight (SPEC section 11): f = 1/T, A "
+                    "the wingtip's vertical peak-to-peak excursion about the centre of mass, U "
+                    "the mean forward speed, over steady cruise.");
+  table
+      .add({real_opt("skip", "3", 0, 1e5, "Seconds of launch transient to leave out"),
+            real_opt("seconds", "45", 1e-3, 1e5, "Seconds to simulate when given a genome"),
+            flag_opt("json", "Print one JSON object")})
+      .add(flight_options());
+  const Args r = table.parse(argc, argv);
+  const auto args = r.positionals(1, 1, "FLIGHT.rec or GENOME.json");
+  const double skip = r.real("skip");
+  const double seconds = r.real("seconds");
   const FlightRecording rec = recording_or_simulation(args[0], r, seconds);
   const StrouhalResult s = strouhal_number(rec, skip);
-  if (r.count("json")) {
+  if (r.flag("json")) {
     Json j = {{"name", rec.name},
               {"species", rec.species},
               {"frequency_hz", s.frequency_hz},

@@ -35,30 +35,31 @@ std::vector<CreatureRow> best_rows(const std::vector<std::string>& runs, int top
 }  // namespace
 
 int run_table(int argc, char** argv) {
-  auto options = make_options(
+  OptionTable table(
       "table", "RUN_DIR... [--top 4] [--csv OUT] [--markdown OUT]",
       "The article's Table 2 (mass, wing area, half span, wing loading, AR, frequency, average "
       "speed, V_mp) and Table 3 (frequency, amplitude, speed, St) for the best distinct creatures "
       "of each run, named H1..., M1..., S1..., each flown for 45 s.");
-  options.add_options()("top", "Creatures per run", cxxopts::value<int>()->default_value("4"))(
-      "seconds", "Flight time measured (s)", cxxopts::value<double>()->default_value("45"))(
-      "csv", "Write both tables as one CSV", cxxopts::value<std::string>())(
-      "markdown", "Write both tables as Markdown", cxxopts::value<std::string>());
-  add_substeps_option(options);
-  const auto r = parse(options, argc, argv);
-  const auto runs = positionals(r, 1, 100, "RUN_DIR... (flyer evolve run directories)");
-  const int top = r["top"].as<int>();
-  require_range("top", top, 1, 100);
-  const double seconds = r["seconds"].as<double>();
-  require_range("seconds", seconds, 1, 1e4);
+  table.add({list_opt("runs", "Run directories (or give them as RUN_DIR...)"),
+             int_opt("top", "4", 1, 100, "Creatures per run"),
+             real_opt("seconds", "45", 1, 1e4, "Flight time measured (s)"),
+             text_opt("csv", nullptr, "Write both tables as one CSV ('-' for stdout)"),
+             text_opt("markdown", nullptr, "Write both tables as Markdown ('-' for stdout)"),
+             substeps_option()});
+  const Args r = table.parse(argc, argv);
+  std::vector<std::string> runs = r.list("runs");
+  for (const auto& extra : r.positionals(0, 100, "RUN_DIR... (flyer evolve run directories)"))
+    runs.push_back(extra);
+  if (runs.empty()) throw InputError("missing RUN_DIR... (flyer evolve run directories)");
+  const int top = static_cast<int>(r.integer("top"));
+  const double seconds = r.real("seconds");
   for (const char* k : {"csv", "markdown"}) {
-    if (r.count(k)) require_writable_parent(r[k].as<std::string>(), std::string("--") + k);
+    if (r.given(k) && r.text(k) != "-") require_writable_parent(r.text(k), std::string("--") + k);
   }
   const std::vector<CreatureRow> rows = best_rows(runs, top, seconds, substeps_from(r));
-  if (r.count("csv")) write_output(r["csv"].as<std::string>(), creature_table_csv(rows));
-  if (r.count("markdown"))
-    write_output(r["markdown"].as<std::string>(), creature_table_markdown(rows));
-  if (!r.count("csv") && !r.count("markdown")) std::cout << creature_table_markdown(rows);
+  if (r.given("csv")) write_output(r.text("csv"), creature_table_csv(rows));
+  if (r.given("markdown")) write_output(r.text("markdown"), creature_table_markdown(rows));
+  if (!r.given("csv") && !r.given("markdown")) std::cout << creature_table_markdown(rows);
   return 0;
 }
 

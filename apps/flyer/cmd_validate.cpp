@@ -9,12 +9,12 @@
 namespace flyer::cli {
 
 int run_validate(int argc, char** argv) {
-  auto options = make_options("validate", "FILE...",
-                              "Checks genome files: format, fields, ranges, controllers and the "
-                              "viability of the developed creature.\nExit status 0 when all are "
-                              "valid, 2 otherwise, with one line per problem on stderr.");
-  const auto result = parse(options, argc, argv);
-  const auto files = positionals(result, 1, 100000, "FILE... (genome files to check)");
+  const OptionTable table("validate", "FILE...",
+                          "Checks genome files: format, fields, ranges, controllers and the "
+                          "viability of the developed creature.\nExit status 0 when all are "
+                          "valid, 2 otherwise, with one line per problem on stderr.");
+  const Args r = table.parse(argc, argv);
+  const auto files = r.positionals(1, 100000, "FILE... (genome files to check)");
   int bad = 0;
   for (const auto& file : files) {
     try {

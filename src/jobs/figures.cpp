@@ -165,15 +165,9 @@ FiguresResult make_figures(const FiguresRequest& req) {
   // Fig. 10: the power curve, nondimensional and for the medium creature.
   {
     const Morphometrics m = develop(medium.genome, medium.species).morphometrics;
-    std::string csv = "speed_m_s,induced_w,parasite_w,total_w\n";
-    char line[128];
-    for (const PowerPoint& p :
-         power_curve(m.mass_kg, m.half_span_m, m.body_frontal_area_m2, 3.0 * m.v_mp_m_s, 300)) {
-      std::snprintf(line, sizeof line, "%.9g,%.9g,%.9g,%.9g\n", p.speed, p.induced, p.parasite,
-                    p.total);
-      csv += line;
-    }
-    write_csv(data / "power_curve.csv", csv);
+    write_csv(data / "power_curve.csv",
+              power_curve_csv(power_curve(m.mass_kg, m.half_span_m, m.body_frontal_area_m2,
+                                          3.0 * m.v_mp_m_s, 300)));
     write_csv(
         data / "power_curve.json",
         Json{{"name", medium.name}, {"v_mp_m_s", m.v_mp_m_s}, {"v_mc_m_s", m.v_mc_m_s}}.dump(2) +

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "core/math.h"
 
@@ -33,6 +34,19 @@ LiftDrag LiftDragCurves::at(double alpha) const {
   const double s = std::sin(half_pi * x);
   const double cl = cl_max_ * c * c;
   return {positive ? cl : -cl, cd_stall_ + (kBroadsideDrag - cd_stall_) * s * s};
+}
+
+std::string lift_drag_csv(double ar) {
+  const LiftDragCurves curves(ar);
+  std::string out = "alpha_deg,cl,cd\n";
+  char line[96];
+  for (int i = -360; i <= 360; ++i) {
+    const double deg = 0.5 * i;
+    const LiftDrag c = curves.at(deg_to_rad(deg));
+    std::snprintf(line, sizeof line, "%.1f,%.9g,%.9g\n", deg, c.cl, c.cd);
+    out += line;
+  }
+  return out;
 }
 
 }  // namespace flyer

@@ -2,6 +2,8 @@
 // article's Figure 8).
 #pragma once
 
+#include <string>
+
 #include "core/math.h"
 
 namespace flyer {
@@ -56,5 +58,9 @@ class LiftDragCurves {
   double cd_stall_;
   double induced_factor_;  // 1 / (pi eps AR)
 };
+
+/// The curves of aspect ratio `ar` as CSV: alpha_deg,cl,cd from -180 to 180 degrees in 0.5
+/// degree steps.
+std::string lift_drag_csv(double ar);
 
 }  // namespace flyer

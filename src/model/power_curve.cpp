@@ -1,6 +1,7 @@
 #include "model/power_curve.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "core/math.h"
 
@@ -44,6 +45,17 @@ std::vector<PowerPoint> power_curve(double mass, double half_span, double fronta
     out.push_back(power_at(mass, half_span, frontal_area, max_speed * i / count));
   }
   return out;
+}
+
+std::string power_curve_csv(const std::vector<PowerPoint>& curve) {
+  std::string csv = "speed_m_s,induced_w,parasite_w,total_w\n";
+  char line[128];
+  for (const PowerPoint& p : curve) {
+    std::snprintf(line, sizeof line, "%.9g,%.9g,%.9g,%.9g\n", p.speed, p.induced, p.parasite,
+                  p.total);
+    csv += line;
+  }
+  return csv;
 }
 
 }  // namespace flyer

@@ -1,6 +1,7 @@
 // Pennycuick's mechanical power curve and its two characteristic speeds (SPEC section 8).
 #pragma once
 
+#include <string>
 #include <vector>
 
 namespace flyer {
@@ -34,5 +35,8 @@ PowerPoint power_at(double mass, double half_span, double frontal_area, double s
 /// The curve at `count` speeds evenly spaced over (0, max_speed].
 std::vector<PowerPoint> power_curve(double mass, double half_span, double frontal_area,
                                     double max_speed, int count);
+
+/// The curve as CSV: speed_m_s,induced_w,parasite_w,total_w (%.9g).
+std::string power_curve_csv(const std::vector<PowerPoint>& curve);
 
 }  // namespace flyer

@@ -4,7 +4,7 @@ expect_status 0 "$FLYER" evolve --species medium --population 25 --generations 2
   --seed 3 --threads 2 --out run
 opts=(--runs run --top 3 --seconds 1 --width 160 --height 120)
 
-expect_status 0 "$FLYER" batch-render "${opts[@]}" --jobs 2 --out all
+expect_status 0 "$FLYER" batch-render "${opts[@]}" --threads 2 --out all
 contains out.txt "3 creatures (3 rendered, 0 up to date)"
 for id in run-M1 run-M2 run-M3; do
   for f in "$id.mp4" "$id.png" "${id}_strip.png" "$id.genome.json" "$id.stamp.json"; do
@@ -30,8 +30,10 @@ PY
 # A second run skips what is up to date and touches nothing.
 stat -c '%Y %s %n' all/* >before.txt
 sleep 1
+# (--jobs is the old spelling of --threads, kept for one release.)
 expect_status 0 "$FLYER" batch-render "${opts[@]}" --jobs 2 --out all
 contains out.txt "(0 rendered, 3 up to date)"
+contains err.txt "--jobs is deprecated"
 stat -c '%Y %s %n' all/* | grep -v 'index\.' >after.txt
 grep -v 'index\.' before.txt | cmp -s - after.txt || fail "an up-to-date output was rewritten"
 

@@ -1,6 +1,6 @@
 source "$(dirname "$0")/lib.sh"
 
-expect_status 0 "$FLYER" coefficients --ar 7.25 --csv
+expect_status 0 "$FLYER" coefficients --ar 7.25 --csv -
 cp out.txt c.csv
 [ "$(head -1 c.csv)" = "alpha_deg,cl,cd" ] || fail "header: $(head -1 c.csv)"
 [ "$(wc -l <c.csv)" -eq 722 ] || fail "expected 721 rows from -180 to 180 in 0.5 steps"
@@ -17,7 +17,14 @@ PYEOF
 
 expect_status 0 "$FLYER" coefficients --ar 5
 contains out.txt "C_L,max"
-expect_one_line_error "$FLYER" coefficients --csv
-expect_one_line_error "$FLYER" coefficients --ar -1 --csv
-expect_one_line_error "$FLYER" coefficients --ar abc --csv
+# To a file, as --csv is everywhere else.
+expect_status 0 "$FLYER" coefficients --ar 7.25 --csv c2.csv
+cmp -s c.csv c2.csv || fail "--csv FILE and --csv - differ"
+# The old bare flag still writes to stdout for one release, with a note.
+expect_status 0 "$FLYER" coefficients --ar 7.25 --csv
+cmp -s c.csv out.txt || fail "the deprecated bare --csv wrote something else"
+contains err.txt "deprecated"
+expect_one_line_error "$FLYER" coefficients --csv -
+expect_one_line_error "$FLYER" coefficients --ar -1 --csv -
+expect_one_line_error "$FLYER" coefficients --ar abc --csv -
 echo ok

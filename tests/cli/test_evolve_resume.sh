@@ -21,14 +21,21 @@ print(json.dumps(json.load(open(sys.argv[1] + "/hall_of_fame.json")), sort_keys=
 PY
 }
 digest ref
-elapsed=$(awk -F, 'NR > 1 {s += $14} END {print s}' ref/stats.csv)
 
 for attempt in 1 2 3; do
   rm -rf run
   "$FLYER" evolve "${args[@]}" --threads 2 --out run >/dev/null 2>&1 &
   pid=$!
-  # Somewhere inside the run (the uninterrupted one took $elapsed s).
-  sleep "$($PY -c "import random; random.seed($attempt); print(round(random.uniform(0.05, 0.9) * $elapsed, 3))")"
+  # Somewhere inside the run, whatever the machine's load: once a random number of
+  # generations (-1: none yet, up to 6 of 8) is saved, after a random part of a second.
+  read -r target delay < <($PY -c "import random; random.seed($attempt); print(random.randint(-1, 6), round(random.uniform(0, 0.5), 3))")
+  while kill -0 "$pid" 2>/dev/null; do
+    rows=0
+    [ -f run/stats.csv ] && rows=$(wc -l <run/stats.csv)
+    [ -f run/config.json ] && { [ "$target" -lt 0 ] || [ "$rows" -ge $((target + 2)) ]; } && break
+    sleep 0.02
+  done
+  sleep "$delay"
   kill -9 "$pid" 2>/dev/null
   wait "$pid" 2>/dev/null
   killed=$?

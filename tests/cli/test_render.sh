@@ -38,7 +38,7 @@ contains err.txt "warning"
 [ "$(probe odd.mp4 width)x$(probe odd.mp4 height)" = 160x120 ] || fail "odd size not rounded"
 
 # Film strip and line-up.
-expect_status 0 "$FLYER" filmstrip "$REC" --every 20 --count 4 --size 100 --out strip.png
+expect_status 0 "$FLYER" filmstrip "$REC" --every 20 --count 4 --width 100 --height 100 --out strip.png
 $PY -c "import struct; b=open('strip.png','rb').read(24); assert struct.unpack('>II', b[16:24]) == (4*100+3*4, 100)" \
   || fail "strip size"
 expect_status 0 "$FLYER" lineup "$CREATURES/small/flapper.json" "$CREATURES/medium/flapper.json" \

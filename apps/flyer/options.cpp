@@ -1,0 +1,233 @@
+#include "options.h"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <stdexcept>
+
+#include "cli.h"
+#include "core/error.h"
+#include "core/json_fields.h"
+
+namespace flyer::cli {
+
+Opt flag_opt(const char* name, const char* help) {
+  return {name, Opt::Kind::kFlag, help};
+}
+
+Opt int_opt(const char* name, const char* def, double lo, double hi, const char* help) {
+  return {name, Opt::Kind::kInt, help, def, lo, hi};
+}
+
+Opt real_opt(const char* name, const char* def, double lo, double hi, const char* help) {
+  return {name, Opt::Kind::kReal, help, def, lo, hi};
+}
+
+Opt text_opt(const char* name, const char* def, const char* help) {
+  return {name, Opt::Kind::kText, help, def};
+}
+
+Opt list_opt(const char* name, const char* help) {
+  return {name, Opt::Kind::kList, help};
+}
+
+Opt required(Opt o, const char* what) {
+  o.required = what;
+  return o;
+}
+
+Opt in_group(Opt o, const char* group) {
+  o.group = group;
+  return o;
+}
+
+namespace {
+
+cxxopts::Options make_options(const std::string& name, const std::string& usage,
+                              const std::string& description) {
+  cxxopts::Options options("flyer " + name, description);
+  options.custom_help(usage);
+  options.positional_help("");
+  options.add_options()("h,help", "Show this help");
+  return options;
+}
+
+cxxopts::ParseResult parse_or_help(cxxopts::Options& options, int argc, char** argv) {
+  auto result = options.parse(argc, argv);
+  if (result.count("help")) {
+    std::cout << options.help() << std::flush;
+    throw HelpShown{};
+  }
+  return result;
+}
+
+[[noreturn]] void missing(const Opt& o) {
+  throw InputError("--" + std::string(o.name) + ": required" +
+                   (o.required ? " (" + std::string(o.required) + ")" : std::string()));
+}
+
+// A number of the option's kind and range, or InputError naming the option.
+double number(const Opt& o, const std::string& text) {
+  const std::string name = "--" + std::string(o.name);
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = o.kind == Opt::Kind::kInt ? static_cast<double>(std::stoll(text, &used))
+                                  : std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(v)) {
+    throw InputError(name + ": \"" + text + "\" is not " +
+                     (o.kind == Opt::Kind::kInt ? "a whole number" : "a number"));
+  }
+  if ((o.lo != 0.0 || o.hi != 0.0) && (v < o.lo || v > o.hi)) {
+    auto show = [&](double x) {
+      return o.kind == Opt::Kind::kInt ? std::to_string(static_cast<long long>(x))
+                                       : format_number(x);
+    };
+    throw InputError(name + ": " + show(v) + " is out of range [" + show(o.lo) + ", " + show(o.hi) +
+                     "]");
+  }
+  return v;
+}
+
+}  // namespace
+
+OptionTable::OptionTable(std::string command, std::string usage, std::string description)
+    : command_(std::move(command)),
+      usage_(std::move(usage)),
+      description_(std::move(description)) {}
+
+OptionTable& OptionTable::add(const std::vector<Opt>& opts) {
+  for (const Opt& o : opts) opts_.push_back(o);
+  return *this;
+}
+
+OptionTable& OptionTable::alias(const char* old_name, const char* name) {
+  aliases_[old_name] = name;
+  return *this;
+}
+
+Args OptionTable::parse(int argc, char** argv) const {
+  cxxopts::Options options = make_options(command_, usage_, description_);
+  auto add = [&](const Opt& o, const std::string& name, const std::string& help,
+                 const std::string& group) {
+    switch (o.kind) {
+      case Opt::Kind::kFlag:
+        options.add_options(group)(name, help);
+        break;
+      case Opt::Kind::kList:
+        options.add_options(group)(name, help, cxxopts::value<std::vector<std::string>>());
+        break;
+      default: {
+        auto v = cxxopts::value<std::string>();
+        if (o.def != nullptr && name == o.name) v->default_value(o.def);
+        options.add_options(group)(name, help, v);
+      }
+    }
+  };
+  Args args;
+  for (const Opt& o : opts_) {
+    add(o, o.name, o.help, o.group);
+    args.opts_[o.name] = o;
+  }
+  for (const auto& [old_name, name] : aliases_) {
+    const auto it = args.opts_.find(name);
+    if (it == args.opts_.end()) throw std::logic_error("alias of an unknown option --" + name);
+    add(it->second, old_name, "Deprecated: use --" + name, "Deprecated");
+  }
+  const cxxopts::ParseResult r = parse_or_help(options, argc, argv);
+  auto take = [&](const Opt& o, const std::string& as) {
+    if (o.kind == Opt::Kind::kFlag) {
+      args.values_[o.name] = {"1"};
+    } else if (o.kind == Opt::Kind::kList) {
+      auto& list = args.values_[o.name];
+      for (const auto& v : r[as].as<std::vector<std::string>>()) list.push_back(v);
+    } else {
+      args.values_[o.name] = {r[as].as<std::string>()};
+    }
+    args.given_.insert(o.name);
+  };
+  for (const Opt& o : opts_) {
+    if (r.count(o.name)) {
+      take(o, o.name);
+    } else if (o.def != nullptr) {
+      args.values_[o.name] = {o.def};
+    }
+  }
+  for (const auto& [old_name, name] : aliases_) {
+    if (!r.count(old_name)) continue;
+    if (r.count(name)) {
+      throw InputError("--" + old_name + " and --" + name + " are one option: give --" + name);
+    }
+    std::fprintf(stderr,
+                 "flyer %s: note: --%s is deprecated and goes in the next release: use --%s\n",
+                 command_.c_str(), old_name.c_str(), name.c_str());
+    take(args.opts_.at(name), old_name);
+  }
+  // Every number is checked here, defaults included, so no command checks a range again.
+  for (const auto& [name, values] : args.values_) {
+    const Opt& o = args.opts_.at(name);
+    if (o.kind == Opt::Kind::kInt || o.kind == Opt::Kind::kReal) number(o, values.front());
+  }
+  args.positionals_ = r.unmatched();
+  return args;
+}
+
+bool Args::given(const std::string& name) const {
+  if (!opts_.count(name)) throw std::logic_error("no option --" + name);
+  return given_.count(name) > 0;
+}
+
+const std::string& Args::raw(const std::string& name) const {
+  const auto it = values_.find(name);
+  if (it == values_.end()) {
+    if (!opts_.count(name)) throw std::logic_error("no option --" + name);
+    missing(opts_.at(name));
+  }
+  return it->second.front();
+}
+
+long long Args::integer(const std::string& name) const {
+  return static_cast<long long>(number(opts_.at(name), raw(name)));
+}
+
+double Args::real(const std::string& name) const {
+  return number(opts_.at(name), raw(name));
+}
+
+std::string Args::text(const std::string& name) const {
+  return raw(name);
+}
+
+std::vector<std::string> Args::list(const std::string& name) const {
+  if (!opts_.count(name)) throw std::logic_error("no option --" + name);
+  const auto it = values_.find(name);
+  return it == values_.end() ? std::vector<std::string>{} : it->second;
+}
+
+void Args::require(const std::string& name) const {
+  if (!given(name)) missing(opts_.at(name));
+}
+
+void Args::forbid(const std::vector<std::string>& names, const std::string& why) const {
+  for (const auto& n : names) {
+    if (given(n)) throw InputError("--" + n + ": not allowed " + why);
+  }
+}
+
+std::vector<std::string> Args::positionals(std::size_t min, std::size_t max,
+                                           const std::string& what) const {
+  for (const auto& a : positionals_) {
+    if (a.size() > 1 && a[0] == '-') throw InputError("unknown option " + a);
+  }
+  if (positionals_.size() < min) throw InputError("missing " + what);
+  if (positionals_.size() > max) {
+    throw InputError("too many arguments: expected " + what + ", got \"" + positionals_[max] +
+                     "\" too");
+  }
+  return positionals_;
+}
+
+}  // namespace flyer::cli

@@ -1,0 +1,81 @@
+// The options of a command, written once each: name, kind, default, range, help and what to
+// say when it is required and missing (git's parse-options). The table registers them with
+// cxxopts, checks every value against its range when parsing, and knows the deprecated
+// spellings of the previous release.
+#pragma once
+
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace flyer::cli {
+
+/// One option. Numbers are given as text and converted here, so the messages are ours.
+struct Opt {
+  enum class Kind { kFlag, kInt, kReal, kText, kList };
+  const char* name = "";
+  Kind kind = Kind::kFlag;
+  const char* help = "";
+  const char* def = nullptr;       ///< Default value (as text); nullptr: none.
+  double lo = 0.0, hi = 0.0;       ///< Inclusive range of a number (both 0: any finite value).
+  const char* required = nullptr;  ///< What it names, for "--NAME: required (...)".
+  const char* group = "";          ///< --help section.
+};
+
+/// Builders, so a table reads as one line per option.
+Opt flag_opt(const char* name, const char* help);
+Opt int_opt(const char* name, const char* def, double lo, double hi, const char* help);
+Opt real_opt(const char* name, const char* def, double lo, double hi, const char* help);
+Opt text_opt(const char* name, const char* def, const char* help);
+Opt list_opt(const char* name, const char* help);
+/// The same option, marked as required with `what` in the message ("the PNG to write").
+Opt required(Opt o, const char* what);
+/// The same option in --help section `group`.
+Opt in_group(Opt o, const char* group);
+
+/// Parsed options: values by name, defaults filled in, ranges already checked.
+class Args {
+ public:
+  /// Given on the command line (directly or by a deprecated spelling).
+  bool given(const std::string& name) const;
+  bool flag(const std::string& name) const { return given(name); }
+  /// The value or the default; InputError "--NAME: required (...)" when there is neither.
+  long long integer(const std::string& name) const;
+  double real(const std::string& name) const;
+  std::string text(const std::string& name) const;
+  std::vector<std::string> list(const std::string& name) const;
+  /// The positional arguments; InputError unless there are between `min` and `max`.
+  std::vector<std::string> positionals(std::size_t min, std::size_t max,
+                                       const std::string& what) const;
+  /// Throws "--NAME: required (...)" unless the option is given.
+  void require(const std::string& name) const;
+  /// Throws "--NAME: not allowed ..." for each of `names` that is given.
+  void forbid(const std::vector<std::string>& names, const std::string& why) const;
+
+ private:
+  friend class OptionTable;
+  const std::string& raw(const std::string& name) const;
+  std::map<std::string, std::vector<std::string>> values_;  ///< given or defaulted
+  std::set<std::string> given_;
+  std::map<std::string, Opt> opts_;
+  std::vector<std::string> positionals_;
+};
+
+class OptionTable {
+ public:
+  OptionTable(std::string command, std::string usage, std::string description);
+  /// Adds options (each name once).
+  OptionTable& add(const std::vector<Opt>& opts);
+  /// `old_name` is accepted as `name` for one release, with a note on stderr.
+  OptionTable& alias(const char* old_name, const char* name);
+  /// Parses argv. --help prints the help and throws HelpShown; a bad value is InputError.
+  Args parse(int argc, char** argv) const;
+
+ private:
+  std::string command_, usage_, description_;
+  std::vector<Opt> opts_;
+  std::map<std::string, std::string> aliases_;  ///< old name -> name
+};
+
+}  // namespace flyer::cli
