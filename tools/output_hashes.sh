@@ -22,6 +22,7 @@ echo "recordings  $(cat "$work"/*.rec | sha256sum | cut -c1-16)  ($(ls "$work"/*
 col=$(head -1 "$work/run/stats.csv" | tr ',' '\n' | grep -nx wall_s | cut -d: -f1)
 echo "stats.csv   $(cut -d, -f"$col" --complement "$work/run/stats.csv" | sha256sum | cut -c1-16)"
 echo "hall        $(sha256sum < "$work/run/hall_of_fame.json" | cut -c1-16)"
+echo "config      $(sha256sum < "$work/run/config.json" | cut -c1-16)"
 
 for cam in chase side top front fixed; do
   "$flyer" render tests/data/golden_flight.rec --camera "$cam" --still "$work/$cam.png" --at 1.0 \

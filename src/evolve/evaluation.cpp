@@ -25,52 +25,50 @@ EvalOptions eval_options_from_json(const Json& j, const std::string& source) {
   return o;
 }
 
+// The fields of EvalResult in the order checkpoints and MPI messages carry them (ordered
+// JSON): X(kind, name) with kind number, flag or reason.
+#define FLYER_EVAL_RESULT_FIELDS(X) \
+  X(number, fitness)                \
+  X(flag, viable)                   \
+  X(reason, end_reason)             \
+  X(number, flight_time_s)          \
+  X(number, speed_term)             \
+  X(number, equilibrium_term)       \
+  X(number, moment_term)            \
+  X(number, torque_term)            \
+  X(number, speed_ratio)            \
+  X(number, mean_speed_m_s)         \
+  X(number, target_speed_m_s)       \
+  X(number, morph_error)            \
+  X(flag, clapping)                 \
+  X(flag, early_terminated)
+
 Json eval_result_to_json(const EvalResult& r) {
-  return {{"fitness", r.fitness},
-          {"viable", r.viable},
-          {"end_reason", end_reason_name(r.end_reason)},
-          {"flight_time_s", r.flight_time_s},
-          {"speed_term", r.speed_term},
-          {"equilibrium_term", r.equilibrium_term},
-          {"moment_term", r.moment_term},
-          {"torque_term", r.torque_term},
-          {"speed_ratio", r.speed_ratio},
-          {"mean_speed_m_s", r.mean_speed_m_s},
-          {"target_speed_m_s", r.target_speed_m_s},
-          {"morph_error", r.morph_error},
-          {"clapping", r.clapping},
-          {"early_terminated", r.early_terminated}};
+  Json j;
+#define FLYER_EVAL_VALUE_number(name) r.name
+#define FLYER_EVAL_VALUE_flag(name) r.name
+#define FLYER_EVAL_VALUE_reason(name) end_reason_name(r.name)
+#define FLYER_EVAL_PUT(kind, name) j[#name] = FLYER_EVAL_VALUE_##kind(name);
+  FLYER_EVAL_RESULT_FIELDS(FLYER_EVAL_PUT)
+#undef FLYER_EVAL_PUT
+  return j;
 }
 
 EvalResult eval_result_from_json(const Json& j, const std::string& source) {
   FieldReader fr(source);
   EvalResult r;
-  auto num = [&](const char* key) { return fr.number(j, "", key).value_or(0.0); };
+  auto number = [&](const char* key) { return fr.number(j, "", key).value_or(0.0); };
   auto flag = [&](const char* key) {
     const Json* v = fr.member(j, "", key);
     if (v != nullptr && !v->is_boolean()) fr.problem(key, "expected true or false");
     return v != nullptr && v->is_boolean() && v->get<bool>();
   };
-  r.fitness = num("fitness");
-  r.viable = flag("viable");
-  if (auto e = fr.string(j, "", "end_reason")) {
-    try {
-      r.end_reason = end_reason_from_name(*e);
-    } catch (const InputError& err) {
-      fr.problem("end_reason", err.what());
-    }
-  }
-  r.flight_time_s = num("flight_time_s");
-  r.speed_term = num("speed_term");
-  r.equilibrium_term = num("equilibrium_term");
-  r.moment_term = num("moment_term");
-  r.torque_term = num("torque_term");
-  r.speed_ratio = num("speed_ratio");
-  r.mean_speed_m_s = num("mean_speed_m_s");
-  r.target_speed_m_s = num("target_speed_m_s");
-  r.morph_error = num("morph_error");
-  r.clapping = flag("clapping");
-  r.early_terminated = flag("early_terminated");
+  auto reason = [&](const char* key) {
+    return fr.choice(j, "", key, kEndReasonNames).value_or(EndReason::kNonviable);
+  };
+#define FLYER_EVAL_GET(kind, name) r.name = kind(#name);
+  FLYER_EVAL_RESULT_FIELDS(FLYER_EVAL_GET)
+#undef FLYER_EVAL_GET
   fr.throw_if_problems();
   return r;
 }

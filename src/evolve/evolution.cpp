@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <string_view>
 
 #include "core/error.h"
 #include "core/hash.h"
@@ -252,71 +253,56 @@ Individual individual_from_json(const Json& j, const Species& species, const std
   return i;
 }
 
+namespace {
+
+void read_stat(FieldReader& r, const Json& j, const char* key, int& out) {
+  out = static_cast<int>(r.integer(j, "", key).value_or(0));
+}
+void read_stat(FieldReader& r, const Json& j, const char* key, long long& out) {
+  out = r.integer(j, "", key).value_or(0);
+}
+void read_stat(FieldReader& r, const Json& j, const char* key, double& out) {
+  out = r.number(j, "", key).value_or(0.0);
+}
+
+}  // namespace
+
 std::string stats_csv_header() {
-  return "generation,evaluations,best_fitness,mean_fitness,best_flight_time_s,"
-         "mean_flight_time_s,mean_speed_ratio,mean_equilibrium,mean_moment,mean_torque,"
-         "morph_errors,clapping,early_terminated,wall_s,best_speed_ratio,mean_mutation_rate,"
-         "nonviable_replaced,generation_evaluations\n";
+  std::string h;
+#define FLYER_STATS_NAME(type, name, format, doc) h += (h.empty() ? "" : ",") + std::string(#name);
+  FLYER_GENERATION_STATS_FIELDS(FLYER_STATS_NAME)
+#undef FLYER_STATS_NAME
+  return h + "\n";
 }
 
 std::string stats_csv_row(const GenerationStats& s, bool with_wall) {
-  char wall[32] = "";
-  if (with_wall) std::snprintf(wall, sizeof wall, "%.3f", s.wall_s);
-  char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "%d,%lld,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%d,%d,%s,%.9g,%.9g,%d,%d\n",
-                s.generation, s.evaluations, s.best_fitness, s.mean_fitness, s.best_flight_time_s,
-                s.mean_flight_time_s, s.mean_speed_ratio, s.mean_equilibrium, s.mean_moment,
-                s.mean_torque, s.morph_errors, s.clapping, s.early_terminated, wall,
-                s.best_speed_ratio, s.mean_mutation_rate, s.nonviable_replaced,
-                s.generation_evaluations);
-  return buf;
+  std::string row;
+  char buf[64];
+#define FLYER_STATS_CELL(type, name, format, doc)         \
+  if (!row.empty()) row += ",";                           \
+  if (std::string_view(#name) != "wall_s" || with_wall) { \
+    std::snprintf(buf, sizeof buf, format, s.name);       \
+    row += buf;                                           \
+  }
+  FLYER_GENERATION_STATS_FIELDS(FLYER_STATS_CELL)
+#undef FLYER_STATS_CELL
+  return row + "\n";
 }
 
 Json generation_stats_to_json(const GenerationStats& s) {
-  return {{"generation", s.generation},
-          {"evaluations", s.evaluations},
-          {"best_fitness", s.best_fitness},
-          {"mean_fitness", s.mean_fitness},
-          {"best_flight_time_s", s.best_flight_time_s},
-          {"mean_flight_time_s", s.mean_flight_time_s},
-          {"mean_speed_ratio", s.mean_speed_ratio},
-          {"mean_equilibrium", s.mean_equilibrium},
-          {"mean_moment", s.mean_moment},
-          {"mean_torque", s.mean_torque},
-          {"morph_errors", s.morph_errors},
-          {"clapping", s.clapping},
-          {"early_terminated", s.early_terminated},
-          {"wall_s", s.wall_s},
-          {"best_speed_ratio", s.best_speed_ratio},
-          {"mean_mutation_rate", s.mean_mutation_rate},
-          {"nonviable_replaced", s.nonviable_replaced},
-          {"generation_evaluations", s.generation_evaluations}};
+  Json j = Json::object();
+#define FLYER_STATS_JSON(type, name, format, doc) j[#name] = s.name;
+  FLYER_GENERATION_STATS_FIELDS(FLYER_STATS_JSON)
+#undef FLYER_STATS_JSON
+  return j;
 }
 
 GenerationStats generation_stats_from_json(const Json& j, const std::string& source) {
   FieldReader r(source);
   GenerationStats s;
-  auto num = [&](const char* k) { return r.number(j, "", k).value_or(0.0); };
-  auto count = [&](const char* k) { return r.integer(j, "", k).value_or(0); };
-  s.generation = static_cast<int>(count("generation"));
-  s.evaluations = count("evaluations");
-  s.best_fitness = num("best_fitness");
-  s.mean_fitness = num("mean_fitness");
-  s.best_flight_time_s = num("best_flight_time_s");
-  s.mean_flight_time_s = num("mean_flight_time_s");
-  s.mean_speed_ratio = num("mean_speed_ratio");
-  s.mean_equilibrium = num("mean_equilibrium");
-  s.mean_moment = num("mean_moment");
-  s.mean_torque = num("mean_torque");
-  s.morph_errors = static_cast<int>(count("morph_errors"));
-  s.clapping = static_cast<int>(count("clapping"));
-  s.early_terminated = static_cast<int>(count("early_terminated"));
-  s.wall_s = num("wall_s");
-  s.best_speed_ratio = num("best_speed_ratio");
-  s.mean_mutation_rate = num("mean_mutation_rate");
-  s.nonviable_replaced = static_cast<int>(count("nonviable_replaced"));
-  s.generation_evaluations = static_cast<int>(count("generation_evaluations"));
+#define FLYER_STATS_READ(type, name, format, doc) read_stat(r, j, #name, s.name);
+  FLYER_GENERATION_STATS_FIELDS(FLYER_STATS_READ)
+#undef FLYER_STATS_READ
   r.throw_if_problems();
   return s;
 }

@@ -49,25 +49,32 @@ Json individual_to_json(const Individual& i);
 Individual individual_from_json(const Json& j, const Species& species, const std::string& source);
 
 /// One row of stats.csv.
+/// The fields of GenerationStats in stats.csv order: X(type, name, CSV format, doc). One list
+/// for the struct, stats.csv and the checkpoint's JSON.
+#define FLYER_GENERATION_STATS_FIELDS(X)                                             \
+  X(int, generation, "%d", "")                                                       \
+  X(long long, evaluations, "%lld", "Evaluations so far in the run (cumulative).")   \
+  X(double, best_fitness, "%.9g", "Of the population after the generation.")         \
+  X(double, mean_fitness, "%.9g", "")                                                \
+  X(double, best_flight_time_s, "%.9g", "Flight time of the best individual.")       \
+  X(double, mean_flight_time_s, "%.9g", "")                                          \
+  X(double, mean_speed_ratio, "%.9g", "Population means of the sub-scores.")         \
+  X(double, mean_equilibrium, "%.9g", "")                                            \
+  X(double, mean_moment, "%.9g", "")                                                 \
+  X(double, mean_torque, "%.9g", "")                                                 \
+  X(int, morph_errors, "%d", "Among this generation's evaluations.")                 \
+  X(int, clapping, "%d", "")                                                         \
+  X(int, early_terminated, "%d", "")                                                 \
+  X(double, wall_s, "%.3f", "Wall time of the generation (machine-dependent).")      \
+  X(double, best_speed_ratio, "%.9g", "Of the best individual.")                     \
+  X(double, mean_mutation_rate, "%.9g", "")                                          \
+  X(int, nonviable_replaced, "%d", "Children redrawn at random because not viable.") \
+  X(int, generation_evaluations, "%d", "Evaluations in this generation.")
+
 struct GenerationStats {
-  int generation = 0;
-  long long evaluations = 0;  ///< Evaluations so far in the run (cumulative).
-  double best_fitness = 0.0;  ///< Of the population after the generation.
-  double mean_fitness = 0.0;
-  double best_flight_time_s = 0.0;  ///< Flight time of the best individual.
-  double mean_flight_time_s = 0.0;
-  double mean_speed_ratio = 0.0;  ///< Population means of the sub-scores.
-  double mean_equilibrium = 0.0;
-  double mean_moment = 0.0;
-  double mean_torque = 0.0;
-  int morph_errors = 0;  ///< Among this generation's evaluations.
-  int clapping = 0;
-  int early_terminated = 0;
-  double wall_s = 0.0;            ///< Wall time of the generation (machine-dependent).
-  double best_speed_ratio = 0.0;  ///< Of the best individual.
-  double mean_mutation_rate = 0.0;
-  int nonviable_replaced = 0;      ///< Children redrawn at random because not viable.
-  int generation_evaluations = 0;  ///< Evaluations in this generation.
+#define FLYER_STATS_MEMBER(type, name, format, doc) type name{};
+  FLYER_GENERATION_STATS_FIELDS(FLYER_STATS_MEMBER)
+#undef FLYER_STATS_MEMBER
 };
 
 /// The stats.csv header and one row; `with_wall` false leaves wall_s empty (for comparisons).

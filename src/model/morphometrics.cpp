@@ -2,36 +2,39 @@
 
 namespace flyer {
 
+// The numbers of Morphometrics in file order: X(stored, name), or X(derived, name) for one
+// written from its method and not read back. (Files are ordered JSON: the order is the bytes.)
+#define FLYER_MORPHOMETRICS_FIELDS(X) \
+  X(stored, mass_kg)                  \
+  X(stored, wing_area_m2)             \
+  X(stored, half_span_m)              \
+  X(stored, aspect_ratio)             \
+  X(derived, wing_loading_g_cm2)      \
+  X(stored, wing_loading_kg_m2)       \
+  X(stored, body_frontal_area_m2)     \
+  X(stored, v_mp_m_s)                 \
+  X(stored, v_mc_m_s)                 \
+  X(stored, frequency_hz)             \
+  X(stored, start_altitude_m)
+
 Json morphometrics_to_json(const Morphometrics& m) {
   Json j;
-  j["mass_kg"] = m.mass_kg;
-  j["wing_area_m2"] = m.wing_area_m2;
-  j["half_span_m"] = m.half_span_m;
-  j["aspect_ratio"] = m.aspect_ratio;
-  j["wing_loading_g_cm2"] = m.wing_loading_g_cm2();
-  j["wing_loading_kg_m2"] = m.wing_loading_kg_m2;
-  j["body_frontal_area_m2"] = m.body_frontal_area_m2;
-  j["v_mp_m_s"] = m.v_mp_m_s;
-  j["v_mc_m_s"] = m.v_mc_m_s;
-  j["frequency_hz"] = m.frequency_hz;
-  j["start_altitude_m"] = m.start_altitude_m;
+#define FLYER_MORPH_VALUE_stored(name) m.name
+#define FLYER_MORPH_VALUE_derived(name) m.name()
+#define FLYER_MORPH_PUT(kind, name) j[#name] = FLYER_MORPH_VALUE_##kind(name);
+  FLYER_MORPHOMETRICS_FIELDS(FLYER_MORPH_PUT)
+#undef FLYER_MORPH_PUT
   return j;
 }
 
 Morphometrics morphometrics_from_json(const Json& j, const std::string& source) {
   FieldReader r(source);
   Morphometrics m;
-  auto get = [&](const char* key) { return r.number(j, "", key).value_or(0.0); };
-  m.mass_kg = get("mass_kg");
-  m.wing_area_m2 = get("wing_area_m2");
-  m.half_span_m = get("half_span_m");
-  m.aspect_ratio = get("aspect_ratio");
-  m.wing_loading_kg_m2 = get("wing_loading_kg_m2");
-  m.body_frontal_area_m2 = get("body_frontal_area_m2");
-  m.v_mp_m_s = get("v_mp_m_s");
-  m.v_mc_m_s = get("v_mc_m_s");
-  m.frequency_hz = get("frequency_hz");
-  m.start_altitude_m = get("start_altitude_m");
+#define FLYER_MORPH_GET_stored(name) m.name = r.number(j, "", #name).value_or(0.0);
+#define FLYER_MORPH_GET_derived(name)
+#define FLYER_MORPH_GET(kind, name) FLYER_MORPH_GET_##kind(name)
+  FLYER_MORPHOMETRICS_FIELDS(FLYER_MORPH_GET)
+#undef FLYER_MORPH_GET
   r.throw_if_problems();
   return m;
 }

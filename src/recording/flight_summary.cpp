@@ -12,19 +12,36 @@ EndReason end_reason_from_name(const std::string& name) {
   return enum_from_name(kEndReasonNames, "", name);
 }
 
+namespace {
+
+double speed_ratio(const FlightSummary& s) {
+  return s.v_mp_m_s > 0 ? s.mean_speed_m_s / s.v_mp_m_s : 0.0;
+}
+
+}  // namespace
+
+// The numbers of FlightSummary in file order: X(stored, name), or X(derived, name) for one
+// written from a function of the others and not read back. (Files are ordered JSON.)
+#define FLYER_SUMMARY_NUMBERS(X) \
+  X(stored, flight_time_s)       \
+  X(stored, mean_speed_m_s)      \
+  X(stored, v_mp_m_s)            \
+  X(derived, speed_ratio)        \
+  X(stored, altitude_start_m)    \
+  X(stored, altitude_end_m)      \
+  X(stored, altitude_min_m)      \
+  X(stored, distance_m)
+
 Json flight_summary_to_json(const FlightSummary& s) {
   Json j;
   j["end_reason"] = end_reason_name(s.end_reason);
   j["detail"] = s.detail;
   j["steps"] = s.steps;
-  j["flight_time_s"] = s.flight_time_s;
-  j["mean_speed_m_s"] = s.mean_speed_m_s;
-  j["v_mp_m_s"] = s.v_mp_m_s;
-  j["speed_ratio"] = s.v_mp_m_s > 0 ? s.mean_speed_m_s / s.v_mp_m_s : 0.0;
-  j["altitude_start_m"] = s.altitude_start_m;
-  j["altitude_end_m"] = s.altitude_end_m;
-  j["altitude_min_m"] = s.altitude_min_m;
-  j["distance_m"] = s.distance_m;
+#define FLYER_SUMMARY_VALUE_stored(name) s.name
+#define FLYER_SUMMARY_VALUE_derived(name) name(s)
+#define FLYER_SUMMARY_PUT(kind, name) j[#name] = FLYER_SUMMARY_VALUE_##kind(name);
+  FLYER_SUMMARY_NUMBERS(FLYER_SUMMARY_PUT)
+#undef FLYER_SUMMARY_PUT
   j["clapped"] = s.clapped;
   // Omitted for one sub-step, so one-sub-step recordings keep their bytes (see SimOptions).
   if (s.substeps != 1) j["substeps"] = s.substeps;
@@ -34,22 +51,14 @@ Json flight_summary_to_json(const FlightSummary& s) {
 FlightSummary flight_summary_from_json(const Json& j, const std::string& source) {
   FieldReader r(source);
   FlightSummary s;
-  if (auto v = r.string(j, "", "end_reason")) {
-    try {
-      s.end_reason = end_reason_from_name(*v);
-    } catch (const InputError& e) {
-      r.problem("end_reason", e.what());
-    }
-  }
+  if (auto v = r.choice(j, "", "end_reason", kEndReasonNames)) s.end_reason = *v;
   s.detail = r.string(j, "", "detail").value_or("");
   s.steps = static_cast<int>(r.integer(j, "", "steps").value_or(0));
-  s.flight_time_s = r.number(j, "", "flight_time_s").value_or(0.0);
-  s.mean_speed_m_s = r.number(j, "", "mean_speed_m_s").value_or(0.0);
-  s.v_mp_m_s = r.number(j, "", "v_mp_m_s").value_or(0.0);
-  s.altitude_start_m = r.number(j, "", "altitude_start_m").value_or(0.0);
-  s.altitude_end_m = r.number(j, "", "altitude_end_m").value_or(0.0);
-  s.altitude_min_m = r.number(j, "", "altitude_min_m").value_or(0.0);
-  s.distance_m = r.number(j, "", "distance_m").value_or(0.0);
+#define FLYER_SUMMARY_GET_stored(name) s.name = r.number(j, "", #name).value_or(0.0);
+#define FLYER_SUMMARY_GET_derived(name)
+#define FLYER_SUMMARY_GET(kind, name) FLYER_SUMMARY_GET_##kind(name)
+  FLYER_SUMMARY_NUMBERS(FLYER_SUMMARY_GET)
+#undef FLYER_SUMMARY_GET
   if (const Json* c = r.member(j, "", "clapped"); c && c->is_boolean()) s.clapped = c->get<bool>();
   if (j.is_object() && j.contains("substeps")) {
     s.substeps = static_cast<int>(r.integer(j, "", "substeps").value_or(1));
