@@ -20,6 +20,34 @@ std::filesystem::path asset_dir() {
   return FLYER_SOURCE_ASSET_DIR;
 }
 
+// The fields of a species file after its header and name, in file order: X(kind, name) with
+// kind range ([lo, hi]), count ([lo, hi] whole numbers >= 1, in min_NAME and max_NAME),
+// positive (a number > 0) or patches (1, 4, 16 or 64).
+#define FLYER_SPECIES_FIELDS(X)     \
+  X(range, mass_kg)                 \
+  X(count, segments)                \
+  X(range, body_length_m)           \
+  X(range, body_radius_ratio)       \
+  X(range, segment_length_m)        \
+  X(positive, segment_radius_m)     \
+  X(range, psi_rad)                 \
+  X(range, frequency_hz)            \
+  X(count, control_points)          \
+  X(positive, time_step_s)          \
+  X(range, wing_loading_g_cm2)      \
+  X(range, aspect_ratio)            \
+  X(positive, start_height_m)       \
+  X(range, tail_radius_ratio)       \
+  X(range, wing_root_length_ratio)  \
+  X(range, wing_root_height_ratio)  \
+  X(range, wing_root_forward_ratio) \
+  X(positive, joint_range_rad)      \
+  X(range, sweep_angle_deg)         \
+  X(positive, tail_spread_deg)      \
+  X(positive, motor_gain_per_s)     \
+  X(positive, motor_max_torque_mgb) \
+  X(patches, patches_per_membrane)
+
 Species parse_species(const std::string& text, const std::string& source) {
   const Json doc = parse_json(text, source);
   FieldReader r(source);
@@ -40,64 +68,28 @@ Species parse_species(const std::string& text, const std::string& source) {
       if (lo != v->lo || hi != v->hi || lo < 1) r.problem(key, "expected whole numbers >= 1");
     }
   };
-  if (auto v = r.string(doc, "", "name")) s.name = *v;
-  range("mass_kg", s.mass_kg);
-  count("segments", s.min_segments, s.max_segments);
-  range("body_length_m", s.body_length_m);
-  range("body_radius_ratio", s.body_radius_ratio);
-  range("segment_length_m", s.segment_length_m);
-  positive("segment_radius_m", s.segment_radius_m);
-  range("psi_rad", s.psi_rad);
-  range("frequency_hz", s.frequency_hz);
-  count("control_points", s.min_control_points, s.max_control_points);
-  positive("time_step_s", s.time_step_s);
-  range("wing_loading_g_cm2", s.wing_loading_g_cm2);
-  range("aspect_ratio", s.aspect_ratio);
-  positive("start_height_m", s.start_height_m);
-  range("tail_radius_ratio", s.tail_radius_ratio);
-  range("wing_root_length_ratio", s.wing_root_length_ratio);
-  range("wing_root_height_ratio", s.wing_root_height_ratio);
-  range("wing_root_forward_ratio", s.wing_root_forward_ratio);
-  positive("joint_range_rad", s.joint_range_rad);
-  range("sweep_angle_deg", s.sweep_angle_deg);
-  positive("tail_spread_deg", s.tail_spread_deg);
-  positive("motor_gain_per_s", s.motor_gain_per_s);
-  positive("motor_max_torque_mgb", s.motor_max_torque_mgb);
-  if (auto v = r.integer(doc, "", "patches_per_membrane")) {
-    if (*v != 1 && *v != 4 && *v != 16 && *v != 64) {
-      r.problem("patches_per_membrane", std::to_string(*v) + " is not 1, 4, 16 or 64");
-    } else {
-      s.patches_per_membrane = static_cast<int>(*v);
+  auto patches = [&](const char* key, int& out) {
+    if (auto v = r.integer(doc, "", key)) {
+      if (*v != 1 && *v != 4 && *v != 16 && *v != 64) {
+        r.problem(key, std::to_string(*v) + " is not 1, 4, 16 or 64");
+      } else {
+        out = static_cast<int>(*v);
+      }
     }
-  }
-  r.reject_unknown(doc, "",
-                   {"format",
-                    "version",
-                    "name",
-                    "description",
-                    "mass_kg",
-                    "segments",
-                    "body_length_m",
-                    "body_radius_ratio",
-                    "segment_length_m",
-                    "segment_radius_m",
-                    "psi_rad",
-                    "frequency_hz",
-                    "control_points",
-                    "time_step_s",
-                    "wing_loading_g_cm2",
-                    "aspect_ratio",
-                    "start_height_m",
-                    "tail_radius_ratio",
-                    "wing_root_length_ratio",
-                    "wing_root_height_ratio",
-                    "wing_root_forward_ratio",
-                    "joint_range_rad",
-                    "sweep_angle_deg",
-                    "tail_spread_deg",
-                    "motor_gain_per_s",
-                    "motor_max_torque_mgb",
-                    "patches_per_membrane"});
+  };
+  if (auto v = r.string(doc, "", "name")) s.name = *v;
+#define FLYER_SPECIES_READ_range(name) range(#name, s.name);
+#define FLYER_SPECIES_READ_positive(name) positive(#name, s.name);
+#define FLYER_SPECIES_READ_count(name) count(#name, s.min_##name, s.max_##name);
+#define FLYER_SPECIES_READ_patches(name) patches(#name, s.name);
+#define FLYER_SPECIES_READ(kind, name) FLYER_SPECIES_READ_##kind(name)
+  FLYER_SPECIES_FIELDS(FLYER_SPECIES_READ)
+#undef FLYER_SPECIES_READ
+  std::vector<std::string> known = {"format", "version", "name", "description"};
+#define FLYER_SPECIES_KEY(kind, name) known.push_back(#name);
+  FLYER_SPECIES_FIELDS(FLYER_SPECIES_KEY)
+#undef FLYER_SPECIES_KEY
+  r.reject_unknown(doc, "", known);
   if (s.frequency_hz.lo <= 0) r.problem("frequency_hz", "expected frequencies above 0");
   if (s.wing_loading_g_cm2.lo <= 0) r.problem("wing_loading_g_cm2", "expected values above 0");
   if (s.min_segments > s.max_segments) r.problem("segments", "expected lo <= hi");
@@ -106,34 +98,17 @@ Species parse_species(const std::string& text, const std::string& source) {
 }
 
 std::string species_to_text(const Species& s) {
-  auto range = [](Range r) { return Json::array({r.lo, r.hi}); };
   Json j;
   j["format"] = "flyer-species";
   j["version"] = 1;
   j["name"] = s.name;
-  j["mass_kg"] = range(s.mass_kg);
-  j["segments"] = Json::array({s.min_segments, s.max_segments});
-  j["body_length_m"] = range(s.body_length_m);
-  j["body_radius_ratio"] = range(s.body_radius_ratio);
-  j["segment_length_m"] = range(s.segment_length_m);
-  j["segment_radius_m"] = s.segment_radius_m;
-  j["psi_rad"] = range(s.psi_rad);
-  j["frequency_hz"] = range(s.frequency_hz);
-  j["control_points"] = Json::array({s.min_control_points, s.max_control_points});
-  j["time_step_s"] = s.time_step_s;
-  j["wing_loading_g_cm2"] = range(s.wing_loading_g_cm2);
-  j["aspect_ratio"] = range(s.aspect_ratio);
-  j["start_height_m"] = s.start_height_m;
-  j["tail_radius_ratio"] = range(s.tail_radius_ratio);
-  j["wing_root_length_ratio"] = range(s.wing_root_length_ratio);
-  j["wing_root_height_ratio"] = range(s.wing_root_height_ratio);
-  j["wing_root_forward_ratio"] = range(s.wing_root_forward_ratio);
-  j["joint_range_rad"] = s.joint_range_rad;
-  j["sweep_angle_deg"] = range(s.sweep_angle_deg);
-  j["tail_spread_deg"] = s.tail_spread_deg;
-  j["motor_gain_per_s"] = s.motor_gain_per_s;
-  j["motor_max_torque_mgb"] = s.motor_max_torque_mgb;
-  j["patches_per_membrane"] = s.patches_per_membrane;
+#define FLYER_SPECIES_VALUE_range(name) Json::array({s.name.lo, s.name.hi})
+#define FLYER_SPECIES_VALUE_positive(name) s.name
+#define FLYER_SPECIES_VALUE_count(name) Json::array({s.min_##name, s.max_##name})
+#define FLYER_SPECIES_VALUE_patches(name) s.name
+#define FLYER_SPECIES_WRITE(kind, name) j[#name] = FLYER_SPECIES_VALUE_##kind(name);
+  FLYER_SPECIES_FIELDS(FLYER_SPECIES_WRITE)
+#undef FLYER_SPECIES_WRITE
   return j.dump(2) + "\n";
 }
 
