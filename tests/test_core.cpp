@@ -4,6 +4,7 @@
 #include "core/enum_names.h"
 #include "core/error.h"
 #include "core/json_fields.h"
+#include "evolve/evaluation.h"
 #include "evolve/fitness.h"
 #include "experiments/disturbance.h"
 #include "model/genome.h"
@@ -41,6 +42,7 @@ TEST(EnumNames, EveryTableRoundTrips) {
   expect_table_round_trips(kCameraModeNames);
   expect_table_round_trips(kAntiAliasingNames);
   expect_table_round_trips(kRollPathNames);
+  expect_table_round_trips(kLaunchNames);
 }
 
 TEST(EnumNames, AnUnknownNameIsRefusedWithTheChoices) {

@@ -107,6 +107,27 @@ TEST(Evaluation, FlapperScoresAboveGliderAndResultsRoundTrip) {
   EXPECT_TRUE(eval_result_from_json(eval_result_to_json(f), "rt") == f);
 }
 
+TEST(Evaluation, AFixedLaunchStartsEveryCreatureAtTheSpeciesHeight) {
+  // The medium glider's wings are loaded 0.95 g/cm2, above the range's middle (0.65): eq. (14)
+  // starts it at 14.6 m, a fixed launch at the species' 10 m.
+  const auto glider = test::shipped_creature("medium", "glider");
+  EvalOptions o;
+  o.fitness.eval_seconds = 0.5;
+  FlightSummary eq14, fixed;
+  evaluate_genome(glider.genome, glider.species, o, -1e9, &eq14);
+  // (The summary gives the centre of mass, millimetres off the central body placed there.)
+  EXPECT_NEAR(eq14.altitude_start_m, glider.morphometrics.start_altitude_m, 0.01);
+  EXPECT_GT(eq14.altitude_start_m, glider.species.start_height_m + 1.0);
+  o.launch = Launch::kFixed;
+  evaluate_genome(glider.genome, glider.species, o, -1e9, &fixed);
+  EXPECT_NEAR(fixed.altitude_start_m, glider.species.start_height_m, 0.01);
+  // Run files keep the choice; a file without it (every run before it) is eq. (14).
+  EXPECT_EQ(eval_options_from_json(eval_options_to_json(o), "rt").launch, Launch::kFixed);
+  Json old = eval_options_to_json(EvalOptions{});
+  EXPECT_FALSE(old.contains("launch"));
+  EXPECT_EQ(eval_options_from_json(old, "old").launch, Launch::kEq14);
+}
+
 TEST(Evaluation, EarlyTerminationStopsAtAQuarterAndKeepsTheInterimFitness) {
   const auto glider = test::shipped_creature("medium", "glider");
   EvalOptions o;

@@ -91,6 +91,7 @@ EvolutionConfig config_from(const Args& r) {
   c.eval.fitness.early_reference =
       enum_from_name(kEarlyReferenceOptionNames, "--early-reference", r.text("early-reference"));
   c.eval.fitness.early_percentile = r.real("early-percentile");
+  c.eval.launch = enum_from_name(kLaunchNames, "--launch", r.text("launch"));
   return c;
 }
 
@@ -147,6 +148,9 @@ int run_evolve(int argc, char** argv) {
                 "penalised)"),
        real_opt("early-percentile", "0.5", 0, 1,
                 "The percentile for --early-reference percentile (0-1)"),
+       text_opt("launch", "eq14",
+                "Launch altitude: eq14 (eq. (14), higher for heavier wing loading) or fixed (the "
+                "species' start_height_m for every creature; ours)"),
        text_opt("evaluator", "threads",
                 "Where evaluations run: threads, or mpi (under mpirun or srun)"),
        required(text_opt("out", nullptr, "New run directory"),
@@ -216,7 +220,7 @@ int evolve_with(const Args& r, Evaluator& evaluator, int threads) {
     // --evaluator may change on resume, like --threads.
     r.forbid({"species", "population", "grid", "eval-seconds", "seed", "matings", "morph-penalty",
               "target", "fitness-mean", "stepper", "substeps", "servo", "neighbour-picks",
-              "early-reference", "early-percentile", "out"},
+              "early-reference", "early-percentile", "launch", "out"},
              "with --resume (the run keeps its settings; only --generations, --threads and "
              "--evaluator may change)");
     req.dir = r.text("resume");

@@ -12,6 +12,8 @@ Json eval_options_to_json(const EvalOptions& o) {
   Json j = {{"fitness", fitness_params_to_json(o.fitness)},
             {"stepper", enum_name(kStepperNames, o.stepper)}};
   put_step_fields(j, o.substeps, o.servo);  // absent in runs made before sub-steps
+  // Absent for eq. (14), as in every run made before the choice.
+  if (o.launch != Launch::kEq14) j["launch"] = enum_name(kLaunchNames, o.launch);
   return j;
 }
 
@@ -21,6 +23,9 @@ EvalOptions eval_options_from_json(const Json& j, const std::string& source) {
   if (const Json* f = r.object(j, "", "fitness")) o.fitness = fitness_params_from_json(*f, source);
   if (auto s = r.choice(j, "", "stepper", kStepperNames)) o.stepper = *s;
   read_step_fields(r, j, o.substeps, o.servo);
+  if (j.is_object() && j.contains("launch")) {
+    if (auto l = r.choice(j, "", "launch", kLaunchNames)) o.launch = *l;
+  }
   r.throw_if_problems();
   return o;
 }
@@ -92,6 +97,7 @@ EvalResult evaluate_genome(const Genome& genome, const Species& species, const E
   sim.stepper = options.stepper;
   sim.substeps = options.substeps;
   sim.servo = options.servo;
+  if (options.launch == Launch::kFixed) sim.start_altitude = species.start_height_m;
   const double dt = species.time_step_s;
   const int decision_step = static_cast<int>(std::llround(p.eval_seconds * p.early_fraction / dt));
   FitnessAccumulator acc(p, mm.mass_kg, r.target_speed_m_s, dt);

@@ -16,11 +16,20 @@
 namespace flyer {
 
 /// How creatures are evaluated.
+/// Where an evaluated creature starts.
+enum class Launch {
+  kEq14,   ///< Eq. (14): higher the heavier its wings are loaded (SPEC section 9).
+  kFixed,  ///< Ours: every creature at the species' start_height_m, whatever its loading.
+};
+inline constexpr EnumName<Launch> kLaunchNames[] = {{Launch::kEq14, "eq14"},
+                                                    {Launch::kFixed, "fixed"}};
+
 struct EvalOptions {
   FitnessParams fitness;
   Stepper stepper = Stepper::kWorldStep;
   int substeps = 0;  ///< Physics sub-steps per species step; 0: the automatic rule (substeps.h).
   Servo servo = Servo::kExact;
+  Launch launch = Launch::kEq14;
 };
 
 Json eval_options_to_json(const EvalOptions& o);
