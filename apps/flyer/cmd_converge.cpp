@@ -38,6 +38,9 @@ int run_converge(int argc, char** argv) {
              int_opt("threads", nullptr, 1, 4096, "Flights at once (default: all cores)"),
              text_opt("servo", "exact",
                       "Joint servo integration: exact (the default) or euler (the first runs')"),
+             text_opt("launch", "eq14",
+                      "Launch altitude, as flyer evolve --launch: eq14 or fixed (the species' "
+                      "start height)"),
              flag_opt("json", "Print one JSON array")});
   const Args r = table.parse(argc, argv);
   const auto args = r.positionals(1, 100000, "GENOME... (genome files)");
@@ -54,6 +57,7 @@ int run_converge(int argc, char** argv) {
   }
   EvalOptions how;
   how.servo = parse_servo(r.text("servo"));
+  how.launch = enum_from_name(kLaunchNames, "--launch", r.text("launch"));
   const std::vector<ConvergenceCheck> checks =
       check_convergence(genomes, species, seconds, substeps, threads, how);
 

@@ -55,4 +55,14 @@ for n in 1 2; do
 done
 cmp -s dist1/pitch_up_10Nm/profile.csv dist2/pitch_up_10Nm/profile.csv &&
   fail "disturb --substeps 2 gave the profile of --substeps 1"
+# --launch as evolve takes it: the medium glider (0.95 g/cm2) starts at 14.6 m by eq. (14) and
+# at the species' 10 m fixed.
+for launch in eq14 fixed; do
+  run "$FLYER" converge "$CREATURES/medium/glider.json" --seconds 2 --launch $launch --json
+  [ "$status" = 0 ] || [ "$status" = 3 ] || fail "converge --launch $launch: exit $status"
+  cp out.txt "launch_$launch.json"
+done
+check "abs(__import__('json').load(open('launch_eq14.json'))[0]['flights'][0]['altitude_start_m'] - 14.6) < 0.1" "eq14 launch height"
+check "abs(__import__('json').load(open('launch_fixed.json'))[0]['flights'][0]['altitude_start_m'] - 10.0) < 0.1" "fixed launch height"
+expect_one_line_error "$FLYER" converge "$CREATURES/medium/glider.json" --launch high
 echo "converge: ok"
