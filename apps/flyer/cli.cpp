@@ -111,13 +111,6 @@ SimOptions sim_options_from(const Args& args) {
   return o;
 }
 
-void require_range(const std::string& name, double value, double lo, double hi) {
-  if (!std::isfinite(value) || value < lo || value > hi) {
-    throw InputError("--" + name + ": " + format_number(value) + " is out of range [" +
-                     format_number(lo) + ", " + format_number(hi) + "]");
-  }
-}
-
 void require_writable_parent(const std::filesystem::path& path, const std::string& option) {
   std::filesystem::path dir = path.parent_path();
   if (dir.empty()) dir = ".";

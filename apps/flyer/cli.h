@@ -60,9 +60,6 @@ Servo parse_servo(const std::string& text);
 /// Writes `text` to `path` atomically, or to standard output when `path` is "-".
 void write_output(const std::string& path, const std::string& text);
 
-/// Throws InputError "--NAME: VALUE is out of range ..." unless lo <= value <= hi.
-void require_range(const std::string& name, double value, double lo, double hi);
-
 /// The directory that will hold `path` exists and is writable; otherwise InputError.
 void require_writable_parent(const std::filesystem::path& path, const std::string& option);
 

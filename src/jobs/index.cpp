@@ -54,10 +54,6 @@ bool parse_cell(const std::string& text, double& out) {
   return used == text.size();
 }
 
-std::string fixed(double v, const char* format) {
-  return cell(v, format);
-}
-
 }  // namespace
 
 std::string csv_field(const std::string& text) {
@@ -156,11 +152,11 @@ std::string index_markdown(const std::vector<IndexRow>& rows) {
       "loading (g/cm²) | AR | frequency (Hz) | average speed (m/s) | V_mp (m/s) | files |\n"
       "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const IndexRow& c : rows) {
-    md += "| " + c.name + " | " + c.species + " | " + c.run + " | " + fixed(c.fitness, "%.4f") +
-          " | " + fixed(c.mass_kg, "%.3f") + " | " + fixed(c.wing_area_m2, "%.4f") + " | " +
-          fixed(c.half_span_m, "%.3f") + " | " + fixed(c.wing_loading_g_cm2, "%.3f") + " | " +
-          fixed(c.aspect_ratio, "%.2f") + " | " + fixed(c.frequency_hz, "%.2f") + " | " +
-          fixed(c.average_speed_m_s, "%.2f") + " | " + fixed(c.v_mp_m_s, "%.2f") + " | [movie](" +
+    md += "| " + c.name + " | " + c.species + " | " + c.run + " | " + cell(c.fitness, "%.4f") +
+          " | " + cell(c.mass_kg, "%.3f") + " | " + cell(c.wing_area_m2, "%.4f") + " | " +
+          cell(c.half_span_m, "%.3f") + " | " + cell(c.wing_loading_g_cm2, "%.3f") + " | " +
+          cell(c.aspect_ratio, "%.2f") + " | " + cell(c.frequency_hz, "%.2f") + " | " +
+          cell(c.average_speed_m_s, "%.2f") + " | " + cell(c.v_mp_m_s, "%.2f") + " | [movie](" +
           c.movie + "), [still](" + c.still + "), [strip](" + c.strip + ") |\n";
   }
   return md;
