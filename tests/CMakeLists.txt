@@ -10,6 +10,7 @@ add_executable(flyer_tests
   test_fitness.cpp
   test_genetics.cpp
   test_flight.cpp
+  test_frame_writers.cpp
   test_genome_io.cpp
   test_power_curve.cpp
   test_recording.cpp

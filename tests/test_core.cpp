@@ -1,6 +1,7 @@
 // The basics: enum name tables and document headers.
 #include <gtest/gtest.h>
 
+#include "core/csv.h"
 #include "core/enum_names.h"
 #include "core/error.h"
 #include "core/json_fields.h"
@@ -27,6 +28,35 @@ void expect_table_round_trips(const EnumName<E> (&table)[N]) {
       EXPECT_NE(table[i].value, table[k].value) << table[i].name;
     }
   }
+}
+
+TEST(Csv, FieldsWithCommasQuotesSpacesAndLineBreaksComeBackAsWritten) {
+  const std::vector<std::string> fields = {"plain",      "runs/a, b", "say \"hi\"",
+                                           "two\nlines", "",          "cr\r\nlf"};
+  std::string text;
+  for (int row = 0; row < 2; ++row) {
+    for (std::size_t i = 0; i < fields.size(); ++i) text += (i ? "," : "") + csv_field(fields[i]);
+    text += row == 0 ? "\r\n" : "\n";
+  }
+  EXPECT_EQ(csv_field("plain"), "plain");  // quoted only when it must be
+  const std::vector<CsvRecord> back = parse_csv(text, "t.csv");
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0].fields, fields);
+  EXPECT_EQ(back[1].fields, fields);
+  EXPECT_EQ(back[0].line, 1);
+  EXPECT_EQ(back[1].line, 4);  // the first record spans lines 1 to 3
+}
+
+TEST(Csv, BrokenQuotesAreRefusedNamingTheLine) {
+  EXPECT_THROW(parse_csv("a,b\nc,\"open\n", "t.csv"), InputError);
+  try {
+    parse_csv("a,b\n\"x\"y,z\n", "t.csv");
+    FAIL() << "text after a closing quote was read";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "t.csv: line 2: text after the closing quote of a field");
+  }
+  EXPECT_EQ(parse_csv("\n\na\n\n", "t.csv").size(), 1u);  // blank lines are no records
+  EXPECT_EQ(parse_csv("\"\"\n", "t.csv").size(), 1u);     // one empty quoted field is one
 }
 
 TEST(EnumNames, EveryTableRoundTrips) {

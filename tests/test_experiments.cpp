@@ -3,8 +3,10 @@
 #include <cmath>
 #include <functional>
 
+#include "core/csv.h"
 #include "core/error.h"
 #include "core/hash.h"
+#include "experiments/creature_table.h"
 #include "experiments/disturbance.h"
 #include "experiments/strouhal.h"
 #include "model/development.h"
@@ -35,6 +37,17 @@ FlightRecording synthetic(double f, double A, double U, double seconds, double d
     r.aero_forces.insert(r.aero_forces.end(), {0.0f, 0.0f, 0.0f});
   }
   return r;
+}
+
+TEST(CreatureTable, ANameWithACommaAndQuotesStaysOneField) {
+  CreatureRow row;
+  row.name = "runs/a, b/\"M1\"";
+  row.species = "medium";
+  const std::vector<CsvRecord> back = parse_csv(creature_table_csv({row}), "table.csv");
+  ASSERT_EQ(back.size(), 2u);
+  ASSERT_EQ(back[1].fields.size(), back[0].fields.size());
+  EXPECT_EQ(back[1].fields[0], row.name);
+  EXPECT_EQ(back[1].fields[1], "medium");
 }
 
 TEST(Strouhal, SyntheticFlightGivesItsNumber) {

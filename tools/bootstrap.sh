@@ -7,7 +7,7 @@ packages=(
   libode-dev libeigen3-dev nlohmann-json3-dev libcxxopts-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libstb-dev
-  ffmpeg python3 python3-matplotlib python3-numpy
+  ffmpeg python3 python3-matplotlib python3-numpy strace
   libopenmpi-dev openmpi-bin
 )
 

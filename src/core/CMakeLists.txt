@@ -2,6 +2,7 @@
 # atomic files, hashing, ranges. No ODE, no GL, no libav.
 add_library(flyer_core STATIC
   atomic_file.cpp
+  csv.cpp
   format.cpp
   json_fields.cpp
   version.cpp

@@ -1,5 +1,6 @@
 #include "core/atomic_file.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -22,7 +23,25 @@ std::filesystem::path temp_sibling(const std::filesystem::path& path) {
   return path.parent_path() / name;
 }
 
+// fsync of a file or folder by path; errno on failure, 0 on success. Folders on file systems
+// that cannot sync them (EINVAL) count as synced.
+int sync_path(const std::filesystem::path& path, bool folder) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | (folder ? O_DIRECTORY : 0));
+  if (fd < 0) return errno;
+  int err = ::fsync(fd) == 0 ? 0 : errno;
+  ::close(fd);
+  if (folder && (err == EINVAL || err == ENOTSUP)) err = 0;
+  return err;
+}
+
 }  // namespace
+
+void sync_directory(const std::filesystem::path& dir) {
+  const std::filesystem::path d = dir.empty() ? std::filesystem::path(".") : dir;
+  if (const int err = sync_path(d, true); err != 0) {
+    throw InputError(d.string() + ": cannot sync the folder: " + std::strerror(err));
+  }
+}
 
 PendingFile::PendingFile(std::filesystem::path path)
     : path_(std::move(path)), temp_(temp_sibling(path_)) {}
@@ -35,6 +54,11 @@ PendingFile::~PendingFile() {
 }
 
 void PendingFile::commit() {
+  // The data reaches the disk before the name does, and the name before commit() returns:
+  // after a power cut the path holds the old file or the whole new one.
+  if (const int err = sync_path(temp_, false); err != 0) {
+    throw InputError(path_.string() + ": cannot write: " + std::strerror(err));
+  }
   std::error_code ec;
   std::filesystem::rename(temp_, path_, ec);
   if (ec) {
@@ -42,6 +66,7 @@ void PendingFile::commit() {
                      ": cannot move the finished file into place: " + ec.message());
   }
   committed_ = true;
+  sync_directory(path_.parent_path());
 }
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view contents) {
@@ -52,7 +77,7 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
       throw InputError(path.string() + ": cannot write: " + std::strerror(errno));
     }
     const bool ok = std::fwrite(contents.data(), 1, contents.size(), f) == contents.size() &&
-                    std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
+                    std::fflush(f) == 0;
     const int saved = errno;
     const bool closed = std::fclose(f) == 0;
     if (!ok || !closed) {

@@ -12,6 +12,9 @@ namespace flyer {
 /// and an InputError names the path.
 void write_file_atomically(const std::filesystem::path& path, std::string_view contents);
 
+/// fsyncs a folder, so that a rename into it survives a power cut; InputError on failure.
+void sync_directory(const std::filesystem::path& dir);
+
 /// Reads a whole file; throws InputError naming the path when it cannot be read.
 std::string read_file(const std::filesystem::path& path);
 
@@ -28,7 +31,8 @@ class PendingFile {
   const std::filesystem::path& temp_path() const { return temp_; }
   /// The final path.
   const std::filesystem::path& path() const { return path_; }
-  /// Renames the temporary file onto the final path; throws InputError on failure.
+  /// fsyncs the temporary file, renames it onto the final path and fsyncs the folder; throws
+  /// InputError on failure.
   void commit();
 
  private:

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "core/csv.h"
 #include "core/error.h"
 #include "model/development.h"
 #include "sim/flight.h"
@@ -38,10 +39,10 @@ std::string creature_table_csv(const std::vector<CreatureRow>& rows) {
   char buf[512];
   for (const CreatureRow& r : rows) {
     const Morphometrics& m = r.morphometrics;
-    std::snprintf(buf, sizeof buf, "%s,%s,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,", r.name.c_str(),
-                  r.species.c_str(), m.mass_kg, m.wing_area_m2, m.half_span_m,
-                  m.wing_loading_g_cm2(), m.aspect_ratio, m.frequency_hz, r.flight.mean_speed_m_s,
-                  m.v_mp_m_s);
+    out += csv_field(r.name) + "," + csv_field(r.species) + ",";
+    std::snprintf(buf, sizeof buf, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,", m.mass_kg,
+                  m.wing_area_m2, m.half_span_m, m.wing_loading_g_cm2(), m.aspect_ratio,
+                  m.frequency_hz, r.flight.mean_speed_m_s, m.v_mp_m_s);
     out += buf;
     if (r.strouhal) {
       std::snprintf(buf, sizeof buf, "%.9g,%.9g,%.9g,%.9g,", r.strouhal->frequency_hz,

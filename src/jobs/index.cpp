@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 
+#include "core/atomic_file.h"
+#include "core/csv.h"
 #include "core/error.h"
 
 namespace flyer {
@@ -56,42 +57,6 @@ bool parse_cell(const std::string& text, double& out) {
 
 }  // namespace
 
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
-  std::string q = "\"";
-  for (char c : text) {
-    if (c == '"') q += '"';
-    q += c;
-  }
-  return q + "\"";
-}
-
-std::vector<std::string> split_csv_line(const std::string& line, const std::string& where) {
-  std::vector<std::string> cells(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        cells.back() += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        cells.back() += c;
-      }
-    } else if (c == '"' && cells.back().empty()) {
-      quoted = true;
-    } else if (c == ',') {
-      cells.emplace_back();
-    } else {
-      cells.back() += c;
-    }
-  }
-  if (quoted) throw InputError(where + ": a quoted field is not closed");
-  return cells;
-}
-
 std::string index_csv_header() {
   std::string h;
 #define FLYER_INDEX_NAME(type, field, format) h += (h.empty() ? "" : ",") + std::string(#field);
@@ -116,19 +81,21 @@ std::string index_csv(std::vector<IndexRow> rows) {
 }
 
 std::vector<IndexRow> read_index_csv(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path.string() + ": cannot read");
-  std::string line;
-  std::getline(in, line);
-  if (line + "\n" != index_csv_header())
-    throw InputError(path.string() + ": not a batch-render index (its header differs)");
+  return parse_index_csv(read_file(path), path.string());
+}
+
+std::vector<IndexRow> parse_index_csv(const std::string& text, const std::string& source) {
+  const std::vector<CsvRecord> records = parse_csv(text, source);
+  std::string header;
+  for (std::size_t i = 0; !records.empty() && i < records[0].fields.size(); ++i) {
+    header += (i ? "," : "") + records[0].fields[i];
+  }
+  if (records.empty() || records[0].line != 1 || header + "\n" != index_csv_header())
+    throw InputError(source + ": not a batch-render index (its header differs)");
   std::vector<IndexRow> rows;
-  int number = 1;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty()) continue;
-    const std::string where = path.string() + ": row " + std::to_string(number);
-    const std::vector<std::string> cells = split_csv_line(line, where);
+  for (std::size_t k = 1; k < records.size(); ++k) {
+    const std::vector<std::string>& cells = records[k].fields;
+    const std::string where = source + ": row " + std::to_string(records[k].line);
     if (static_cast<int>(cells.size()) != kColumns) {
       throw InputError(where + " has " + std::to_string(cells.size()) + " fields, expected " +
                        std::to_string(kColumns));

@@ -43,12 +43,9 @@ std::string index_csv_header();
 std::string index_csv(std::vector<IndexRow> rows);
 /// Reads an index.csv (or a shard's); InputError naming the file, row and column.
 std::vector<IndexRow> read_index_csv(const std::filesystem::path& path);
+/// The same from the text of one; `source` names it in messages.
+std::vector<IndexRow> parse_index_csv(const std::string& text, const std::string& source);
 /// index.md: a Markdown table with links to the files.
 std::string index_markdown(const std::vector<IndexRow>& rows);
-
-/// Splits one CSV line into fields (RFC 4180 quotes); InputError for an unclosed quote.
-std::vector<std::string> split_csv_line(const std::string& line, const std::string& where);
-/// A CSV field, quoted when it must be.
-std::string csv_field(const std::string& text);
 
 }  // namespace flyer

@@ -10,6 +10,7 @@ add_library(flyer_render STATIC
   camera.cpp
   filmstrip.cpp
   font.cpp
+  frame_writers.cpp
   render_job.cpp
   renderer.cpp
   scene.cpp

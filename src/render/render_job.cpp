@@ -5,14 +5,13 @@
 
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <cstdio>
-#include <mutex>
-#include <thread>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "render/font.h"
 #include "render/frame_queue.h"
+#include "render/frame_writers.h"
 #include "render/gl/gl_context.h"
 #include "render/video/png_writer.h"
 
@@ -118,97 +117,35 @@ RenderResult render_movie(const FlightRecording& r, const RenderOptions& o,
     writer = std::make_unique<Mp4Writer>(mp4, o.width, o.height, m);
   }
 
-  // Writers run beside the rasterizer: a converter thread turns RGBA into yuv420p and an
-  // encoder thread compresses it, so the three stages overlap. The pools bound how many frames
-  // are in flight, whatever the movie's length.
+  // The writers run beside the rasterizer (render/frame_writers.h); the pool bounds how many
+  // frames are in flight, whatever the movie's length.
   FramePool pool(4);
-  BlockingQueue<std::shared_ptr<Image>> to_convert, to_png;
-  BlockingQueue<std::shared_ptr<YuvImage>> to_encode;
-  std::exception_ptr mp4_error, png_error;
-  std::thread convert_thread, encode_thread, png_thread;
+  FrameWriters::EncodeSink encode;
+  if (writer) encode = [&](const YuvImage& f) { writer->add(f); };
+  FrameWriters::PngSink png;
+  if (!frames_tmp.empty()) {
+    png = [&](const Image& f, int index) {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%05d.png", index);
+      write_png(frames_tmp / name, f);
+    };
+  }
+  FrameWriters writers(o.width, o.height, encode, png);
   // Without PNG frames the converter takes GL's bottom-up rows as they are.
   const bool bottom_up = frames_tmp.empty();
-  std::mutex yuv_mutex;
-  std::condition_variable yuv_back;
-  std::vector<std::unique_ptr<YuvImage>> yuv_free;
-  for (int i = 0; i < 3; ++i) yuv_free.push_back(std::make_unique<YuvImage>());
-  if (writer) {
-    convert_thread = std::thread([&] {
-      YuvConverter converter(o.width, o.height);
-      while (auto f = to_convert.pop()) {
-        std::unique_ptr<YuvImage> yuv;
-        {
-          std::unique_lock lock(yuv_mutex);
-          yuv_back.wait(lock, [&] { return !yuv_free.empty(); });
-          yuv = std::move(yuv_free.back());
-          yuv_free.pop_back();
-        }
-        converter.convert(**f, *yuv);
-        f->reset();
-        to_encode.push(std::shared_ptr<YuvImage>(yuv.release(), [&](YuvImage* y) {
-          std::lock_guard lock(yuv_mutex);
-          yuv_free.emplace_back(y);
-          yuv_back.notify_all();
-        }));
-      }
-      to_encode.close();
-    });
-    encode_thread = std::thread([&] {
-      while (auto f = to_encode.pop()) {
-        if (mp4_error) continue;
-        try {
-          writer->add(**f);
-        } catch (...) {
-          mp4_error = std::current_exception();
-        }
-      }
-    });
+  CameraRig rig(o.camera, r.morphometrics.half_span_m, r.com_at(0));
+  const SceneOptions so = scene_options(o);
+  for (int i = 0; i < total && !writers.failed(); ++i) {
+    const int k = frame_at(r, static_cast<double>(i) / o.fps);
+    const CameraPose pose =
+        rig.update(r.com_at(k), r.com_velocity_at(k), i == 0 ? 0.0 : 1.0 / o.fps);
+    std::shared_ptr<Image> img = pool.acquire();
+    renderer.render(build_scene(r, k, pose, so), *img, bottom_up);
+    writers.push(img);
+    result.frames = i + 1;
+    if (progress) progress(i + 1, total);
   }
-  int png_index = 0;
-  if (!frames_tmp.empty()) {
-    png_thread = std::thread([&] {
-      while (auto f = to_png.pop()) {
-        if (png_error) continue;
-        try {
-          char name[32];
-          std::snprintf(name, sizeof name, "frame_%05d.png", png_index++);
-          write_png(frames_tmp / name, **f);
-        } catch (...) {
-          png_error = std::current_exception();
-        }
-      }
-    });
-  }
-  auto join = [&] {
-    to_convert.close();
-    to_png.close();
-    if (convert_thread.joinable()) convert_thread.join();
-    if (encode_thread.joinable()) encode_thread.join();
-    if (png_thread.joinable()) png_thread.join();
-  };
-
-  try {
-    CameraRig rig(o.camera, r.morphometrics.half_span_m, r.com_at(0));
-    const SceneOptions so = scene_options(o);
-    for (int i = 0; i < total; ++i) {
-      if (mp4_error || png_error) break;
-      const int k = frame_at(r, static_cast<double>(i) / o.fps);
-      const CameraPose pose =
-          rig.update(r.com_at(k), r.com_velocity_at(k), i == 0 ? 0.0 : 1.0 / o.fps);
-      std::shared_ptr<Image> img = pool.acquire();
-      renderer.render(build_scene(r, k, pose, so), *img, bottom_up);
-      if (writer) to_convert.push(img);
-      if (!frames_tmp.empty()) to_png.push(img);
-      result.frames = i + 1;
-      if (progress) progress(i + 1, total);
-    }
-  } catch (...) {
-    join();
-    throw;
-  }
-  join();
-  if (mp4_error) std::rethrow_exception(mp4_error);
-  if (png_error) std::rethrow_exception(png_error);
+  writers.finish();
   if (writer) writer->finish();
   if (!frames_tmp.empty()) {
     std::error_code ec;
@@ -216,6 +153,7 @@ RenderResult render_movie(const FlightRecording& r, const RenderOptions& o,
     std::filesystem::rename(frames_tmp, frames_dir, ec);
     if (ec) throw InputError("--frames: cannot move the frames into " + frames_dir.string());
     temp_guard.keep = true;
+    sync_directory(frames_dir.parent_path());
   }
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
