@@ -1,5 +1,8 @@
 #!/usr/bin/env bash
-# Installs the Debian packages flyer needs, by name, only when one is missing.
+# tools/bootstrap.sh [sanitize]
+# Installs the Debian packages flyer needs, by name, only when one is missing; with
+# "sanitize", also clang and its sanitizer and libFuzzer runtimes (tools/test.sh --sanitize,
+# tools/fuzz.sh).
 set -euo pipefail
 
 packages=(
@@ -10,6 +13,9 @@ packages=(
   ffmpeg python3 python3-matplotlib python3-numpy strace
   libopenmpi-dev openmpi-bin
 )
+if [ "${1:-}" = sanitize ]; then
+  packages+=(clang clang-14 libclang-rt-14-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -20,9 +26,11 @@ done
 
 [ ${#missing[@]} -eq 0 ] && exit 0
 
-echo "bootstrap: installing ${missing[*]}"
 sudo=""
 [ "$(id -u)" -ne 0 ] && sudo="sudo"
 export DEBIAN_FRONTEND=noninteractive
+echo "bootstrap: apt-get update"
 $sudo apt-get update -qq
+echo "bootstrap: installing ${#missing[@]} packages (minutes on a fresh machine): ${missing[*]}"
 $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "bootstrap: done"

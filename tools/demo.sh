@@ -6,10 +6,18 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
+echo "== tools/demo.sh: installing what is missing (Debian packages; minutes on a fresh machine)"
 tools/bootstrap.sh
 build="${FLYER_BUILD_DIR:-build}"
+echo "== tools/demo.sh: configuring $build (Release)"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$build" -j "$(nproc)" --target flyer >/dev/null
+echo "== tools/demo.sh: building flyer on $(nproc) cores (about 5 minutes the first time)"
+if [ -t 1 ]; then
+  cmake --build "$build" -j "$(nproc)" --target flyer  # the build's progress, on a terminal
+else
+  cmake --build "$build" -j "$(nproc)" --target flyer >"$build/demo-build.log" 2>&1 ||
+    { cat "$build/demo-build.log"; exit 1; }
+fi
 flyer="$build/apps/flyer/flyer"
 out="out/demo"
 mkdir -p "$out"

@@ -1,5 +1,6 @@
-add_executable(flyer
-  main.cpp
+# The program: main.cpp dispatches to the commands of flyer_cli (one file each: parse the
+# options, call one library function, print), which the options fuzz target links too.
+add_library(flyer_cli STATIC
   cli.cpp
   commands.cpp
   cmd_batch_render.cpp
@@ -22,8 +23,12 @@ add_executable(flyer
   options.cpp
   progress.cpp
 )
-target_link_libraries(flyer PRIVATE flyer_jobs cxxopts::cxxopts)
-target_compile_options(flyer PRIVATE ${FLYER_WARNINGS})
+target_include_directories(flyer_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(flyer_cli PUBLIC flyer_jobs cxxopts::cxxopts)
+target_compile_options(flyer_cli PRIVATE ${FLYER_WARNINGS})
 if(FLYER_WITH_MPI)
-  target_link_libraries(flyer PRIVATE flyer_mpi)
+  target_link_libraries(flyer_cli PRIVATE flyer_mpi)
 endif()
+add_executable(flyer main.cpp)
+target_link_libraries(flyer PRIVATE flyer_cli)
+target_compile_options(flyer PRIVATE ${FLYER_WARNINGS})

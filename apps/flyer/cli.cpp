@@ -83,6 +83,10 @@ Servo parse_servo(const std::string& text) {
   return enum_from_name(kServoNames, "--servo", text);
 }
 
+Opt quiet_option() {
+  return flag_opt("quiet", "No progress lines on stderr");
+}
+
 int parse_substeps(const std::string& text) {
   if (text == "auto") return 0;
   const InputError error("--substeps: \"" + text + "\" is out of range: expected auto or 1 to " +

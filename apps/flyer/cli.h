@@ -24,6 +24,7 @@ struct Command {
   const char* name;
   const char* summary;
   int (*run)(int argc, char** argv);
+  OptionTable (*options)();  ///< The table run() parses with.
 };
 
 /// Every subcommand, in the order `flyer --help` lists them.
@@ -45,6 +46,9 @@ FlightRecording recording_or_simulation(const std::string& path, const Args& arg
 std::vector<Opt> flight_options();
 /// Builds SimOptions from them; `seconds` is set by the caller.
 SimOptions sim_options_from(const Args& args);
+
+/// --quiet: no progress lines on stderr (the long commands print one per item).
+Opt quiet_option();
 
 /// --substeps (auto or 1-1000) alone: for commands that fly creatures without the other
 /// flight options.

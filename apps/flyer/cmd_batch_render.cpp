@@ -23,7 +23,7 @@ std::pair<int, int> parse_shard(const std::string& text) {
 
 }  // namespace
 
-int run_batch_render(int argc, char** argv) {
+OptionTable batch_render_options() {
   OptionTable table(
       "batch-render",
       "--runs RUN_DIR... --top N --out DIR [--threads J] [--shard K/N]\n  or: flyer batch-render "
@@ -46,8 +46,13 @@ int run_batch_render(int argc, char** argv) {
             text_opt("camera", "chase", "Camera of every movie"),
             text_opt("shard", nullptr, "Render only shard K of N"),
             text_opt("merge-index", nullptr, "Merge the shard indexes in this folder"),
-            substeps_option()})
+            substeps_option(), quiet_option()})
       .alias("jobs", "threads");
+  return table;
+}
+
+int run_batch_render(int argc, char** argv) {
+  const OptionTable table = batch_render_options();
   const Args r = table.parse(argc, argv);
   std::vector<std::string> runs = r.list("runs");
   for (const auto& extra : r.positionals(0, 100, "run directories")) runs.push_back(extra);
@@ -76,9 +81,9 @@ int run_batch_render(int argc, char** argv) {
   req.render.seconds = r.real("seconds");
   req.render.camera = camera_mode_from_name(r.text("camera"));
   req.substeps = substeps_from(r);
-  Progress progress;
+  Progress progress(r.flag("quiet"));
   const BatchResult res =
-      batch_render(req, [&](const std::string& line) { progress.show(line, true); });
+      batch_render(req, [&](const std::string& line) { progress.log("batch-render: " + line); });
   progress.finish();
   const std::size_t n = res.rows.size();
   std::printf(

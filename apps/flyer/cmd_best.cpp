@@ -13,7 +13,7 @@
 
 namespace flyer::cli {
 
-int run_best(int argc, char** argv) {
+OptionTable best_options() {
   OptionTable table(
       "best", "RUN_DIR [--top N] [--out DIR --prefix P] [--json]",
       "The best distinct creatures of an evolution run (hall of fame and final population; "
@@ -26,6 +26,11 @@ int run_best(int argc, char** argv) {
                       "File and creature name prefix (default: S, M or H by "
                       "species)"),
              flag_opt("json", "Print a JSON array")});
+  return table;
+}
+
+int run_best(int argc, char** argv) {
+  const OptionTable table = best_options();
   const Args r = table.parse(argc, argv);
   std::vector<std::string> args = r.positionals(0, 1, "RUN_DIR (a flyer evolve run directory)");
   if (r.given("runs")) {

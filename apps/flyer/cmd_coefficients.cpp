@@ -9,6 +9,18 @@
 
 namespace flyer::cli {
 
+OptionTable coefficients_options() {
+  OptionTable table("coefficients", "--ar A [--csv OUT]",
+                    "Lift and drag coefficients of a membrane patch (SPEC section 6, the "
+                    "article's Figure 8).");
+  table.add({required(real_opt("ar", nullptr, 0.01, 1000.0, "Aspect ratio"),
+                      "the aspect ratio, e.g. --ar 7.25"),
+             text_opt("csv", nullptr,
+                      "Write alpha_deg,cl,cd from -180 to 180 degrees in 0.5 degree steps to OUT "
+                      "('-' for stdout)")});
+  return table;
+}
+
 int run_coefficients(int argc, char** argv) {
   // Before --csv took a path it was a flag that wrote to stdout: a bare --csv (last, or
   // followed by another option) is still read so for one release, with a note.
@@ -23,14 +35,7 @@ int run_coefficients(int argc, char** argv) {
       args.insert(args.begin() + static_cast<std::ptrdiff_t>(i) + 1, stdout_name);
     }
   }
-  OptionTable table("coefficients", "--ar A [--csv OUT]",
-                    "Lift and drag coefficients of a membrane patch (SPEC section 6, the "
-                    "article's Figure 8).");
-  table.add({required(real_opt("ar", nullptr, 0.01, 1000.0, "Aspect ratio"),
-                      "the aspect ratio, e.g. --ar 7.25"),
-             text_opt("csv", nullptr,
-                      "Write alpha_deg,cl,cd from -180 to 180 degrees in 0.5 degree steps to OUT "
-                      "('-' for stdout)")});
+  const OptionTable table = coefficients_options();
   const Args result = table.parse(static_cast<int>(args.size()), args.data());
   result.positionals(0, 0, "no arguments");
   const double ar = result.real("ar");

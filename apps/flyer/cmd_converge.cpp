@@ -23,7 +23,7 @@ Json flight_json(const ConvergenceFlight& f) {
 
 }  // namespace
 
-int run_converge(int argc, char** argv) {
+OptionTable converge_options() {
   OptionTable table(
       "converge", "GENOME... [--substeps N] [--seconds S] [--threads T] [--json]",
       "Flies each creature at its physics sub-steps and at twice and four times them, and says "
@@ -42,6 +42,11 @@ int run_converge(int argc, char** argv) {
                       "Launch altitude, as flyer evolve --launch: eq14 or fixed (the species' "
                       "start height)"),
              flag_opt("json", "Print one JSON array")});
+  return table;
+}
+
+int run_converge(int argc, char** argv) {
+  const OptionTable table = converge_options();
   const Args r = table.parse(argc, argv);
   const auto args = r.positionals(1, 100000, "GENOME... (genome files)");
   const int substeps = substeps_from(r);

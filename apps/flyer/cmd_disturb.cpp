@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "experiments/disturbance.h"
 #include "model/development.h"
+#include "progress.h"
 #include "recording/recording.h"
 #include "render/filmstrip.h"
 #include "render/render_job.h"
@@ -38,7 +39,7 @@ std::vector<double> parse_torques(const std::string& text) {
 
 }  // namespace
 
-int run_disturb(int argc, char** argv) {
+OptionTable disturb_options() {
   OptionTable table(
       "disturb",
       "GENOME (--pitch up|down [--torque 10 --steps 10] [--no-gravity] | --roll [--torque "
@@ -58,7 +59,12 @@ int run_disturb(int argc, char** argv) {
              int_opt("width", "960", 16, 8192, "Movie width"),
              int_opt("height", "540", 16, 8192, "Movie height"),
              required(text_opt("out", nullptr, "Output folder"), "a folder for the results"),
-             substeps_option()});
+             substeps_option(), quiet_option()});
+  return table;
+}
+
+int run_disturb(int argc, char** argv) {
+  const OptionTable table = disturb_options();
   const Args r = table.parse(argc, argv);
   const auto args = r.positionals(1, 1, "GENOME (a genome file)");
   r.require("out");
@@ -92,10 +98,16 @@ int run_disturb(int argc, char** argv) {
 
   const CreatureModel model = load_creature(args[0]);
   Json all = Json::array();
+  Progress progress(r.flag("quiet"));
+  int done = 0;
   for (double torque : torques) {
     DisturbanceSpec spec = base;
     spec.torque = torque;
     const DisturbanceResult res = run_disturbance(model, spec);
+    char line[128];
+    std::snprintf(line, sizeof line, "disturb: %d/%zu: %g N m flown%s", ++done, torques.size(),
+                  torque, r.flag("no-render") ? "" : ", rendering");
+    progress.log(line);
     char tag[32];
     std::snprintf(tag, sizeof tag, "_%gNm", torque);
     const std::string name = res.metrics["axis"].get<std::string>() + tag;

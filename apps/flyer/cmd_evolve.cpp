@@ -97,6 +97,7 @@ EvolutionConfig config_from(const Args& r) {
 
 // Progress lines of a run on stderr.
 struct ProgressObserver : RunObserver {
+  explicit ProgressObserver(bool quiet) : progress(quiet) {}
   Progress progress;
   void log(const std::string& line) override { progress.log(line); }
   void show(const std::string& line) override { progress.show(line); }
@@ -106,7 +107,7 @@ struct ProgressObserver : RunObserver {
 
 int evolve_with(const Args& r, Evaluator& evaluator, int threads);
 
-int run_evolve(int argc, char** argv) {
+OptionTable evolve_options() {
   OptionTable table(
       "evolve",
       "--species S [--population P] [--grid WxH] --generations G [--eval-seconds E] [--seed N] "
@@ -155,7 +156,13 @@ int run_evolve(int argc, char** argv) {
                 "Where evaluations run: threads, or mpi (under mpirun or srun)"),
        required(text_opt("out", nullptr, "New run directory"),
                 "a new run directory, or --resume DIR"),
-       text_opt("resume", nullptr, "Continue the run in this directory")});
+       text_opt("resume", nullptr, "Continue the run in this directory"),
+       quiet_option()});
+  return table;
+}
+
+int run_evolve(int argc, char** argv) {
+  const OptionTable table = evolve_options();
   const Args r = table.parse(argc, argv);
   r.positionals(0, 0, "no arguments");
   const std::string backend = r.text("evaluator");
@@ -230,7 +237,7 @@ int evolve_with(const Args& r, Evaluator& evaluator, int threads) {
     req.dir = r.text("out");
     req.config = config_from(r);
   }
-  ProgressObserver observer;
+  ProgressObserver observer(r.flag("quiet"));
   const RunSummary s = run_evolution(req, evaluator, observer);
   observer.progress.finish();
   std::printf(

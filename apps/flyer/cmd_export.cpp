@@ -8,12 +8,17 @@
 
 namespace flyer::cli {
 
-int run_export(int argc, char** argv) {
+OptionTable export_options() {
   OptionTable table("export", "FLIGHT.rec --csv OUT.csv",
                     "Writes a recording's trajectories (centre of mass, wingtips, attitude, speed, "
                     "joint angles and torques) as CSV.");
   table.add({required(text_opt("csv", nullptr, "Output CSV file ('-' for stdout)"),
                       "where to write the CSV")});
+  return table;
+}
+
+int run_export(int argc, char** argv) {
+  const OptionTable table = export_options();
   const Args r = table.parse(argc, argv);
   const auto args = r.positionals(1, 1, "FLIGHT.rec (a flight recording)");
   const std::string csv = r.text("csv");

@@ -2,10 +2,11 @@
 #include "commands.h"
 #include "core/error.h"
 #include "jobs/figures.h"
+#include "progress.h"
 
 namespace flyer::cli {
 
-int run_figures(int argc, char** argv) {
+OptionTable figures_options() {
   OptionTable table("figures", "--runs RUN_DIR... --out FIG_DIR [--creatures GENOME...]",
                     "Every figure of SPEC section 11 as PNG and PDF: charts drawn by matplotlib "
                     "(tools/figures.py) from CSV files written beside them in FIG_DIR/data, "
@@ -18,7 +19,13 @@ int run_figures(int argc, char** argv) {
        list_opt("creatures",
                 "Genomes for the disturbance and sequence figures (default: the runs' best)"),
        required(text_opt("out", nullptr, "Folder for the figures"), "a folder for the figures"),
-       int_opt("top", "4", 1, 20, "Creatures per run in tables and line-ups"), substeps_option()});
+       int_opt("top", "4", 1, 20, "Creatures per run in tables and line-ups"), substeps_option(),
+       quiet_option()});
+  return table;
+}
+
+int run_figures(int argc, char** argv) {
+  const OptionTable table = figures_options();
   const Args r = table.parse(argc, argv);
   FiguresRequest req;
   for (const auto& d : r.list("runs")) req.runs.push_back(d);
@@ -29,6 +36,8 @@ int run_figures(int argc, char** argv) {
   req.out = r.text("out");
   req.top = static_cast<int>(r.integer("top"));
   req.substeps = substeps_from(r);
+  Progress progress(r.flag("quiet"));
+  req.progress = [&](const std::string& line) { progress.log("figures: " + line); };
   const FiguresResult res = make_figures(req);
   std::printf("figures in %s (data in %s)\n", res.out.c_str(), res.data.c_str());
   return 0;

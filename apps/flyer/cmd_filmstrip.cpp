@@ -8,7 +8,7 @@
 
 namespace flyer::cli {
 
-int run_filmstrip(int argc, char** argv) {
+OptionTable filmstrip_options() {
   OptionTable table(
       "filmstrip", "(FLIGHT.rec | GENOME.json) --every N --count K --out STRIP.png",
       "Consecutive images of a flight side by side, the wingtip trajectory drawn over them "
@@ -26,6 +26,11 @@ int run_filmstrip(int argc, char** argv) {
             real_opt("seconds", "10", 1e-6, 1e5, "Seconds to simulate when given a genome"),
             required(text_opt("out", nullptr, "PNG to write"), "the PNG to write")})
       .add(flight_options());
+  return table;
+}
+
+int run_filmstrip(int argc, char** argv) {
+  const OptionTable table = filmstrip_options();
   const Args r = table.parse(argc, argv);
   const auto args = r.positionals(1, 1, "FLIGHT.rec or GENOME.json");
   const std::string out = r.text("out");

@@ -8,11 +8,16 @@
 
 namespace flyer::cli {
 
-int run_info(int argc, char** argv) {
+OptionTable info_options() {
   OptionTable table("info", "GENOME [--json]",
                     "Morphometrics of a genome's creature at the neutral pose (SPEC section 4) "
                     "and its characteristic speeds.");
   table.add({flag_opt("json", "Print one JSON object")});
+  return table;
+}
+
+int run_info(int argc, char** argv) {
+  const OptionTable table = info_options();
   const Args result = table.parse(argc, argv);
   const auto args = result.positionals(1, 1, "GENOME (a genome file)");
   const CreatureModel m = load_creature(args[0]);

@@ -9,13 +9,18 @@
 
 namespace flyer::cli {
 
-int run_lineup(int argc, char** argv) {
+OptionTable lineup_options() {
   OptionTable table("lineup", "GENOME... --out LINEUP.png",
                     "Creatures at their neutral pose, side by side to scale and labelled (the "
                     "article's Figure 16).");
   table.add({required(text_opt("out", nullptr, "PNG to write"), "the PNG to write"),
              int_opt("width", "1600", 16, 8192, "Width (pixels)"),
              int_opt("height", "600", 16, 8192, "Height (pixels)")});
+  return table;
+}
+
+int run_lineup(int argc, char** argv) {
+  const OptionTable table = lineup_options();
   const Args r = table.parse(argc, argv);
   const auto args = r.positionals(1, 100, "GENOME... (genome files)");
   const std::string out = r.text("out");

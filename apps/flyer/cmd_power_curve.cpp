@@ -9,7 +9,7 @@
 
 namespace flyer::cli {
 
-int run_power_curve(int argc, char** argv) {
+OptionTable power_curve_options() {
   OptionTable table("power-curve",
                     "(GENOME | --mass M --half-span B --frontal-area S) [--json] [--csv OUT]",
                     "Pennycuick's power curve (SPEC section 8): V_mp, V_mc and P(V).");
@@ -23,6 +23,11 @@ int run_power_curve(int argc, char** argv) {
              int_opt("points", "200", 2, 1000000, "Points on the curve"),
              real_opt("max-speed", nullptr, 1e-6, 1e6,
                       "Largest speed on the curve (m/s); default 3 V_mp")});
+  return table;
+}
+
+int run_power_curve(int argc, char** argv) {
+  const OptionTable table = power_curve_options();
   const Args result = table.parse(argc, argv);
   const auto args = result.positionals(0, 1, "GENOME or --mass/--half-span/--frontal-area");
   double m = 0, b = 0, sb = 0;

@@ -38,7 +38,7 @@ std::vector<Opt> picture_options() {
 
 }  // namespace
 
-int run_render(int argc, char** argv) {
+OptionTable render_options() {
   OptionTable table(
       "render",
       "(FLIGHT.rec | GENOME.json) [--out MOVIE.mp4] [--frames DIR] [--still OUT.png --at T] "
@@ -60,6 +60,11 @@ int run_render(int argc, char** argv) {
       .add(picture_options())
       .add(flight_options())
       .alias("render-threads", "threads");
+  return table;
+}
+
+int run_render(int argc, char** argv) {
+  const OptionTable table = render_options();
   const Args r = table.parse(argc, argv);
   const auto args = r.positionals(1, 1, "FLIGHT.rec or GENOME.json");
   const std::string out = r.given("out") ? r.text("out") : "";

@@ -9,7 +9,7 @@
 
 namespace flyer::cli {
 
-int run_simulate(int argc, char** argv) {
+OptionTable simulate_options() {
   OptionTable table(
       "simulate", "GENOME --seconds S [--out FLIGHT.rec] [--csv TRAJ.csv] [--json]",
       "Simulates a creature's flight (SPEC section 7) and records it for rendering and analysis.");
@@ -19,6 +19,11 @@ int run_simulate(int argc, char** argv) {
             text_opt("csv", nullptr, "Write the trajectories as CSV here ('-' for stdout)"),
             flag_opt("json", "Print the summary as one JSON object")})
       .add(flight_options());
+  return table;
+}
+
+int run_simulate(int argc, char** argv) {
+  const OptionTable table = simulate_options();
   const Args result = table.parse(argc, argv);
   const auto args = result.positionals(1, 1, "GENOME (a genome file)");
   SimOptions sim = sim_options_from(result);

@@ -9,7 +9,7 @@
 
 namespace flyer::cli {
 
-int run_strouhal(int argc, char** argv) {
+OptionTable strouhal_options() {
   OptionTable table("strouhal", "(FLIGHT.rec | GENOME.json) [--skip S] [--json]",
                     "The Strouhal number St = f A / U of a flight (SPEC section 11): f = 1/T, A "
                     "the wingtip's vertical peak-to-peak excursion about the centre of mass, U "
@@ -19,6 +19,11 @@ int run_strouhal(int argc, char** argv) {
             real_opt("seconds", "45", 1e-3, 1e5, "Seconds to simulate when given a genome"),
             flag_opt("json", "Print one JSON object")})
       .add(flight_options());
+  return table;
+}
+
+int run_strouhal(int argc, char** argv) {
+  const OptionTable table = strouhal_options();
   const Args r = table.parse(argc, argv);
   const auto args = r.positionals(1, 1, "FLIGHT.rec or GENOME.json");
   const double skip = r.real("skip");

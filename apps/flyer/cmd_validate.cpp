@@ -8,11 +8,16 @@
 
 namespace flyer::cli {
 
+OptionTable validate_options() {
+  OptionTable table("validate", "FILE...",
+                    "Checks genome files: format, fields, ranges, controllers and the "
+                    "viability of the developed creature.\nExit status 0 when all are "
+                    "valid, 2 otherwise, with one line per problem on stderr.");
+  return table;
+}
+
 int run_validate(int argc, char** argv) {
-  const OptionTable table("validate", "FILE...",
-                          "Checks genome files: format, fields, ranges, controllers and the "
-                          "viability of the developed creature.\nExit status 0 when all are "
-                          "valid, 2 otherwise, with one line per problem on stderr.");
+  const OptionTable table = validate_options();
   const Args r = table.parse(argc, argv);
   const auto files = r.positionals(1, 100000, "FILE... (genome files to check)");
   int bad = 0;

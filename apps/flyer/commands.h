@@ -1,7 +1,28 @@
 // Entry points of the subcommands, one file each.
 #pragma once
 
+#include "options.h"
+
 namespace flyer::cli {
+
+/// Each command's option table: what it parses, its --help, and the fuzz target's input.
+OptionTable batch_render_options();
+OptionTable best_options();
+OptionTable coefficients_options();
+OptionTable converge_options();
+OptionTable disturb_options();
+OptionTable evolve_options();
+OptionTable export_options();
+OptionTable figures_options();
+OptionTable filmstrip_options();
+OptionTable info_options();
+OptionTable lineup_options();
+OptionTable power_curve_options();
+OptionTable render_options();
+OptionTable simulate_options();
+OptionTable strouhal_options();
+OptionTable table_options();
+OptionTable validate_options();
 
 int run_validate(int argc, char** argv);
 int run_info(int argc, char** argv);

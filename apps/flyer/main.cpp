@@ -15,7 +15,9 @@ void usage(std::ostream& out) {
   for (const auto& c : flyer::cli::commands()) {
     out << "  " << c.name << std::string(16 - std::strlen(c.name), ' ') << c.summary << "\n";
   }
-  out << "\nflyer COMMAND --help shows a command's options.\n";
+  out << "\nflyer help COMMAND (or flyer COMMAND --help) shows a command's options.\n"
+      << "Exit status: 0 done, 1 internal error, 2 bad input (the message names it), 3 flyer\n"
+      << "converge: the flight does not converge.\n";
 }
 
 void print_error(const std::string& command, const std::string& message) {
@@ -31,13 +33,22 @@ int main(int argc, char** argv) {
     usage(std::cerr);
     return 2;
   }
-  const std::string name = argv[1];
+  std::string name = argv[1];
+  // flyer help CMD is flyer CMD --help.
+  char help_flag[] = "--help";
+  char* help_argv[] = {nullptr, nullptr, help_flag, nullptr};
+  if (name == "help" && argc >= 3) {
+    help_argv[1] = argv[2];
+    name = argv[2];
+    argc = 3;
+    argv = help_argv;
+  }
   if (name == "-h" || name == "--help" || name == "help") {
     usage(std::cout);
     return 0;
   }
   if (name == "--version") {
-    std::cout << "flyer " << flyer::flyer_version() << "\n";
+    std::cout << "flyer " << flyer::flyer_build_version() << "\n";
     return 0;
   }
   for (const auto& c : flyer::cli::commands()) {

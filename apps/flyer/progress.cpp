@@ -4,10 +4,10 @@
 
 namespace flyer::cli {
 
-Progress::Progress() : terminal_(::isatty(STDERR_FILENO) == 1) {}
+Progress::Progress(bool quiet) : terminal_(::isatty(STDERR_FILENO) == 1), quiet_(quiet) {}
 
 void Progress::show(const std::string& line, bool force) {
-  if (!terminal_) return;
+  if (!terminal_ || quiet_) return;
   std::lock_guard lock(mutex_);
   const auto now = std::chrono::steady_clock::now();
   if (!force && now - last_ < std::chrono::milliseconds(200)) return;
@@ -18,6 +18,7 @@ void Progress::show(const std::string& line, bool force) {
 }
 
 void Progress::log(const std::string& line) {
+  if (quiet_) return;
   std::lock_guard lock(mutex_);
   if (terminal_) {
     std::fprintf(stderr, "\r\033[K%s\n%s", line.c_str(), bar_.c_str());

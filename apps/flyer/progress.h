@@ -11,10 +11,11 @@
 namespace flyer::cli {
 
 /// Shows progress on stderr. On a terminal one line is redrawn at most five times a second;
-/// elsewhere only the lines passed to log() appear.
+/// elsewhere only the lines passed to log() appear (a line per item, for Slurm logs). `quiet`
+/// (--quiet) silences both.
 class Progress {
  public:
-  Progress();
+  explicit Progress(bool quiet = false);
   bool terminal() const { return terminal_; }
   /// Redraws the bar with `line` (terminal only, rate-limited unless `force`).
   void show(const std::string& line, bool force = false);
@@ -25,6 +26,7 @@ class Progress {
 
  private:
   bool terminal_;
+  bool quiet_;
   std::mutex mutex_;
   std::chrono::steady_clock::time_point last_{};
   std::string bar_;

@@ -192,16 +192,19 @@ void run_generation(EvolutionState& s, Evaluator& evaluator, const EvalProgress&
 // --- serialisation ---------------------------------------------------------------------
 
 Json evolution_config_to_json(const EvolutionConfig& c) {
-  return {{"species", species_to_text(c.species)},
-          {"width", c.width},
-          {"height", c.height},
-          {"population", c.population()},
-          {"generations", c.generations},
-          {"seed", c.seed},
-          {"matings_per_generation", c.matings_per_generation()},
-          {"eval", eval_options_to_json(c.eval)},
-          {"hall_of_fame_size", c.hall_of_fame_size},
-          {"distinct_neighbours", c.distinct_neighbours}};
+  Json j = {{"species", species_to_text(c.species)},
+            {"width", c.width},
+            {"height", c.height},
+            {"population", c.population()},
+            {"generations", c.generations},
+            {"seed", c.seed},
+            {"matings_per_generation", c.matings_per_generation()},
+            {"eval", eval_options_to_json(c.eval)},
+            {"hall_of_fame_size", c.hall_of_fame_size},
+            {"distinct_neighbours", c.distinct_neighbours}};
+  // Only for a species read from a file, so the config of a built-in species keeps its bytes.
+  if (!c.species.file.empty()) j["species_file"] = c.species.file;
+  return j;
 }
 
 EvolutionConfig evolution_config_from_json(const Json& j, const std::string& source) {
@@ -227,6 +230,11 @@ EvolutionConfig evolution_config_from_json(const Json& j, const std::string& sou
   r.throw_if_problems();
   c.seed = seed->get<std::uint64_t>();
   c.species = parse_species(*species, source + " (species)");
+  if (j.contains("species_file")) {
+    const auto file = r.string(j, "", "species_file");
+    r.throw_if_problems();
+    c.species.file = file.value_or("");
+  }
   c.eval = eval_options_from_json(*eval, source + " (eval)");
   return c;
 }

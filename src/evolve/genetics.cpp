@@ -160,7 +160,7 @@ SegmentGene random_segment(const Species& s, Random& rng) {
 
 Genome random_genome(const Species& s, Random& rng) {
   Genome g;
-  g.species = s.name;
+  g.species = genome_species_reference(s);
   g.body_length = rng.uniform(s.body_length_m.lo, s.body_length_m.hi);
   g.body_radius_ratio = rng.uniform(s.body_radius_ratio.lo, s.body_radius_ratio.hi);
   const double L = g.body_length, R = g.body_radius();

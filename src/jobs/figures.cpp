@@ -88,6 +88,9 @@ Image sequence_strip(const FlightRecording& r, CameraMode camera) {
 }  // namespace
 
 FiguresResult make_figures(const FiguresRequest& req) {
+  auto say = [&](const std::string& line) {
+    if (req.progress) req.progress(line);
+  };
   // matplotlib first: no figure is started without it.
   const std::string py = python();
   if (run_program({py, "-c", "import matplotlib, numpy"}, true) != 0) {
@@ -175,8 +178,11 @@ FiguresResult make_figures(const FiguresRequest& req) {
   }
   // Figs. 11 and 23: measured speeds and Strouhal numbers of the best creatures.
   std::vector<CreatureRow> rows;
-  for (const auto& c : best)
+  for (const auto& c : best) {
     rows.push_back(measure_creature(c.genome, c.species, c.name, 45.0, nullptr, substeps));
+    say(c.name + " flown for Figs. 11 and 23 (" + std::to_string(rows.size()) + "/" +
+        std::to_string(best.size()) + ")");
+  }
   write_csv(data / "creatures.csv", creature_table_csv(rows));
   std::filesystem::copy_file(asset_dir() / "data" / "birds_pennycuick.csv", data / "birds.csv",
                              std::filesystem::copy_options::overwrite_existing, ec);
@@ -238,6 +244,7 @@ FiguresResult make_figures(const FiguresRequest& req) {
     const std::string name = axis == DisturbanceAxis::kPitchUp ? "pitch_up" : "pitch_down";
     write_csv(data / (name + ".csv"), profile_csv(res));
     experiments.push_back(res.metrics);
+    say(name + " disturbance flown for Figs. 18-20");
   }
   FlightRecording roll_flight;
   int roll_start = 0;
@@ -253,6 +260,7 @@ FiguresResult make_figures(const FiguresRequest& req) {
     std::snprintf(name, sizeof name, "roll_%g.csv", torque);
     write_csv(data / name, profile_csv(res));
     experiments.push_back(res.metrics);
+    say(std::string(name) + " disturbance flown for Figs. 21-22");
     if (torque == 100.0) {
       roll_flight = res.disturbed;
       roll_start = res.metrics["impulse_step"].get<int>();
@@ -280,6 +288,7 @@ FiguresResult make_figures(const FiguresRequest& req) {
     rows_of_species.push_back(render_lineup(lineup, lo));
   }
   write_png(out / "fig16_lineup.png", stack_vertically(rows_of_species));
+  say("fig16_lineup.png drawn");
   {
     FilmstripOptions fo;
     fo.start = std::min(roll_flight.frame_count() - 1, roll_start);
@@ -290,6 +299,7 @@ FiguresResult make_figures(const FiguresRequest& req) {
     fo.camera = CameraMode::kChase;
     fo.panel_width = fo.panel_height = 260;
     write_png(out / "fig21_roll_sequence.png", render_filmstrip(roll_flight, fo));
+    say("fig21_roll_sequence.png drawn");
   }
   const std::pair<const char*, const char*> sequences[] = {{"fig24_heavy_sequence.png", "heavy"},
                                                            {"fig25_medium_sequence.png", "medium"},
@@ -303,7 +313,9 @@ FiguresResult make_figures(const FiguresRequest& req) {
     simulate_flight(develop(c.genome, c.species), o, &rec);
     if (rec.frame_count() < 2) throw InputError(c.name + ": the creature cannot fly at all");
     write_png(out / file, sequence_strip(rec, CameraMode::kSide));
+    say(std::string(file) + " drawn");
   }
+  say("drawing the charts and PDFs (tools/figures.py)");
 
   // The charts, and PDFs of everything.
   const int status = run_program({py, figures_script(), out.string()}, false);

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
+#include <string>
 #include <vector>
 
 namespace flyer {
@@ -13,6 +15,8 @@ struct FiguresRequest {
   std::filesystem::path out;
   int top = 4;       ///< Creatures per run in tables and line-ups.
   int substeps = 0;  ///< Physics sub-steps of every flight (0: automatic).
+  /// Called with a line as each piece is done (a flight, an experiment, the plots); may be empty.
+  std::function<void(const std::string&)> progress;
 };
 
 struct FiguresResult {

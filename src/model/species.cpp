@@ -130,7 +130,9 @@ Species load_species(const std::string& name_or_path) {
                        "; or a path to a species file)");
     }
   }
-  return parse_species(read_file(path), path.string());
+  Species s = parse_species(read_file(path), path.string());
+  if (looks_like_path) s.file = std::filesystem::absolute(path).lexically_normal().string();
+  return s;
 }
 
 std::string species_prefix(const std::string& species) {

@@ -12,7 +12,10 @@ namespace flyer {
 /// One species' ranges and constants. Ranges given as ratios are relative to the body length L
 /// (or to the body radius R for the wing-root height), as in SPEC section 3.
 struct Species {
-  std::string name;                ///< "small", "medium", "heavy" or a user's own.
+  std::string name;  ///< "small", "medium", "heavy" or a user's own.
+  /// The species file it was read from (absolute), empty for a built-in species. Not part of
+  /// the species' text: a run keeps it beside, so its genomes can name the file.
+  std::string file;
   Range mass_kg;                   ///< Allowed total mass (kg).
   int min_segments = 4;            ///< Fewest wing segments per wing.
   int max_segments = 10;           ///< Most wing segments per wing.
@@ -50,6 +53,12 @@ std::filesystem::path asset_dir();
 /// Loads a species by name (looked up as asset_dir()/species/NAME.json) or by a path to a JSON
 /// file. Throws InputError naming the file and field on any problem.
 Species load_species(const std::string& name_or_path);
+
+/// What a genome of this species names in its "species" field, so that every command finds
+/// the species again: the built-in name, or the file's absolute path.
+inline std::string genome_species_reference(const Species& s) {
+  return s.file.empty() ? s.name : s.file;
+}
 
 /// Parses a species from JSON text; `source` names it in messages.
 Species parse_species(const std::string& text, const std::string& source);

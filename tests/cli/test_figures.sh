@@ -4,6 +4,9 @@ export LP_NUM_THREADS=2
 expect_status 0 "$FLYER" evolve --species medium --population 25 --generations 2 --eval-seconds 5 \
   --seed 3 --threads 2 --out run
 expect_status 0 "$FLYER" figures --runs run --out figs
+# Progress off a terminal: a line per piece on stderr (Slurm logs).
+contains err.txt "figures: M1 flown for Figs. 11 and 23"
+contains err.txt "figures: drawing the charts"
 names="fig08_coefficients fig10_power_curve fig11_vobs_vmp fig14_fitness fig15_errors fig16_lineup
 fig17_controllers fig18_pitch_trajectories fig19_pitch_profiles fig20_pitch_paths fig21_roll_sequence
 fig22_roll_paths fig23_strouhal fig24_heavy_sequence fig25_medium_sequence fig26_small_sequence"
