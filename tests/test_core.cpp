@@ -1,6 +1,11 @@
 // The basics: enum name tables and document headers.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <fstream>
+
+#include "core/atomic_file.h"
 #include "core/csv.h"
 #include "core/enum_names.h"
 #include "core/error.h"
@@ -13,6 +18,7 @@
 #include "recording/flight_summary.h"
 #include "render/camera.h"
 #include "render/renderer.h"
+#include "test_helpers.h"
 
 namespace flyer {
 namespace {
@@ -28,6 +34,24 @@ void expect_table_round_trips(const EnumName<E> (&table)[N]) {
       EXPECT_NE(table[i].value, table[k].value) << table[i].name;
     }
   }
+}
+
+TEST(AtomicFile, TemporariesOfKilledWritersAreRemovedAndThoseOfRunningOnesStay) {
+  const auto dir = test::temp_dir("stale_temporaries");
+  const pid_t dead = fork();
+  if (dead == 0) _exit(0);
+  waitpid(dead, nullptr, 0);  // a writer that is gone
+  const std::string d = std::to_string(dead), me = std::to_string(getpid());
+  const std::vector<std::string> stale = {".movie.mp4.tmp." + d + ".3", ".index.csv.tmp." + d};
+  const std::vector<std::string> kept = {".movie.mp4.tmp." + me + ".4", "movie.mp4",
+                                         "notes.tmp." + d, ".x.tmp.abc", ".y.tmp." + d + "z"};
+  for (const auto& n : stale) std::ofstream(dir / n) << "partial";
+  for (const auto& n : kept) std::ofstream(dir / n) << "keep";
+  std::filesystem::create_directories(dir / (".frames.tmp." + d) / "inner");
+  EXPECT_EQ(remove_stale_temporaries(dir), 3);
+  for (const auto& n : stale) EXPECT_FALSE(std::filesystem::exists(dir / n)) << n;
+  EXPECT_FALSE(std::filesystem::exists(dir / (".frames.tmp." + d)));
+  for (const auto& n : kept) EXPECT_TRUE(std::filesystem::exists(dir / n)) << n;
 }
 
 TEST(Csv, FieldsWithCommasQuotesSpacesAndLineBreaksComeBackAsWritten) {

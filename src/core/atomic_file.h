@@ -15,6 +15,11 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
 /// fsyncs a folder, so that a rename into it survives a power cut; InputError on failure.
 void sync_directory(const std::filesystem::path& dir);
 
+/// Removes the temporary files and folders that writers killed with SIGKILL left in `dir`
+/// (".NAME.tmp.PID..." of a process that is gone); those of running processes stay. Returns
+/// how many it removed. Jobs that restart in a folder (batch renders, resumed runs) call it.
+int remove_stale_temporaries(const std::filesystem::path& dir);
+
 /// Reads a whole file; throws InputError naming the path when it cannot be read.
 std::string read_file(const std::filesystem::path& path);
 

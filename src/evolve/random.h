@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 
@@ -17,8 +18,14 @@ class Random {
   std::uint64_t next();
   /// Uniform in [0, 1) with 53 random bits.
   double uniform();
-  /// Uniform in [lo, hi).
-  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+  /// Uniform in [lo, hi); with a corner bias, an end of the range that often.
+  double uniform(double lo, double hi) {
+    if (corner_ > 0.0 && chance(corner_)) return chance(0.5) ? lo : std::nextafter(hi, lo);
+    return lo + (hi - lo) * uniform();
+  }
+  /// Makes uniform(lo, hi) return an end of its range with probability `p`: genomes at the
+  /// corners of their species' ranges, for the soak tests. 0 (the default) for evolution.
+  void set_corner_bias(double p) { corner_ = p; }
   /// Uniform integer in [0, n) (n > 0), without modulo bias.
   std::uint64_t below(std::uint64_t n);
   /// Uniform integer in [lo, hi].
@@ -42,6 +49,7 @@ class Random {
 
  private:
   std::array<std::uint64_t, 4> s_{};
+  double corner_ = 0.0;
 };
 
 }  // namespace flyer

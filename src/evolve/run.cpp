@@ -66,6 +66,9 @@ EvolutionState start_new(const RunRequest& req, Evaluator& evaluator, RunObserve
 }
 
 EvolutionState resume(const RunRequest& req, Evaluator& evaluator, RunObserver& observer) {
+  // A run killed while writing left its files under temporary names.
+  remove_stale_temporaries(req.dir);
+  remove_stale_temporaries(req.dir / "best");
   const auto config_path = req.dir / "config.json";
   Json config_file = parse_json(read_file(config_path), config_path.string());
   EvolutionState state;

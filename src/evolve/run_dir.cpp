@@ -20,9 +20,12 @@ void create_run_dir(const std::filesystem::path& dir, const Json& config) {
                        ": is not empty (use --resume to continue a run, or another --out)");
     }
   }
-  std::filesystem::create_directories(dir / "best", ec);
+  // config.json first: a run killed at any moment after it can be resumed.
+  std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError(dir.string() + ": cannot create the run directory: " + ec.message());
   write_file_atomically(dir / "config.json", config.dump(2) + "\n");
+  std::filesystem::create_directories(dir / "best", ec);
+  if (ec) throw InputError(dir.string() + ": cannot create the run directory: " + ec.message());
 }
 
 std::string individual_genome_text(const Individual& i, const std::string& name) {

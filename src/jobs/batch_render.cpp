@@ -142,6 +142,8 @@ BatchResult batch_render(const BatchRequest& req, const BatchProgress& progress)
   std::filesystem::create_directories(req.out, ec);
   if (ec || !std::filesystem::is_directory(req.out))
     throw InputError("--out: cannot create " + req.out.string());
+  // A batch killed before left its unfinished files under temporary names.
+  remove_stale_temporaries(req.out);
 
   std::vector<Item> mine;
   for (Item& it : batch_items(req)) {

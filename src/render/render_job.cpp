@@ -127,7 +127,16 @@ RenderResult render_movie(const FlightRecording& r, const RenderOptions& o,
     png = [&](const Image& f, int index) {
       char name[32];
       std::snprintf(name, sizeof name, "frame_%05d.png", index);
-      write_png(frames_tmp / name, f);
+      try {
+        write_png(frames_tmp / name, f);
+      } catch (const InputError& e) {
+        // The user knows the folder by the name it will have, not by its temporary one.
+        std::string what = e.what();
+        const std::string tmp = frames_tmp.string();
+        if (const auto at = what.find(tmp); at != std::string::npos)
+          what.replace(at, tmp.size(), frames_dir.string());
+        throw InputError("--frames: " + what);
+      }
     };
   }
   FrameWriters writers(o.width, o.height, encode, png);

@@ -63,3 +63,16 @@ json_get() {
 check() {
   $PY -c "import sys; sys.exit(0 if ($1) else 1)" || fail "$2"
 }
+
+# digest RUN_DIR: the parts of a run that an interrupted and resumed run must reproduce, in
+# RUN_DIR.stats (stats.csv without wall_s, column 14) and RUN_DIR.state (the population and
+# the hall of fame).
+digest() {
+  cut -d, -f1-13,15- "$1/stats.csv" >"$1.stats"
+  $PY - "$1" <<'PY' >"$1.state"
+import json, sys
+cp = json.load(open(sys.argv[1] + "/checkpoint.json"))
+print(json.dumps(cp["population"], sort_keys=True))
+print(json.dumps(json.load(open(sys.argv[1] + "/hall_of_fame.json")), sort_keys=True))
+PY
+}

@@ -10,16 +10,6 @@ done
 head -1 ref/stats.csv | grep -q '^generation,evaluations,best_fitness,mean_fitness,best_flight_time_s,mean_flight_time_s,mean_speed_ratio,mean_equilibrium,mean_moment,mean_torque,morph_errors,clapping,early_terminated,wall_s' \
   || fail "stats.csv header: $(head -1 ref/stats.csv)"
 
-# The parts that must agree: stats without wall_s (column 14), the hall of fame, the population.
-digest() {
-  cut -d, -f1-13,15- "$1/stats.csv" >"$1.stats"
-  $PY - "$1" <<'PY' >"$1.state"
-import json, sys
-cp = json.load(open(sys.argv[1] + "/checkpoint.json"))
-print(json.dumps(cp["population"], sort_keys=True))
-print(json.dumps(json.load(open(sys.argv[1] + "/hall_of_fame.json")), sort_keys=True))
-PY
-}
 digest ref
 
 for attempt in 1 2 3; do
