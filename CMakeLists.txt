@@ -11,8 +11,34 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 # Determinism: no fused multiply-add contraction, no host-specific instructions.
 add_compile_options(-ffp-contract=off)
-# -Wno-restrict: GCC 12 reports a false positive for "literal" + std::string (GCC bug 105651).
-set(FLYER_WARNINGS -Wall -Wextra -Wmissing-declarations -Wno-restrict)
+set(FLYER_WARNINGS -Wall -Wextra -Wmissing-declarations)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 reports a false positive for "literal" + std::string (GCC bug 105651).
+  list(APPEND FLYER_WARNINGS -Wno-restrict)
+endif()
+
+# Sanitizer builds (tools/test.sh --sanitize address,undefined | thread): every target of ours
+# instrumented; a UBSan report aborts, so it fails the test that caused it.
+set(FLYER_SANITIZE "" CACHE STRING "Sanitizers for every target: address,undefined or thread")
+if(FLYER_SANITIZE)
+  # -O1 and line tables only: the usual sanitizer build, half the compile time of -O2 -g.
+  add_compile_options(-fsanitize=${FLYER_SANITIZE} -fno-omit-frame-pointer -O1
+                      $<IF:$<CXX_COMPILER_ID:Clang>,-gline-tables-only,-g1>)
+  add_link_options(-fsanitize=${FLYER_SANITIZE})
+  if(FLYER_SANITIZE MATCHES "undefined")
+    add_compile_options(-fno-sanitize-recover=undefined)
+  endif()
+endif()
+# The libFuzzer targets (fuzz/, tools/fuzz.sh) need clang: the libraries get the coverage
+# instrumentation, the fuzz targets libFuzzer's main.
+option(FLYER_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+if(FLYER_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "FLYER_FUZZ needs clang (CXX=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+option(FLYER_BENCH "Build the benchmarks" ON)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
@@ -40,4 +66,9 @@ if(FLYER_WITH_MPI)
 endif()
 add_subdirectory(apps/flyer)
 add_subdirectory(tests)
-add_subdirectory(bench)
+if(FLYER_BENCH)
+  add_subdirectory(bench)
+endif()
+if(FLYER_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -27,7 +27,17 @@ target_compile_definitions(flyer_tests PRIVATE
   FLYER_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
   FLYER_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 include(GoogleTest)
-gtest_discover_tests(flyer_tests DISCOVERY_TIMEOUT 60)
+# Labels: unit (GoogleTest), slow (the GoogleTest tests over about 5 s in a Release build,
+# which CI's sanitizer pass skips: ctest -L unit), cli (end-to-end), style.
+set(FLYER_SLOW_TESTS
+  "Evolution.SameSeedSameRunWithOneTwoAndFourThreads:Evolution.AShortRealRunImproves:\
+Evolution.TheBestNeverDecreasesWithDistinctNeighbourPicks:\
+Evolution.GenerationDrawsHalfThePopulationAsChildren:Checkpoint.*:EvolutionRun.*:\
+BestCreatures.FittestFirstAndDistinctDesigns:Shipped/*")
+gtest_discover_tests(flyer_tests TEST_FILTER "-${FLYER_SLOW_TESTS}" PROPERTIES LABELS unit
+                     DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(flyer_tests TEST_FILTER "${FLYER_SLOW_TESTS}" PROPERTIES LABELS slow
+                     DISCOVERY_TIMEOUT 60)
 
 # End-to-end tests of the flyer program on real inputs.
 file(GLOB FLYER_CLI_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.sh)
@@ -35,7 +45,7 @@ foreach(script ${FLYER_CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME cli.${name}
            COMMAND bash ${script} $<TARGET_FILE:flyer> ${PROJECT_SOURCE_DIR})
-  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 600)
+  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 600 LABELS cli)
 endforeach()
 
 # Our sources follow the checked-in .clang-format (tools/bootstrap.sh installs clang-format).
@@ -45,8 +55,27 @@ if(CLANG_FORMAT)
        ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/src/*.h
        ${PROJECT_SOURCE_DIR}/apps/*.cpp ${PROJECT_SOURCE_DIR}/apps/*.h
        ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.h
-       ${PROJECT_SOURCE_DIR}/bench/*.cpp ${PROJECT_SOURCE_DIR}/bench/*.h)
+       ${PROJECT_SOURCE_DIR}/bench/*.cpp ${PROJECT_SOURCE_DIR}/bench/*.h
+       ${PROJECT_SOURCE_DIR}/fuzz/*.cpp ${PROJECT_SOURCE_DIR}/fuzz/*.h)
   add_test(NAME SourcesAreClangFormatted
            COMMAND ${CLANG_FORMAT} --dry-run --Werror ${FLYER_SOURCES}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(SourcesAreClangFormatted PROPERTIES LABELS style)
 endif()
+
+# Soak and faults (tests/soak/, docs/RELIABILITY.md): the short forms run here, the long ones
+# through tests/soak/run.sh --long.
+add_executable(soak_random_genomes soak/random_genomes.cpp)
+target_link_libraries(soak_random_genomes PRIVATE flyer_evolve)
+target_compile_options(soak_random_genomes PRIVATE ${FLYER_WARNINGS})
+add_test(NAME soak.random_genomes COMMAND soak_random_genomes 20 1)
+foreach(entry kill_resume:5 batch_kill:2 faults:0)
+  string(REPLACE ":" ";" parts ${entry})
+  list(GET parts 0 script)
+  list(GET parts 1 count)
+  add_test(NAME soak.${script}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/soak/${script}.sh $<TARGET_FILE:flyer>
+                   ${PROJECT_SOURCE_DIR} ${count})
+endforeach()
+set_tests_properties(soak.random_genomes soak.kill_resume soak.batch_kill soak.faults
+                     PROPERTIES LABELS soak TIMEOUT 900)

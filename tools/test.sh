@@ -1,17 +1,78 @@
 #!/usr/bin/env bash
+# tools/test.sh [--sanitize LIST [--fast]] [CTEST ARGS...]
+#
 # Installs what is missing, builds flyer and runs every test through CTest, then the demo on
 # its small default, checking that its outputs exist.
+#
+# --sanitize address,undefined | thread: instead, a build of its own (build-sanitize-LIST,
+# clang, -O1, the fuzz targets too) with those sanitizers on every target of ours,
+# and the whole CTest suite run there. --fast builds only the unit tests and the fuzz targets
+# and runs the fast unit tests (ctest -L unit): CI's pass, before tools/fuzz.sh 30.
+# A sanitizer report fails the test that caused it; tools/sanitizers/ has the commented
+# suppressions for what is not ours.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
+sanitize=""
+fast=0
+if [ "${1:-}" = "--sanitize" ]; then
+  [ $# -ge 2 ] || { echo "tools/test.sh: --sanitize needs a list: address,undefined or thread" >&2; exit 2; }
+  sanitize="$2"
+  shift 2
+  if [ "${1:-}" = "--fast" ]; then
+    fast=1
+    shift
+  fi
+  case "$sanitize" in
+    address | undefined | address,undefined | undefined,address | thread) ;;
+    *) echo "tools/test.sh: --sanitize: \"$sanitize\" is not address,undefined or thread" >&2; exit 2 ;;
+  esac
+fi
+jobs="$(nproc)"
+stage() { echo "== tools/test.sh: $*"; }
+
+if [ -n "$sanitize" ]; then
+  stage "installing what is missing (Debian packages, with clang)"
+  tools/bootstrap.sh sanitize
+  build="${FLYER_BUILD_DIR:-build-sanitize-${sanitize//,/-}}"
+  stage "configuring $build (clang, -fsanitize=$sanitize)"
+  fuzz=ON
+  [ "$sanitize" = thread ] && fuzz=OFF  # libFuzzer goes with ASan/UBSan
+  CXX="$(command -v clang++ || command -v clang++-14)" cmake -S . -B "$build" \
+    -DCMAKE_BUILD_TYPE=None -DFLYER_SANITIZE="$sanitize" -DFLYER_FUZZ=$fuzz \
+    -DFLYER_BENCH=OFF >/dev/null
+  targets=()
+  if [ "$fast" = 1 ]; then  # the unit tests and the fuzz targets only: CI's pass
+    targets=(--target flyer_tests)
+    [ "$fuzz" = ON ] && targets+=($(sed -n 's/^  \([a-z_]*\):.*/fuzz_\1/p' fuzz/CMakeLists.txt))
+  fi
+  stage "building $build on $jobs cores ${targets[*]}"
+  cmake --build "$build" -j "$jobs" "${targets[@]}"
+  supp="$root/tools/sanitizers"
+  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
+  export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$supp/ubsan.supp"
+  export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp"
+  stage "running the tests under -fsanitize=$sanitize"
+  if [ "$fast" = 1 ]; then
+    ctest --test-dir "$build" --output-on-failure -j "$jobs" -L unit "$@"
+  else
+    ctest --test-dir "$build" --output-on-failure -j "$jobs" "$@"
+  fi
+  exit 0
+fi
+
+stage "installing what is missing (Debian packages)"
 tools/bootstrap.sh
 build="${FLYER_BUILD_DIR:-build}"
-jobs="$(nproc)"
+stage "configuring $build (Release)"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+stage "building $build on $jobs cores"
 cmake --build "$build" -j "$jobs"
+stage "running every test"
 ctest --test-dir "$build" --output-on-failure -j "$jobs" "$@"
 
-echo "== tools/demo.sh"
+stage "running tools/demo.sh (log: $build/demo.log)"
 FLYER_BUILD_DIR="$build" tools/demo.sh >"$build/demo.log" 2>&1 || { cat "$build/demo.log"; exit 1; }
 for f in medium-flapper.rec medium-flapper.csv run/stats.csv run/checkpoint.json best1.json \
          best.mp4 best.png best_strip.png table.md table.csv; do

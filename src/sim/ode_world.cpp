@@ -120,9 +120,18 @@ OdeWorld::OdeWorld(const CreatureModel& model, const SimOptions& options, const 
 }
 
 OdeWorld::~OdeWorld() {
-  // A world whose step failed is left allocated: ODE's destructors assert on the half-finished
-  // step (its job list), and a failed assertion would end the process. The leak is one world.
-  if (broken_) return;
+  // A world whose step failed is destroyed, bodies and joints with it (ASan finds no error in
+  // doing so), but its threading implementation stays: ODE's destructor asserts on the job
+  // list the failed step left (m_job_list == NULL), and an assertion in a destructor ends the
+  // process. That and the step's memory arena, about 200 KB per failure, are the leak that
+  // tools/sanitizers/lsan.supp names.
+  if (broken_) {
+    try {
+      dWorldDestroy(world_);
+    } catch (const OdeFailure&) {
+    }
+    return;
+  }
   if (world_ != nullptr) dWorldDestroy(world_);
   if (threading_ != nullptr) dThreadingFreeImplementation(threading_);
 }
