@@ -53,10 +53,11 @@ done
 printf '%-16s %12s %10s %8s %8s\n' target executions exec/s corpus crashes
 failed=0
 for t in "${targets[@]}"; do
-  # The last status line of fork mode: "#N: cov: C ft: F corp: K exec/s: E oom/timeout/crash: A/B/X time: Ts"
+  # The last status line of fork mode: "#N: cov: C ft: F corp: K exec/s E oom/timeout/crash:
+  # A/B/X time: Ts job: J"
   line="$(grep -E '^#[0-9]+: cov:' "$out/$t.log" | tail -n 1 || true)"
   execs="$(sed -E 's/^#([0-9]+):.*/\1/' <<<"$line")"
-  rate="$(sed -E 's/.*exec\/s: ([0-9]+).*/\1/' <<<"$line")"
+  rate="$(sed -E 's/.*exec\/s:? ([0-9]+).*/\1/' <<<"$line")"
   corp="$(sed -E 's/.*corp: ([0-9]+).*/\1/' <<<"$line")"
   crashes="$(ls "fuzz-crashes/$t" | grep -c '^crash-\|^leak-' || true)"
   [ -n "$line" ] || { execs="?"; rate="?"; corp="?"; }

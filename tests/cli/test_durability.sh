@@ -4,12 +4,17 @@
 # one (an MP4) and a run's checkpoint; paths with a comma and a space.
 source "$(dirname "$0")/lib.sh"
 command -v strace >/dev/null || fail "strace is missing (tools/bootstrap.sh installs it)"
+if ! strace -f -qq -o /dev/null true 2>/dev/null; then
+  echo "test_durability: SKIPPED (strace cannot trace here: ptrace is not permitted)"
+  exit 0
+fi
 export LP_NUM_THREADS=2
 FLAPPER="$CREATURES/medium/flapper.json"
 mkdir -p "out, here"
 
 traced() {  # traced CMD...: runs CMD under strace into trace.txt, expecting exit 0
-  strace -f -qq -e trace=openat,fsync,rename,renameat,renameat2 -o trace.txt "$@" >out.txt 2>err.txt \
+  # (LeakSanitizer cannot run under ptrace: off for these runs of a sanitizer build.)
+  ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0" strace -f -qq -e trace=openat,fsync,rename,renameat,renameat2 -o trace.txt "$@" >out.txt 2>err.txt \
     || { cat err.txt; fail "failed under strace: $*"; }
 }
 
