@@ -1,7 +1,7 @@
 // The option parsers of every subcommand: the first byte picks the command, the rest is its
 // argv split at NUL bytes, parsed with the command's own table (apps/flyer/commands.h) as
-// `flyer CMD ...` would parse it. Bad options are InputError (or cxxopts' own parse errors,
-// which main() reports the same way); --help prints and throws HelpShown.
+// `flyer CMD ...` would parse it. Bad options are InputError (cxxopts' own parse errors
+// become one too); --help prints and throws HelpShown.
 #include <cstdio>
 #include <vector>
 
@@ -40,7 +40,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const InputError& e) {
     fuzz::require(e.what()[0] != '\0', "an empty message");
   } catch (const cli::HelpShown&) {
-  } catch (const cxxopts::exceptions::exception&) {
   }
   return 0;
 }

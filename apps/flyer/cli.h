@@ -1,10 +1,6 @@
 // Shared pieces of the flyer subcommands: option parsing, creature loading, output files.
 #pragma once
 
-// Repeated options hold commas of their own (--impulse torque:1:1:0,10,0): never split values.
-// Every file of the program includes cxxopts through this header, so the setting is the same.
-#define CXXOPTS_VECTOR_DELIMITER '\0'
-#include <cxxopts.hpp>
 #include <filesystem>
 #include <string>
 #include <vector>

@@ -60,9 +60,6 @@ int main(int argc, char** argv) {
     } catch (const flyer::InputError& e) {
       print_error(name, e.what());
       return 2;
-    } catch (const cxxopts::exceptions::exception& e) {
-      print_error(name, std::string(e.what()) + " (see flyer " + name + " --help)");
-      return 2;
     } catch (const std::exception& e) {
       print_error(name, std::string("internal error: ") + e.what());
       return 1;

@@ -1,7 +1,11 @@
 #include "options.h"
 
+// Repeated options hold commas of their own (--impulse torque:1:1:0,10,0): never split values.
+// cxxopts is seen by this file alone (it is slow to compile and its errors become InputError).
+#define CXXOPTS_VECTOR_DELIMITER '\0'
 #include <cmath>
 #include <cstdio>
+#include <cxxopts.hpp>
 #include <iostream>
 #include <stdexcept>
 
@@ -52,8 +56,14 @@ cxxopts::Options make_options(const std::string& name, const std::string& usage,
   return options;
 }
 
-cxxopts::ParseResult parse_or_help(cxxopts::Options& options, int argc, char** argv) {
-  auto result = options.parse(argc, argv);
+cxxopts::ParseResult parse_or_help(cxxopts::Options& options, const std::string& command, int argc,
+                                   char** argv) {
+  cxxopts::ParseResult result;
+  try {
+    result = options.parse(argc, argv);
+  } catch (const cxxopts::exceptions::exception& e) {
+    throw InputError(std::string(e.what()) + " (see flyer " + command + " --help)");
+  }
   if (result.count("help")) {
     std::cout << options.help() << std::flush;
     throw HelpShown{};
@@ -137,7 +147,7 @@ Args OptionTable::parse(int argc, char** argv) const {
     if (it == args.opts_.end()) throw std::logic_error("alias of an unknown option --" + name);
     add(it->second, old_name, "Deprecated: use --" + name, "Deprecated");
   }
-  const cxxopts::ParseResult r = parse_or_help(options, argc, argv);
+  const cxxopts::ParseResult r = parse_or_help(options, command_, argc, argv);
   auto take = [&](const Opt& o, const std::string& as) {
     if (o.kind == Opt::Kind::kFlag) {
       args.values_[o.name] = {"1"};
