@@ -43,13 +43,15 @@ int main(int argc, char** argv) {
     so.height = o.height;
     Image img;
     // One frame first: shader compilation is not what is measured.
-    renderer.render(build_scene(r, 0, rig.update(r.com_at(0), r.com_velocity_at(0), 0.0), so), img,
-                    true);
+    const FlightSampler flight(r);
+    renderer.render(
+        build_scene(r, flight.frame(0), rig.update(r.com_at(0), r.com_velocity_at(0), 0.0), so),
+        img, true);
     const auto t0 = std::chrono::steady_clock::now();
     for (int i = 0; i < frames; ++i) {
-      const int k = frame_at(r, double(i) / o.fps);
-      const CameraPose pose = rig.update(r.com_at(k), r.com_velocity_at(k), 1.0 / o.fps);
-      renderer.render(build_scene(r, k, pose, so), img, true);
+      const FlightSample at = flight.at(movie_frame_time(o, i));
+      const CameraPose pose = rig.update(at.com, at.com_velocity, 1.0 / o.fps);
+      renderer.render(build_scene(r, at, pose, so), img, true);
     }
     render_fps =
         frames / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -15,6 +15,7 @@ add_executable(flyer_tests
   test_power_curve.cpp
   test_recording.cpp
   test_substeps.cpp
+  test_movie_time.cpp
   test_render.cpp
   test_helpers.cpp
   test_jobs.cpp

@@ -43,7 +43,7 @@ TEST(BatchIndex, HeaderIsTheDocumentedColumnList) {
   EXPECT_EQ(index_csv_header(),
             "order,id,name,species,run,fitness,mass_kg,wing_area_m2,half_span_m,"
             "wing_loading_g_cm2,aspect_ratio,frequency_hz,average_speed_m_s,v_mp_m_s,movie,still,"
-            "strip\n");
+            "strip,playback\n");
 }
 
 TEST(BatchIndex, RowsComeBackAsWrittenEvenWithCommasAndQuotesInARunPath) {
@@ -71,7 +71,7 @@ TEST(BatchIndex, ABrokenRowIsRefusedNamingTheRowAndField) {
     read_index_csv(dir / "short.csv");
     FAIL() << "a row of three fields was read";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("row 3 has 3 fields, expected 17"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("row 3 has 3 fields, expected 18"), std::string::npos)
         << e.what();
   }
   const std::size_t at = csv.find("1.75411");

@@ -4,6 +4,8 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 
@@ -85,6 +87,39 @@ Servo parse_servo(const std::string& text) {
 
 Opt quiet_option() {
   return flag_opt("quiet", "No progress lines on stderr");
+}
+
+std::vector<Opt> movie_options(bool automatic) {
+  std::vector<Opt> opts = {
+      automatic ? text_opt("playback", "auto",
+                           "Playback speed, 0.01 to 10 (0.1: ten times slower than real time), or "
+                           "auto: for each creature one that shows its wingbeat")
+                : real_opt("playback", "1", 0.01, 10,
+                           "Playback speed (0.1: ten times slower than real time); the movie "
+                           "lasts --seconds / playback"),
+      flag_opt("no-shadow", "No shadow of the creature on the ground")};
+  for (Opt& o : opts) o.group = "Movie";
+  return opts;
+}
+
+void movie_options_from(const Args& args, RenderOptions& o) {
+  o.shadow = !args.flag("no-shadow");
+  const std::string text = args.text("playback");
+  if (text == "auto") {
+    o.playback = 0.0;
+    return;
+  }
+  char* end = nullptr;
+  const double p = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !(p >= 0.01 && p <= 10.0)) {
+    throw InputError("--playback: \"" + text + "\" is not auto or a number from 0.01 to 10");
+  }
+  o.playback = p;
+}
+
+void warn_about_wingbeat(const char* command, const FlightRecording& r, const RenderOptions& o) {
+  const std::string w = wingbeat_warning(r, o);
+  if (!w.empty()) std::fprintf(stderr, "flyer %s: warning: %s\n", command, w.c_str());
 }
 
 int parse_substeps(const std::string& text) {

@@ -9,6 +9,7 @@
 #include "model/sim_options.h"
 #include "options.h"
 #include "recording/recording.h"
+#include "render/render_job.h"
 
 namespace flyer::cli {
 
@@ -45,6 +46,15 @@ SimOptions sim_options_from(const Args& args);
 
 /// --quiet: no progress lines on stderr (the long commands print one per item).
 Opt quiet_option();
+
+/// The movie options render, disturb and batch-render share: --playback (0.01 to 10, flight
+/// seconds per movie second; with `automatic` also "auto", the default: one per creature that
+/// shows its wingbeat) and --no-shadow.
+std::vector<Opt> movie_options(bool automatic);
+/// Sets playback and shadow of `o` from them; playback 0 for auto.
+void movie_options_from(const Args& args, RenderOptions& o);
+/// Prints the warning (stderr) when the movie of `r` would alias the wingbeat.
+void warn_about_wingbeat(const char* command, const FlightRecording& r, const RenderOptions& o);
 
 /// --substeps (auto or 1-1000) alone: for commands that fly creatures without the other
 /// flight options.

@@ -40,13 +40,14 @@ OptionTable batch_render_options() {
             required(text_opt("out", nullptr, "Output folder"), "the output folder"),
             int_opt("threads", nullptr, 1, 256,
                     "Creatures rendered at once (default: cores / 2, at least 1)"),
-            real_opt("seconds", "10", 0.1, 45, "Length of each movie (s)"),
+            real_opt("seconds", "10", 0.1, 45, "Seconds of flight in each movie"),
             int_opt("width", "1280", 16, 8192, "Width"),
             int_opt("height", "720", 16, 8192, "Height"),
             text_opt("camera", "chase", "Camera of every movie"),
             text_opt("shard", nullptr, "Render only shard K of N"),
             text_opt("merge-index", nullptr, "Merge the shard indexes in this folder"),
             substeps_option(), quiet_option()})
+      .add(movie_options(true))
       .alias("jobs", "threads");
   return table;
 }
@@ -80,6 +81,7 @@ int run_batch_render(int argc, char** argv) {
   req.render.height -= req.render.height % 2;
   req.render.seconds = r.real("seconds");
   req.render.camera = camera_mode_from_name(r.text("camera"));
+  movie_options_from(r, req.render);
   req.substeps = substeps_from(r);
   Progress progress(r.flag("quiet"));
   const BatchResult res =

@@ -46,20 +46,22 @@ OptionTable disturb_options() {
       "100,200,300 --steps 1]) --out DIR",
       "A torque impulse on the central body during steady flight, against the same flight "
       "undisturbed (SPEC section 11). DIR receives per run a folder with both recordings, "
-      "profile.csv (2000 steps after the impulse), metrics.json, an MP4 and consecutive images; "
-      "DIR/metrics.json lists every run.");
-  table.add({text_opt("pitch", nullptr, "up or down"),
-             flag_opt("roll", "A roll impulse (right wing down)"),
-             text_opt("torque", nullptr, "Torque (N m); for --roll a list, one run each"),
-             int_opt("steps", nullptr, 1, 1e6, "Steps the torque acts (default: 10 pitch, 1 roll)"),
-             flag_opt("no-gravity", "Gravity off (the article's pitch experiment)"),
-             real_opt("settle", "2", 0, 1e4, "Seconds of steady flight before the impulse"),
-             int_opt("after-steps", "2000", 10, 1e7, "Steps recorded after the impulse"),
-             flag_opt("no-render", "Skip the MP4 and the images"),
-             int_opt("width", "960", 16, 8192, "Movie width"),
-             int_opt("height", "540", 16, 8192, "Movie height"),
-             required(text_opt("out", nullptr, "Output folder"), "a folder for the results"),
-             substeps_option(), quiet_option()});
+      "profile.csv (2000 steps after the impulse), metrics.json, an MP4 and consecutive images "
+      "with the undisturbed twin drawn as a translucent ghost; DIR/metrics.json lists every run.");
+  table
+      .add({text_opt("pitch", nullptr, "up or down"),
+            flag_opt("roll", "A roll impulse (right wing down)"),
+            text_opt("torque", nullptr, "Torque (N m); for --roll a list, one run each"),
+            int_opt("steps", nullptr, 1, 1e6, "Steps the torque acts (default: 10 pitch, 1 roll)"),
+            flag_opt("no-gravity", "Gravity off (the article's pitch experiment)"),
+            real_opt("settle", "2", 0, 1e4, "Seconds of steady flight before the impulse"),
+            int_opt("after-steps", "2000", 10, 1e7, "Steps recorded after the impulse"),
+            flag_opt("no-render", "Skip the MP4 and the images"),
+            int_opt("width", "960", 16, 8192, "Movie width"),
+            int_opt("height", "540", 16, 8192, "Movie height"),
+            required(text_opt("out", nullptr, "Output folder"), "a folder for the results"),
+            substeps_option(), quiet_option()})
+      .add(movie_options(false));
   return table;
 }
 
@@ -125,6 +127,9 @@ int run_disturb(int argc, char** argv) {
       ro.width = width - width % 2;
       ro.height = height - height % 2;
       ro.camera = spec.axis == DisturbanceAxis::kRoll ? CameraMode::kChase : CameraMode::kSide;
+      movie_options_from(r, ro);
+      ro.ghost = &res.undisturbed;
+      if (done == 1) warn_about_wingbeat("disturb", res.disturbed, ro);
       render_movie(res.disturbed, ro, sub / "disturbed.mp4", {});
       FilmstripOptions fo;
       fo.start = res.metrics["impulse_step"].get<int>();
@@ -133,6 +138,7 @@ int run_disturb(int argc, char** argv) {
       fo.every = std::min(fo.every, std::max(1, spec.after_steps / 16));
       fo.count = std::min(fo.count, (res.disturbed.frame_count() - 1 - fo.start) / fo.every + 1);
       fo.camera = ro.camera;
+      fo.ghost = &res.undisturbed;
       fo.panel_width = fo.panel_height = 240;
       write_png(sub / "sequence.png", render_filmstrip(res.disturbed, fo));
     }

@@ -42,7 +42,8 @@ OptionTable render_options() {
   OptionTable table(
       "render",
       "(FLIGHT.rec | GENOME.json) [--out MOVIE.mp4] [--frames DIR] [--still OUT.png --at T] "
-      "[--width W --height H --fps F --seconds S --camera C --trails SECONDS --no-hud]",
+      "[--width W --height H --fps F --seconds S --playback X --camera C --trails SECONDS --no-hud "
+      "--no-shadow]",
       "Renders a flight offline (OSMesa): an H.264 MP4, PNG frames, or one still. From a genome "
       "it simulates first, as flyer simulate does.");
   table
@@ -52,12 +53,13 @@ OptionTable render_options() {
             real_opt("at", "0", 0, 1e5, "Time of the still (s)"),
             int_opt("fps", "30", 1, 240, "Frames per second"),
             real_opt("seconds", nullptr, 1e-6, 1e5,
-                     "Movie length (s); default: the whole recording (10 s simulated from a "
-                     "genome)"),
+                     "Seconds of flight shown; default: the whole recording (10 s simulated "
+                     "from a genome)"),
             int_opt("crf", "23", 0, 51, "H.264 quality (0-51, lower is better)"),
             text_opt("preset", "ultrafast",
                      "libx264 preset (veryfast: half the file size, two thirds of the speed)")})
       .add(picture_options())
+      .add(movie_options(false))
       .add(flight_options())
       .alias("render-threads", "threads");
   return table;
@@ -83,6 +85,7 @@ int run_render(int argc, char** argv) {
   o.mp4.crf = static_cast<int>(r.integer("crf"));
   o.mp4.preset = r.text("preset");
   if (r.given("threads")) o.threads = static_cast<int>(r.integer("threads"));
+  movie_options_from(r, o);
   const double seconds = r.given("seconds") ? r.real("seconds") : 0.0;
   for (const auto& [path, option] : {std::pair{out, "--out"}, std::pair{still, "--still"}}) {
     if (!path.empty()) require_writable_parent(path, option);
@@ -113,6 +116,7 @@ int run_render(int argc, char** argv) {
       o.height = even(o.height, "height");
     }
     const int total = movie_frames(rec, o);
+    warn_about_wingbeat("render", rec, o);
     const auto t0 = std::chrono::steady_clock::now();
     const RenderResult res = render_movie(rec, o, out, frames, [&](int done, int n) {
       const double el =
@@ -126,8 +130,9 @@ int run_render(int argc, char** argv) {
     progress.finish();
     std::printf("renderer: %s\n", res.gl_renderer.c_str());
     if (!out.empty()) {
-      std::printf("%s: %d frames, %dx%d, %d fps, %.2f s of flight\n", out.c_str(), res.frames,
-                  o.width, o.height, o.fps, double(total) / o.fps);
+      std::printf("%s: %d frames, %dx%d, %d fps, %.2f s of flight at playback %g (%.2f s)\n",
+                  out.c_str(), res.frames, o.width, o.height, o.fps,
+                  double(total) / o.fps * o.playback, o.playback, double(total) / o.fps);
     }
     if (!frames.empty()) std::printf("%s: %d PNG frames\n", frames.c_str(), res.frames);
     std::printf("rendered in %.2f s (%.1f frames/s)\n", res.wall_s, res.frames / res.wall_s);

@@ -72,6 +72,12 @@ void render_item(const Item& it, const BatchRequest& req, const std::string& gen
   const CreatureRow m = measure_creature(it.genome, it.species, it.name, 45.0, &rec, req.substeps);
   RenderOptions o = req.render;
   o.seconds = std::min(req.render.seconds, rec.time.back());
+  // Playback 0 asks for one per creature: slow enough to show its wingbeat.
+  if (o.playback == 0.0) {
+    o.playback =
+        playback_for_wingbeat(rec.cycle_period_s > 0 ? 1.0 / rec.cycle_period_s : 0.0, o.fps);
+  }
+  row.playback = o.playback;
   render_movie(rec, o, out / row.movie, {});
   RenderOptions so = o;
   so.aa = AntiAliasing::kMsaa;
@@ -108,7 +114,8 @@ Json measured_json(const IndexRow& r) {
           {"aspect_ratio", r.aspect_ratio},
           {"frequency_hz", r.frequency_hz},
           {"average_speed_m_s", r.average_speed_m_s},
-          {"v_mp_m_s", r.v_mp_m_s}};
+          {"v_mp_m_s", r.v_mp_m_s},
+          {"playback", r.playback}};
 }
 
 void measured_from_json(const Json& j, IndexRow& r) {
@@ -120,6 +127,7 @@ void measured_from_json(const Json& j, IndexRow& r) {
   r.frequency_hz = j.at("frequency_hz").get<double>();
   r.average_speed_m_s = j.at("average_speed_m_s").get<double>();
   r.v_mp_m_s = j.at("v_mp_m_s").get<double>();
+  r.playback = j.at("playback").get<double>();
 }
 
 void write_index(const std::filesystem::path& dir, const std::vector<IndexRow>& rows) {
@@ -152,9 +160,11 @@ BatchResult batch_render(const BatchRequest& req, const BatchProgress& progress)
   const RenderOptions& ro = req.render;
   char settings[256];
   // The flight's physics is part of the stamp: other sub-steps re-render.
-  std::snprintf(settings, sizeof settings, "%dx%d %s %.6g s, substeps %s, flyer %s", ro.width,
-                ro.height, camera_mode_name(ro.camera), ro.seconds,
-                req.substeps == 0 ? "auto" : std::to_string(req.substeps).c_str(), flyer_version());
+  std::snprintf(
+      settings, sizeof settings, "%dx%d %s %.6g s, playback %s, shadow %s, substeps %s, flyer %s",
+      ro.width, ro.height, camera_mode_name(ro.camera), ro.seconds,
+      ro.playback == 0.0 ? "auto" : format_number(ro.playback).c_str(), ro.shadow ? "on" : "off",
+      req.substeps == 0 ? "auto" : std::to_string(req.substeps).c_str(), flyer_version());
   BatchResult result;
   result.rows.resize(mine.size());
   std::atomic<std::size_t> next{0}, done{0}, skipped{0};

@@ -20,8 +20,10 @@ struct BatchRequest {
   std::filesystem::path out;
   int jobs = 1;               ///< Creatures rendered at once.
   int shard = 1, shards = 1;  ///< Render every shards-th creature from the shard-th.
-  RenderOptions render;       ///< Size, camera and length of every movie.
-  int substeps = 0;           ///< Physics sub-steps of the flights (0: automatic).
+  /// Size, camera and length of every movie; playback 0 picks one per creature
+  /// (playback_for_wingbeat).
+  RenderOptions render;
+  int substeps = 0;  ///< Physics sub-steps of the flights (0: automatic).
 };
 
 struct BatchResult {

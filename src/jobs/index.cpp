@@ -116,15 +116,17 @@ std::vector<IndexRow> parse_index_csv(const std::string& text, const std::string
 std::string index_markdown(const std::vector<IndexRow>& rows) {
   std::string md =
       "| name | species | run | fitness | mass (kg) | wing area (m²) | half span (m) | wing "
-      "loading (g/cm²) | AR | frequency (Hz) | average speed (m/s) | V_mp (m/s) | files |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      "loading (g/cm²) | AR | frequency (Hz) | average speed (m/s) | V_mp (m/s) | playback | files "
+      "|\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const IndexRow& c : rows) {
     md += "| " + c.name + " | " + c.species + " | " + c.run + " | " + cell(c.fitness, "%.4f") +
           " | " + cell(c.mass_kg, "%.3f") + " | " + cell(c.wing_area_m2, "%.4f") + " | " +
           cell(c.half_span_m, "%.3f") + " | " + cell(c.wing_loading_g_cm2, "%.3f") + " | " +
           cell(c.aspect_ratio, "%.2f") + " | " + cell(c.frequency_hz, "%.2f") + " | " +
-          cell(c.average_speed_m_s, "%.2f") + " | " + cell(c.v_mp_m_s, "%.2f") + " | [movie](" +
-          c.movie + "), [still](" + c.still + "), [strip](" + c.strip + ") |\n";
+          cell(c.average_speed_m_s, "%.2f") + " | " + cell(c.v_mp_m_s, "%.2f") + " | " +
+          cell(c.playback, "%g") + "x | [movie](" + c.movie + "), [still](" + c.still +
+          "), [strip](" + c.strip + ") |\n";
   }
   return md;
 }

@@ -27,10 +27,11 @@ namespace flyer {
   X(double, v_mp_m_s, "%.9g")           \
   X(std::string, movie, "")             \
   X(std::string, still, "")             \
-  X(std::string, strip, "")
+  X(std::string, strip, "")             \
+  X(double, playback, "%.9g")
 
 /// One rendered creature: `order` in the whole batch (across shards), its files relative to
-/// the index, and its Table 2 values.
+/// the index, its Table 2 values and the playback speed of its movie.
 struct IndexRow {
 #define FLYER_INDEX_FIELD(type, field, format) type field{};
   FLYER_INDEX_COLUMNS(FLYER_INDEX_FIELD)

@@ -1,6 +1,7 @@
 # flyer_recording: flight recordings, their files and CSV, and flight summaries: what the
 # renderer and the experiments read. No ODE, no GL, no libav.
 add_library(flyer_recording STATIC
+  flight_sample.cpp
   flight_summary.cpp
   recording_csv.cpp
   recording_io.cpp

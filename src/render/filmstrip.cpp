@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 
 #include "core/error.h"
 #include "render/font.h"
@@ -58,11 +59,16 @@ Image render_filmstrip(const FlightRecording& r, const FilmstripOptions& o,
   so.width = o.panel_width;
   so.height = o.panel_height;
   Image panel;
+  const FlightSampler flight(r);
+  std::unique_ptr<FlightSampler> ghost;
+  if (o.ghost != nullptr && o.ghost->frame_count() > 0)
+    ghost = std::make_unique<FlightSampler>(*o.ghost);
   for (int i = 0; i < o.count; ++i) {
     const int k = o.start + i * o.every;
     CameraRig rig(o.camera, r.morphometrics.half_span_m, r.com_at(0));
     const CameraPose pose = rig.update(r.com_at(k), r.com_velocity_at(k), 0.0);
-    Scene s = build_scene(r, k, pose, so);
+    Scene s = build_scene(r, flight.frame(k), pose, so);
+    if (ghost) add_ghost(s, *o.ghost, ghost->at(r.time[k]));
     s.lines.push_back(path);
     s.lines.push_back(com_path);
     if (o.labels) {
@@ -131,7 +137,7 @@ Image render_lineup(const std::vector<FlightRecording>& creatures, const LineupO
     }
     c.com[1] += y;
     c.com[2] += lift;
-    add_creature(s, c, 0, so);
+    add_creature(s, c, FlightSampler(c).frame(0), so);
     // Two label lines under the creature, centred on its projected position.
     const Eigen::Vector4f p =
         vp * Eigen::Vector4f(float(c.com[0]), float(c.com[1]), float(c.com[2] - 0.8 * span), 1.0f);

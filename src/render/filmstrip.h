@@ -20,6 +20,9 @@ struct FilmstripOptions {
   CameraMode camera = CameraMode::kSide;
   AntiAliasing aa = AntiAliasing::kMsaa;
   bool labels = true;  ///< "t = ... s" in each panel.
+  /// Drawn as a translucent ghost in each panel at the same time (the undisturbed twin); not
+  /// owned.
+  const FlightRecording* ghost = nullptr;
   int threads = 0;
 };
 

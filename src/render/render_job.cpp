@@ -20,6 +20,9 @@ namespace flyer {
 int movie_frames(const FlightRecording& r, const RenderOptions& o) {
   if (r.frame_count() == 0)
     throw InputError("the recording has no frames (a creature that never flew)");
+  if (!(o.playback >= 0.01 && o.playback <= 10.0)) {
+    throw InputError("--playback: " + format_number(o.playback) + " is not between 0.01 and 10");
+  }
   const double duration = r.time.back();
   const double seconds = o.seconds > 0.0 ? o.seconds : duration;
   if (seconds > duration + 1e-9) {
@@ -28,7 +31,38 @@ int movie_frames(const FlightRecording& r, const RenderOptions& o) {
                   seconds, duration);
     throw InputError(buf);
   }
-  return std::max(1, static_cast<int>(std::lround(seconds * o.fps)));
+  return std::max(1, static_cast<int>(std::lround(seconds / o.playback * o.fps)));
+}
+
+double movie_frame_time(const RenderOptions& o, int frame) {
+  return frame * o.playback / o.fps;
+}
+
+double aliasing_limit_hz(int fps) {
+  return 0.25 * fps;
+}
+
+double playback_for_wingbeat(double frequency_hz, int fps) {
+  if (!(frequency_hz > 0.0)) return 1.0;
+  const double wanted = fps / (12.0 * frequency_hz);
+  for (double decade = 1.0; decade >= 1e-3; decade /= 10.0) {
+    for (double step : {5.0, 2.0, 1.0}) {
+      const double p = step * decade;
+      if (p <= 1.0 && p <= wanted + 1e-12) return p;
+    }
+  }
+  return 0.001;
+}
+
+std::string wingbeat_warning(const FlightRecording& r, const RenderOptions& o) {
+  if (!(r.cycle_period_s > 0.0)) return "";
+  const double f = 1.0 / r.cycle_period_s;
+  if (f * o.playback <= aliasing_limit_hz(o.fps)) return "";
+  char text[200];
+  std::snprintf(
+      text, sizeof text, "%s beats at %.3g Hz: use --playback %g or lower to see the wingbeat",
+      r.name.empty() ? "the creature" : r.name.c_str(), f, playback_for_wingbeat(f, o.fps));
+  return text;
 }
 
 namespace {
@@ -37,20 +71,41 @@ SceneOptions scene_options(const RenderOptions& o) {
   SceneOptions s;
   s.trail_seconds = o.trail_seconds;
   s.hud = o.hud;
+  s.shadow = o.shadow;
+  s.playback = o.playback;
   s.width = o.width;
   s.height = o.height;
   return s;
 }
 
+// The scene of one movie frame: the flight sampled at its time, and the ghost beside it.
+Scene frame_scene(const FlightSampler& flight, const FlightSampler* ghost, double t,
+                  const CameraPose& pose, const SceneOptions& so) {
+  Scene s = build_scene(flight.recording(), flight.at(t), pose, so);
+  if (ghost != nullptr) add_ghost(s, ghost->recording(), ghost->at(t));
+  return s;
+}
+
+// The camera rig follows the flight in flight time, so slow motion shows the same path.
+CameraPose follow(CameraRig& rig, const FlightSample& at, const RenderOptions& o, int frame) {
+  return rig.update(at.com, at.com_velocity, frame == 0 ? 0.0 : o.playback / o.fps);
+}
+
+std::unique_ptr<FlightSampler> ghost_sampler(const FlightRecording& r, const RenderOptions& o) {
+  if (o.ghost == nullptr) return nullptr;
+  if (o.ghost->frame_count() == 0 || std::abs(o.ghost->time_step_s - r.time_step_s) > 1e-12) {
+    throw InputError("the ghost flight has another time step than the flight");
+  }
+  return std::make_unique<FlightSampler>(*o.ghost);
+}
+
 }  // namespace
 
-CameraPose camera_at(const FlightRecording& r, const RenderOptions& o, int frame) {
+CameraPose camera_at(const FlightSampler& flight, const RenderOptions& o, int frame) {
+  const FlightRecording& r = flight.recording();
   CameraRig rig(o.camera, r.morphometrics.half_span_m, r.com_at(0));
   CameraPose pose;
-  for (int i = 0; i <= frame; ++i) {
-    const int k = frame_at(r, static_cast<double>(i) / o.fps);
-    pose = rig.update(r.com_at(k), r.com_velocity_at(k), i == 0 ? 0.0 : 1.0 / o.fps);
-  }
+  for (int i = 0; i <= frame; ++i) pose = follow(rig, flight.at(movie_frame_time(o, i)), o, i);
   return pose;
 }
 
@@ -66,10 +121,12 @@ Image render_still(const FlightRecording& r, const RenderOptions& o, double t,
   GlContext context(o.width, o.height, o.threads);
   if (gl_renderer != nullptr) *gl_renderer = context.renderer();
   Renderer renderer(o.width, o.height, o.aa, default_font_path());
-  const int movie_frame = static_cast<int>(std::lround(t * o.fps));
-  const CameraPose pose = camera_at(r, o, movie_frame);
+  const FlightSampler flight(r);
+  const auto ghost = ghost_sampler(r, o);
+  const int movie_frame = static_cast<int>(std::lround(t / o.playback * o.fps));
+  const CameraPose pose = camera_at(flight, o, movie_frame);
   Image img;
-  renderer.render(build_scene(r, frame_at(r, t), pose, scene_options(o)), img);
+  renderer.render(frame_scene(flight, ghost.get(), t, pose, scene_options(o)), img);
   return img;
 }
 
@@ -142,14 +199,15 @@ RenderResult render_movie(const FlightRecording& r, const RenderOptions& o,
   FrameWriters writers(o.width, o.height, encode, png);
   // Without PNG frames the converter takes GL's bottom-up rows as they are.
   const bool bottom_up = frames_tmp.empty();
+  const FlightSampler flight(r);
+  const auto ghost = ghost_sampler(r, o);
   CameraRig rig(o.camera, r.morphometrics.half_span_m, r.com_at(0));
   const SceneOptions so = scene_options(o);
   for (int i = 0; i < total && !writers.failed(); ++i) {
-    const int k = frame_at(r, static_cast<double>(i) / o.fps);
-    const CameraPose pose =
-        rig.update(r.com_at(k), r.com_velocity_at(k), i == 0 ? 0.0 : 1.0 / o.fps);
+    const double t = movie_frame_time(o, i);
+    const CameraPose pose = follow(rig, flight.at(t), o, i);
     std::shared_ptr<Image> img = pool.acquire();
-    renderer.render(build_scene(r, k, pose, so), *img, bottom_up);
+    renderer.render(frame_scene(flight, ghost.get(), t, pose, so), *img, bottom_up);
     writers.push(img);
     result.frames = i + 1;
     if (progress) progress(i + 1, total);

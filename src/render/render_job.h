@@ -6,6 +6,7 @@
 #include <functional>
 #include <string>
 
+#include "recording/flight_sample.h"
 #include "recording/recording.h"
 #include "render/camera.h"
 #include "render/renderer.h"
@@ -18,7 +19,14 @@ struct RenderOptions {
   int width = 1280;
   int height = 720;
   int fps = 30;
-  double seconds = 0.0;  ///< Length of the movie (s); 0: the whole recording.
+  double seconds = 0.0;  ///< Length of flight shown (s); 0: the whole recording.
+  /// Playback speed: flight seconds per movie second (0.1: ten times slower than real time).
+  /// The movie lasts seconds / playback; each frame shows the flight at its exact time.
+  double playback = 1.0;
+  bool shadow = true;  ///< The creature's shadow on the ground.
+  /// Drawn as a translucent ghost in every frame (the undisturbed twin of a disturbed flight);
+  /// not owned. It must have the flight's time step.
+  const FlightRecording* ghost = nullptr;
   CameraMode camera = CameraMode::kChase;
   double trail_seconds = 1.5;
   bool hud = true;
@@ -37,8 +45,8 @@ struct RenderResult {
 /// Called after each frame with (done, total).
 using RenderProgress = std::function<void(int, int)>;
 
-/// The movie's frame count: seconds x fps (the whole recording when seconds is 0). Throws
-/// InputError when the recording is shorter than asked or empty.
+/// The movie's frame count: seconds / playback x fps (the whole recording when seconds is 0).
+/// Throws InputError when the recording is shorter than asked or empty.
 int movie_frames(const FlightRecording& r, const RenderOptions& o);
 
 /// Renders the movie to `mp4` (if not empty) and/or PNG frames frame_00000.png ... into
@@ -48,11 +56,24 @@ RenderResult render_movie(const FlightRecording& r, const RenderOptions& o,
                           const std::filesystem::path& mp4, const std::filesystem::path& frames_dir,
                           const RenderProgress& progress = nullptr);
 
-/// The frame at time `t` (s) exactly as the movie would show it.
+/// The frame at flight time `t` (s) exactly as the movie would show it.
 Image render_still(const FlightRecording& r, const RenderOptions& o, double t,
                    std::string* gl_renderer = nullptr);
 
+/// Flight time (s) shown by movie frame `frame`.
+double movie_frame_time(const RenderOptions& o, int frame);
+
 /// The camera of every movie frame up to `frame` (the rig is smoothed frame by frame).
-CameraPose camera_at(const FlightRecording& r, const RenderOptions& o, int frame);
+CameraPose camera_at(const FlightSampler& flight, const RenderOptions& o, int frame);
+
+/// The wingbeat frequency (Hz) × playback above which a movie at `fps` aliases the wingbeat:
+/// a quarter of the frame rate (fewer than four frames a beat).
+double aliasing_limit_hz(int fps);
+/// The playback speed, on a 1-2-5 scale and at most 1, that shows at least twelve frames of each
+/// wingbeat of a creature beating at `frequency_hz` in a movie at `fps`.
+double playback_for_wingbeat(double frequency_hz, int fps);
+/// A warning when the movie would alias the wingbeat ("S1 beats at 20 Hz: use --playback 0.1
+/// or lower to see the wingbeat"), else empty. Gliders (no cycle) never warn.
+std::string wingbeat_warning(const FlightRecording& r, const RenderOptions& o);
 
 }  // namespace flyer

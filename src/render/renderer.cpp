@@ -58,7 +58,7 @@ std::vector<float> capsule_template() {
 }  // namespace
 
 struct Renderer::Gl {
-  GLuint sky, ground, shadow, capsule, triangle, line, text, fxaa, copy;
+  GLuint sky, ground, capsule, triangle, line, text, fxaa, copy;
   GLuint empty_vao, quad_vao, quad_vbo;
   GLuint capsule_vao, capsule_vbo, instance_vbo;
   GLsizei capsule_vertices = 0;
@@ -107,7 +107,6 @@ Renderer::Renderer(int width, int height, AntiAliasing aa, const std::string& fo
   using namespace shaders;
   g.sky = gl::make_program("sky", kSkyVertex, kSkyFragment);
   g.ground = gl::make_program("ground", kGroundVertex, kGroundFragment);
-  g.shadow = gl::make_program("shadow", kShadowVertex, kShadowFragment);
   g.capsule = gl::make_program("capsule", kCapsuleVertex, kLitFragment);
   g.triangle = gl::make_program("membrane", kTriangleVertex, kLitFragment);
   g.line = gl::make_program("line", kLineVertex, kLineFragment);
@@ -116,7 +115,7 @@ Renderer::Renderer(int width, int height, AntiAliasing aa, const std::string& fo
   g.copy = gl::make_program("copy", kFullscreenVertex, kCopyFragment);
 
   glGenVertexArrays(1, &g.empty_vao);
-  // A unit quad (two triangles over [-1, 1]^2) for the ground and the shadows.
+  // A unit quad (two triangles over [-1, 1]^2) for the ground.
   const float quad[] = {-1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1};
   glGenVertexArrays(1, &g.quad_vao);
   glBindVertexArray(g.quad_vao);
@@ -182,15 +181,17 @@ Renderer::Renderer(int width, int height, AntiAliasing aa, const std::string& fo
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
                               g.scene_color_rb);
     glBindRenderbuffer(GL_RENDERBUFFER, g.scene_depth);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, kMsaaSamples, GL_DEPTH_COMPONENT24, width,
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, kMsaaSamples, GL_DEPTH24_STENCIL8, width,
                                      height);
   } else {
     g.scene_color = texture_rgba(width, height);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, g.scene_color, 0);
     glBindRenderbuffer(GL_RENDERBUFFER, g.scene_depth);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);
   }
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, g.scene_depth);
+  // The stencil lets each shadow pixel darken once, however many parts overlap there.
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                            g.scene_depth);
   check_fbo("scene");
   if (aa_ == AntiAliasing::kMsaa) {
     glGenFramebuffers(1, &g.final_fbo);
@@ -261,63 +262,89 @@ void Renderer::draw_world(const Scene& s, const Eigen::Matrix4f& view,
 
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  // Shadows lie on the ground: drawn without depth writes, offset towards the camera.
-  glDepthMask(GL_FALSE);
-  glEnable(GL_POLYGON_OFFSET_FILL);
-  glPolygonOffset(-1.0f, -4.0f);
-  glUseProgram(g.shadow);
-  set_matrix(g.shadow, "view_proj", vp);
-  for (const SceneShadow& sh : s.shadows) {
-    glUniform3fv(loc(g.shadow, "centre"), 1, sh.centre.data());
-    glUniform1f(loc(g.shadow, "radius"), sh.radius);
-    glUniform1f(loc(g.shadow, "alpha"), sh.alpha);
-    glDrawArrays(GL_TRIANGLES, 0, 6);
+  // Capsules and membranes: the opaque capsules first, then the creature's shadow (capsules
+  // and membranes flattened onto the ground along the sun), then the ghost's translucent
+  // capsules.
+  std::vector<float> solid, ghost;
+  for (const SceneCapsule& c : s.capsules) {
+    auto& inst = c.ghost ? ghost : solid;
+    inst.insert(inst.end(), {c.a.x(), c.a.y(), c.a.z(), c.b.x(), c.b.y(), c.b.z(), c.radius,
+                             c.color[0], c.color[1], c.color[2], c.color[3]});
   }
-  glDisable(GL_POLYGON_OFFSET_FILL);
-  glDepthMask(GL_TRUE);
-
-  // Capsules, opaque.
-  if (!s.capsules.empty()) {
-    std::vector<float> inst;
-    inst.reserve(s.capsules.size() * 11);
-    for (const SceneCapsule& c : s.capsules) {
-      inst.insert(inst.end(), {c.a.x(), c.a.y(), c.a.z(), c.b.x(), c.b.y(), c.b.z(), c.radius,
-                               c.color[0], c.color[1], c.color[2], c.color[3]});
+  std::vector<float> membranes;
+  for (const SceneTriangle& t : s.triangles) {
+    Eigen::Vector3f n = (t.v[1] - t.v[0]).cross(t.v[2] - t.v[0]);
+    if (n.norm() > 0) n.normalize();
+    for (const auto& p : t.v) {
+      membranes.insert(membranes.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z(), t.color[0],
+                                         t.color[1], t.color[2], t.color[3]});
     }
+  }
+  for (GLuint program : {g.capsule, g.triangle}) {
+    glUseProgram(program);
+    set_matrix(program, "view_proj", vp);
+    glUniform3fv(loc(program, "eye"), 1, eye.data());
+    glUniform3fv(loc(program, "sun"), 1, s.sun.data());
+    glUniform1i(loc(program, "flatten"), 0);
+    glUniform1f(loc(program, "shadow_alpha"), 0.0f);
+  }
+  auto draw_capsules = [&](const std::vector<float>& inst) {
+    if (inst.empty()) return;
     glUseProgram(g.capsule);
-    set_matrix(g.capsule, "view_proj", vp);
-    glUniform3fv(loc(g.capsule, "eye"), 1, eye.data());
     glBindVertexArray(g.capsule_vao);
     glBindBuffer(GL_ARRAY_BUFFER, g.instance_vbo);
     glBufferData(GL_ARRAY_BUFFER, inst.size() * sizeof(float), inst.data(), GL_STREAM_DRAW);
     glDrawArraysInstanced(GL_TRIANGLES, 0, g.capsule_vertices,
-                          static_cast<GLsizei>(s.capsules.size()));
+                          static_cast<GLsizei>(inst.size() / 11));
+  };
+  auto draw_membranes = [&](int first, int count) {
+    if (count == 0) return;
+    glUseProgram(g.triangle);
+    glBindVertexArray(g.triangle_vao);
+    glBindBuffer(GL_ARRAY_BUFFER, g.triangle_vbo);
+    glBufferData(GL_ARRAY_BUFFER, membranes.size() * sizeof(float), membranes.data(),
+                 GL_STREAM_DRAW);
+    glDrawArrays(GL_TRIANGLES, first * 3, count * 3);
+  };
+  int solid_triangles = 0;  // the creature's membranes come before the ghost's
+  while (solid_triangles < static_cast<int>(s.triangles.size()) &&
+         !s.triangles[solid_triangles].ghost) {
+    ++solid_triangles;
   }
+  draw_capsules(solid);
+  if (s.shadow_alpha > 0.0f) {
+    glDepthMask(GL_FALSE);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(-1.0f, -4.0f);
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_EQUAL, 0, 0xff);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+    for (GLuint program : {g.capsule, g.triangle}) {
+      glUseProgram(program);
+      glUniform1i(loc(program, "flatten"), 1);
+      glUniform1f(loc(program, "shadow_alpha"), s.shadow_alpha);
+    }
+    draw_capsules(solid);
+    draw_membranes(0, solid_triangles);
+    for (GLuint program : {g.capsule, g.triangle}) {
+      glUseProgram(program);
+      glUniform1i(loc(program, "flatten"), 0);
+      glUniform1f(loc(program, "shadow_alpha"), 0.0f);
+    }
+    glDisable(GL_STENCIL_TEST);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glDepthMask(GL_TRUE);
+  }
+  glDepthMask(GL_FALSE);
+  draw_capsules(ghost);
+  glDepthMask(GL_TRUE);
 
   draw_lines(s, vp);
 
   // Membranes and tail: translucent and two-sided, after everything opaque.
-  if (!s.triangles.empty()) {
-    std::vector<float> v;
-    v.reserve(s.triangles.size() * 30);
-    for (const SceneTriangle& t : s.triangles) {
-      Eigen::Vector3f n = (t.v[1] - t.v[0]).cross(t.v[2] - t.v[0]);
-      if (n.norm() > 0) n.normalize();
-      for (const auto& p : t.v) {
-        v.insert(v.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z(), t.color[0], t.color[1],
-                           t.color[2], t.color[3]});
-      }
-    }
-    glDepthMask(GL_FALSE);
-    glUseProgram(g.triangle);
-    set_matrix(g.triangle, "view_proj", vp);
-    glUniform3fv(loc(g.triangle, "eye"), 1, eye.data());
-    glBindVertexArray(g.triangle_vao);
-    glBindBuffer(GL_ARRAY_BUFFER, g.triangle_vbo);
-    glBufferData(GL_ARRAY_BUFFER, v.size() * sizeof(float), v.data(), GL_STREAM_DRAW);
-    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(s.triangles.size() * 3));
-    glDepthMask(GL_TRUE);
-  }
+  glDepthMask(GL_FALSE);
+  draw_membranes(0, static_cast<int>(s.triangles.size()));
+  glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
 }
 
@@ -435,7 +462,7 @@ void Renderer::draw_frame(const Scene& s) {
   glBindFramebuffer(GL_FRAMEBUFFER, g.scene_fbo);
   glViewport(0, 0, width_, height_);
   glClearColor(0.8f, 0.86f, 0.92f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   draw_world(s, view, proj);
 
   // Anti-alias. MSAA resolves in a blit. The ground grid and the lines are anti-aliased in

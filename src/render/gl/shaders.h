@@ -69,28 +69,6 @@ void main() {
   color = vec4(mix(c, vec3(0.80, 0.86, 0.92), fog), 1.0);
 })";
 
-// Ground shadows: discs with a soft edge.
-inline const char* kShadowVertex = R"(#version 330 core
-layout(location = 0) in vec2 corner;
-uniform mat4 view_proj;
-uniform vec3 centre;
-uniform float radius;
-out vec2 local;
-void main() {
-  local = corner;
-  gl_Position = view_proj * vec4(centre + vec3(corner * radius, 0.0), 1.0);
-})";
-
-inline const char* kShadowFragment = R"(#version 330 core
-in vec2 local;
-uniform float alpha;
-out vec4 color;
-void main() {
-  float r = length(local);
-  if (r > 1.0) discard;
-  color = vec4(0.05, 0.07, 0.05, alpha * (1.0 - smoothstep(0.4, 1.0, r)));
-})";
-
 // Capsules: a unit capsule template (direction, which end) placed per instance.
 inline const char* kCapsuleVertex = R"(#version 330 core
 layout(location = 0) in vec3 dir;
@@ -100,6 +78,8 @@ layout(location = 3) in vec3 b;
 layout(location = 4) in float radius;
 layout(location = 5) in vec4 tint;
 uniform mat4 view_proj;
+uniform vec3 sun;
+uniform int flatten;  // 1: the shadow pass, every point projected along the sun onto z = 0
 out vec3 normal;
 out vec3 world;
 out vec4 base;
@@ -112,22 +92,26 @@ void main() {
   vec3 y = cross(z, x);
   normal = dir.x * x + dir.y * y + dir.z * z;
   world = (end > 0.5 ? b : a) + radius * normal;
+  if (flatten == 1) world = vec3(world.xy - world.z / max(sun.z, 0.05) * sun.xy, 0.0);
   base = tint;
   gl_Position = view_proj * vec4(world, 1.0);
 })";
 
-// Lit surfaces: a sun from above and ahead, sky fill, a little specular; two-sided.
+// Lit surfaces: the sun's soft diffuse term, sky fill, a little specular; two-sided (each face
+// of a membrane is lit as seen). In the shadow pass, a flat dark translucent colour.
 inline const char* kLitFragment = R"(#version 330 core
 in vec3 normal;
 in vec3 world;
 in vec4 base;
 uniform vec3 eye;
+uniform vec3 sun;
+uniform float shadow_alpha;
 out vec4 color;
 void main() {
+  if (shadow_alpha > 0.0) { color = vec4(0.04, 0.06, 0.04, shadow_alpha); return; }
   vec3 n = normalize(normal);
   vec3 v = normalize(eye - world);
   if (dot(n, v) < 0.0) n = -n;
-  vec3 sun = normalize(vec3(0.35, -0.45, 0.82));
   float diffuse = max(dot(n, sun), 0.0);
   float sky = 0.5 + 0.5 * n.z;
   float spec = pow(max(dot(reflect(-sun, n), v), 0.0), 24.0);
@@ -141,14 +125,16 @@ layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 face_normal;
 layout(location = 2) in vec4 tint;
 uniform mat4 view_proj;
+uniform vec3 sun;
+uniform int flatten;
 out vec3 normal;
 out vec3 world;
 out vec4 base;
 void main() {
   normal = face_normal;
-  world = position;
+  world = flatten == 1 ? vec3(position.xy - position.z / max(sun.z, 0.05) * sun.xy, 0.0) : position;
   base = tint;
-  gl_Position = view_proj * vec4(position, 1.0);
+  gl_Position = view_proj * vec4(world, 1.0);
 })";
 
 // Lines already expanded to ribbons in clip space; `edge` runs from -1 to 1 across the ribbon
