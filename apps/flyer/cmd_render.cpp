@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "progress.h"
 #include "render/render_job.h"
+#include "render/video/movie_writer.h"
 #include "render/video/png_writer.h"
 
 namespace flyer::cli {
@@ -44,10 +45,11 @@ OptionTable render_options() {
       "(FLIGHT.rec | GENOME.json) [--out MOVIE.mp4] [--frames DIR] [--still OUT.png --at T] "
       "[--width W --height H --fps F --seconds S --playback X --camera C --trails SECONDS --no-hud "
       "--no-shadow]",
-      "Renders a flight offline (OSMesa): an H.264 MP4, PNG frames, or one still. From a genome "
-      "it simulates first, as flyer simulate does.");
+      "Renders a flight offline (OSMesa): a movie (--out: H.264 MP4, VP9 WebM or GIF by the "
+      "extension), PNG frames, or one still, each tagged with its provenance (flyer info shows "
+      "it). From a genome it simulates first, as flyer simulate does.");
   table
-      .add({text_opt("out", nullptr, "MP4 movie to write"),
+      .add({text_opt("out", nullptr, "Movie to write: .mp4, .webm or .gif"),
             text_opt("frames", nullptr, "Folder for PNG frames frame_00000.png ..."),
             text_opt("still", nullptr, "Write one frame to this PNG"),
             real_opt("at", "0", 0, 1e5, "Time of the still (s)"),
@@ -87,6 +89,7 @@ int run_render(int argc, char** argv) {
   if (r.given("threads")) o.threads = static_cast<int>(r.integer("threads"));
   movie_options_from(r, o);
   const double seconds = r.given("seconds") ? r.real("seconds") : 0.0;
+  if (!out.empty()) movie_format(out);  // an unknown extension is refused before any work
   for (const auto& [path, option] : {std::pair{out, "--out"}, std::pair{still, "--still"}}) {
     if (!path.empty()) require_writable_parent(path, option);
   }
@@ -105,7 +108,7 @@ int run_render(int argc, char** argv) {
     so.aa = anti_aliasing_from_name(r.given("aa") ? r.text("aa") : "msaa");
     std::string renderer;
     const Image img = render_still(rec, so, r.real("at"), &renderer);
-    write_png(still, img);
+    write_png(still, img, render_provenance(rec, so));
     std::printf("renderer: %s\n%s: %dx%d still at t = %.3f s\n", renderer.c_str(), still.c_str(),
                 img.width, img.height, r.real("at"));
   }
@@ -135,6 +138,8 @@ int run_render(int argc, char** argv) {
                   double(total) / o.fps * o.playback, o.playback, double(total) / o.fps);
     }
     if (!frames.empty()) std::printf("%s: %d PNG frames\n", frames.c_str(), res.frames);
+    for (const std::string& w : res.warnings)
+      std::fprintf(stderr, "flyer render: warning: %s\n", w.c_str());
     std::printf("rendered in %.2f s (%.1f frames/s)\n", res.wall_s, res.frames / res.wall_s);
   }
   return 0;

@@ -81,7 +81,7 @@ void render_item(const Item& it, const BatchRequest& req, const std::string& gen
   render_movie(rec, o, out / row.movie, {});
   RenderOptions so = o;
   so.aa = AntiAliasing::kMsaa;
-  write_png(out / row.still, render_still(rec, so, 0.5 * o.seconds));
+  write_png(out / row.still, render_still(rec, so, 0.5 * o.seconds), render_provenance(rec, so));
   FilmstripOptions fo;
   fo.camera = CameraMode::kSide;
   fo.count = 8;
@@ -92,7 +92,7 @@ void render_item(const Item& it, const BatchRequest& req, const std::string& gen
     fo.start = 0;
     fo.every = std::max(1, (rec.frame_count() - 1) / 7);
   }
-  write_png(out / row.strip, render_filmstrip(rec, fo));
+  write_png(out / row.strip, render_filmstrip(rec, fo), render_provenance(rec, o));
   write_file_atomically(out / (it.id + ".genome.json"), genome_text);
   const Morphometrics& mm = m.morphometrics;
   row.mass_kg = mm.mass_kg;
@@ -164,7 +164,7 @@ BatchResult batch_render(const BatchRequest& req, const BatchProgress& progress)
       settings, sizeof settings, "%dx%d %s %.6g s, playback %s, shadow %s, substeps %s, flyer %s",
       ro.width, ro.height, camera_mode_name(ro.camera), ro.seconds,
       ro.playback == 0.0 ? "auto" : format_number(ro.playback).c_str(), ro.shadow ? "on" : "off",
-      req.substeps == 0 ? "auto" : std::to_string(req.substeps).c_str(), flyer_version());
+      req.substeps == 0 ? "auto" : std::to_string(req.substeps).c_str(), flyer_build_version());
   BatchResult result;
   result.rows.resize(mine.size());
   std::atomic<std::size_t> next{0}, done{0}, skipped{0};

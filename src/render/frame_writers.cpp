@@ -1,6 +1,6 @@
 #include "render/frame_writers.h"
 
-#include "render/video/mp4_writer.h"
+#include "render/video/movie_writer.h"
 
 namespace flyer {
 

@@ -9,10 +9,13 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/hash.h"
+#include "core/version.h"
 #include "render/font.h"
 #include "render/frame_queue.h"
 #include "render/frame_writers.h"
 #include "render/gl/gl_context.h"
+#include "render/video/gif_writer.h"
 #include "render/video/png_writer.h"
 
 namespace flyer {
@@ -32,6 +35,25 @@ int movie_frames(const FlightRecording& r, const RenderOptions& o) {
     throw InputError(buf);
   }
   return std::max(1, static_cast<int>(std::lround(seconds / o.playback * o.fps)));
+}
+
+Provenance render_provenance(const FlightRecording& r, const RenderOptions& o) {
+  char genome[17];
+  std::snprintf(genome, sizeof genome, "%016llx",
+                static_cast<unsigned long long>(fnv1a(r.genome.dump())));
+  char options[256];
+  std::snprintf(options, sizeof options,
+                "%dx%d, %d fps, %s camera, %g s of flight, playback %g, aa %s, trails %g s, "
+                "hud %s, shadow %s%s",
+                o.width, o.height, o.fps, camera_mode_name(o.camera),
+                o.seconds > 0 ? o.seconds : (r.time.empty() ? 0.0 : r.time.back()), o.playback,
+                anti_aliasing_name(o.aa), o.trail_seconds, o.hud ? "on" : "off",
+                o.shadow ? "on" : "off", o.ghost != nullptr ? ", ghost" : "");
+  return {{"flyer_creature", r.name.empty() ? "creature" : r.name},
+          {"flyer_species", r.species},
+          {"flyer_genome_fnv1a", genome},
+          {"flyer_version", flyer_build_version()},
+          {"flyer_render", options}};
 }
 
 double movie_frame_time(const RenderOptions& o, int frame) {
@@ -167,11 +189,18 @@ RenderResult render_movie(const FlightRecording& r, const RenderOptions& o,
     }
   } temp_guard{frames_tmp};
 
-  std::unique_ptr<Mp4Writer> writer;
+  // The movie: MP4 or WebM through the yuv converter and encoder stages, GIF from RGBA.
+  std::unique_ptr<MovieWriter> writer;
+  std::unique_ptr<GifWriter> gif;
+  const Provenance tags = render_provenance(r, o);
   if (!mp4.empty()) {
-    Mp4Options m = o.mp4;
+    MovieOptions m = o.mp4;
     m.fps = o.fps;
-    writer = std::make_unique<Mp4Writer>(mp4, o.width, o.height, m);
+    if (movie_format(mp4) == MovieFormat::kGif) {
+      gif = std::make_unique<GifWriter>(mp4, o.width, o.height, o.fps);
+    } else {
+      writer = std::make_unique<MovieWriter>(mp4, o.width, o.height, m, tags);
+    }
   }
 
   // The writers run beside the rasterizer (render/frame_writers.h); the pool bounds how many
@@ -185,7 +214,7 @@ RenderResult render_movie(const FlightRecording& r, const RenderOptions& o,
       char name[32];
       std::snprintf(name, sizeof name, "frame_%05d.png", index);
       try {
-        write_png(frames_tmp / name, f);
+        write_png(frames_tmp / name, f, tags);
       } catch (const InputError& e) {
         // The user knows the folder by the name it will have, not by its temporary one.
         std::string what = e.what();
@@ -194,6 +223,13 @@ RenderResult render_movie(const FlightRecording& r, const RenderOptions& o,
           what.replace(at, tmp.size(), frames_dir.string());
         throw InputError("--frames: " + what);
       }
+    };
+  }
+  if (gif) {
+    // The GIF takes the RGBA frames on the PNG stage's thread, after the PNG (if any).
+    png = [&, frames = std::move(png)](const Image& f, int index) {
+      if (frames) frames(f, index);
+      gif->add(f);
     };
   }
   FrameWriters writers(o.width, o.height, encode, png);
@@ -214,6 +250,17 @@ RenderResult render_movie(const FlightRecording& r, const RenderOptions& o,
   }
   writers.finish();
   if (writer) writer->finish();
+  if (gif) {
+    const std::uintmax_t bytes = gif->finish();
+    if (bytes > kGifSizeCap) {
+      char line[256];
+      std::snprintf(line, sizeof line,
+                    "%s is %.1f MB, over the %.0f MB a slide or README takes well: lower --width "
+                    "and --height, --seconds or --fps",
+                    mp4.string().c_str(), bytes / 1e6, kGifSizeCap / 1e6);
+      result.warnings.push_back(line);
+    }
+  }
   if (!frames_tmp.empty()) {
     std::error_code ec;
     if (std::filesystem::exists(frames_dir, ec)) std::filesystem::remove(frames_dir, ec);

@@ -5,13 +5,14 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "recording/flight_sample.h"
 #include "recording/recording.h"
 #include "render/camera.h"
 #include "render/renderer.h"
 #include "render/scene.h"
-#include "render/video/mp4_writer.h"
+#include "render/video/movie_writer.h"
 
 namespace flyer {
 
@@ -31,7 +32,7 @@ struct RenderOptions {
   double trail_seconds = 1.5;
   bool hud = true;
   AntiAliasing aa = AntiAliasing::kFxaa;
-  Mp4Options mp4;
+  MovieOptions mp4;
   int threads = 0;  ///< Rasterizer threads (LP_NUM_THREADS); 0: all cores.
 };
 
@@ -39,8 +40,12 @@ struct RenderOptions {
 struct RenderResult {
   int frames = 0;
   double wall_s = 0.0;
-  std::string gl_renderer;  ///< GL_RENDERER of the context used.
+  std::string gl_renderer;            ///< GL_RENDERER of the context used.
+  std::vector<std::string> warnings;  ///< For the user (a GIF over kGifSizeCap).
 };
+
+/// A GIF larger than this (bytes) gets a warning: slides and READMEs take it badly.
+inline constexpr std::uintmax_t kGifSizeCap = 10'000'000;
 
 /// Called after each frame with (done, total).
 using RenderProgress = std::function<void(int, int)>;
@@ -49,9 +54,14 @@ using RenderProgress = std::function<void(int, int)>;
 /// Throws InputError when the recording is shorter than asked or empty.
 int movie_frames(const FlightRecording& r, const RenderOptions& o);
 
-/// Renders the movie to `mp4` (if not empty) and/or PNG frames frame_00000.png ... into
-/// `frames_dir` (if not empty; it must not exist or be empty). Outputs appear only when
-/// complete.
+/// The provenance tags of a movie or image of `r` rendered with `o`: flyer_creature,
+/// flyer_species, flyer_genome_fnv1a (FNV-1a of the genome document, compact JSON),
+/// flyer_version (git describe at build time) and flyer_render (the render options).
+Provenance render_provenance(const FlightRecording& r, const RenderOptions& o);
+
+/// Renders the movie to `mp4` (if not empty: .mp4, .webm or .gif by its extension) and/or PNG
+/// frames frame_00000.png ... into `frames_dir` (if not empty; it must not exist or be
+/// empty), each carrying render_provenance. Outputs appear only when complete.
 RenderResult render_movie(const FlightRecording& r, const RenderOptions& o,
                           const std::filesystem::path& mp4, const std::filesystem::path& frames_dir,
                           const RenderProgress& progress = nullptr);

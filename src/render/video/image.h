@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
+#include <string>
 #include <vector>
 
 namespace flyer {
@@ -19,5 +21,9 @@ struct YuvImage {
   int width = 0, height = 0;
   std::vector<std::uint8_t> y, u, v;  ///< width x height, and half that each way
 };
+
+/// Text tags of a movie or PNG (the creature, the genome's hash, the flyer version, the render
+/// options): MP4/WebM metadata, PNG tEXt chunks.
+using Provenance = std::map<std::string, std::string>;
 
 }  // namespace flyer

@@ -1,4 +1,4 @@
-#include "render/video/mp4_writer.h"
+#include "render/video/movie_writer.h"
 
 extern "C" {
 #include <libavcodec/avcodec.h>
@@ -7,6 +7,7 @@ extern "C" {
 #include <libswscale/swscale.h>
 }
 
+#include <cctype>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
@@ -34,7 +35,16 @@ void check(int code, const std::string& where, const std::string& what) {
 
 }  // namespace
 
-struct Mp4Writer::Av {
+MovieFormat movie_format(const std::filesystem::path& path, const std::string& option) {
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".mp4") return MovieFormat::kMp4;
+  if (ext == ".webm") return MovieFormat::kWebm;
+  if (ext == ".gif") return MovieFormat::kGif;
+  throw InputError(option + ": " + path.string() + ": expected a .mp4, .webm or .gif file");
+}
+
+struct MovieWriter::Av {
   AVFormatContext* format = nullptr;
   AVCodecContext* codec = nullptr;
   AVStream* stream = nullptr;
@@ -52,19 +62,28 @@ struct Mp4Writer::Av {
   }
 };
 
-Mp4Writer::Mp4Writer(const std::filesystem::path& path, int width, int height, const Mp4Options& o)
+MovieWriter::MovieWriter(const std::filesystem::path& path, int width, int height,
+                         const MovieOptions& o, const Provenance& tags)
     : file_(path), width_(width), height_(height), av_(std::make_unique<Av>()) {
   const std::string where = path.string() + ": ";
+  const MovieFormat format = movie_format(path);
+  if (format == MovieFormat::kGif) internal(where, "GIFs are written by GifWriter");
+  const bool webm = format == MovieFormat::kWebm;
+  const std::string encoder = webm ? "libvpx-vp9" : "libx264";
   if (width <= 0 || height <= 0 || width % 2 || height % 2) {
-    throw InputError(where + "H.264 needs even, positive dimensions");
+    throw InputError(where + (webm ? "VP9" : "H.264") + " needs even, positive dimensions");
   }
   Av& a = *av_;
   av_log_set_level(AV_LOG_ERROR);
   const std::string temp = file_.temp_path().string();
-  check(avformat_alloc_output_context2(&a.format, nullptr, "mp4", temp.c_str()), where,
-        "cannot create an MP4 container");
-  const AVCodec* codec = avcodec_find_encoder_by_name("libx264");
-  if (codec == nullptr) internal(where, "libavcodec has no libx264 encoder");
+  check(avformat_alloc_output_context2(&a.format, nullptr, webm ? "webm" : "mp4", temp.c_str()),
+        where, "cannot create the container");
+  for (const auto& [key, value] : tags) {
+    check(av_dict_set(&a.format->metadata, key.c_str(), value.c_str(), 0), where,
+          "out of memory for the metadata");
+  }
+  const AVCodec* codec = avcodec_find_encoder_by_name(encoder.c_str());
+  if (codec == nullptr) internal(where, "libavcodec has no " + encoder + " encoder");
   a.stream = avformat_new_stream(a.format, nullptr);
   if (a.stream == nullptr) internal(where, "out of memory for a stream");
   a.codec = avcodec_alloc_context3(codec);
@@ -81,11 +100,19 @@ Mp4Writer::Mp4Writer(const std::filesystem::path& path, int width, int height, c
   a.codec->color_primaries = AVCOL_PRI_SMPTE170M;
   a.codec->color_trc = AVCOL_TRC_SMPTE170M;
   if (a.format->oformat->flags & AVFMT_GLOBALHEADER) a.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
-  check(av_opt_set(a.codec->priv_data, "preset", o.preset.c_str(), 0), where,
-        "libx264 refuses preset " + o.preset);
+  if (webm) {
+    // Constant quality, and libvpx's fastest settings: it is far slower than libx264.
+    a.codec->bit_rate = 0;
+    check(av_opt_set(a.codec->priv_data, "deadline", "realtime", 0), where, "libvpx: deadline");
+    check(av_opt_set(a.codec->priv_data, "cpu-used", "8", 0), where, "libvpx: cpu-used");
+    check(av_opt_set(a.codec->priv_data, "row-mt", "1", 0), where, "libvpx: row-mt");
+  } else {
+    check(av_opt_set(a.codec->priv_data, "preset", o.preset.c_str(), 0), where,
+          "libx264 refuses preset " + o.preset);
+  }
   check(av_opt_set(a.codec->priv_data, "crf", std::to_string(o.crf).c_str(), 0), where,
-        "libx264 refuses crf " + std::to_string(o.crf));
-  check(avcodec_open2(a.codec, codec, nullptr), where, "cannot open libx264");
+        encoder + " refuses crf " + std::to_string(o.crf));
+  check(avcodec_open2(a.codec, codec, nullptr), where, "cannot open " + encoder);
   check(avcodec_parameters_from_context(a.stream->codecpar, a.codec), where,
         "cannot copy the encoder's parameters");
   a.stream->time_base = a.codec->time_base;
@@ -93,10 +120,15 @@ Mp4Writer::Mp4Writer(const std::filesystem::path& path, int width, int height, c
     throw InputError(where + "cannot write: " + av_message(err));
   }
   AVDictionary* opts = nullptr;
-  check(av_dict_set(&opts, "movflags", "+faststart", 0), where, "out of memory for options");
+  // MP4: the index first for browsers, and our own tags kept (the mov muxer drops unknown
+  // keys without use_metadata_tags).
+  if (!webm) {
+    check(av_dict_set(&opts, "movflags", "+faststart+use_metadata_tags", 0), where,
+          "out of memory for options");
+  }
   const int err = avformat_write_header(a.format, &opts);
   av_dict_free(&opts);
-  if (err < 0) throw InputError(where + "cannot write the MP4 header: " + av_message(err));
+  if (err < 0) throw InputError(where + "cannot write the header: " + av_message(err));
   // The muxer may change the stream's time base in write_header: packets are rescaled to it.
   a.frame = av_frame_alloc();
   if (a.frame == nullptr) internal(where, "out of memory for a frame");
@@ -108,9 +140,9 @@ Mp4Writer::Mp4Writer(const std::filesystem::path& path, int width, int height, c
   if (a.packet == nullptr) internal(where, "out of memory for a packet");
 }
 
-Mp4Writer::~Mp4Writer() = default;  // without finish() the PendingFile removes the temporary
+MovieWriter::~MovieWriter() = default;  // without finish() the PendingFile removes the temporary
 
-void Mp4Writer::drain() {
+void MovieWriter::drain() {
   Av& a = *av_;
   const std::string where = file_.path().string() + ": ";
   for (;;) {
@@ -128,7 +160,7 @@ void Mp4Writer::drain() {
   }
 }
 
-void Mp4Writer::add(const YuvImage& img) {
+void MovieWriter::add(const YuvImage& img) {
   Av& a = *av_;
   const std::string where = file_.path().string() + ": ";
   if (img.width != width_ || img.height != height_) {
@@ -178,14 +210,14 @@ void YuvConverter::convert(const Image& img, YuvImage& out) {
   if (rows != height_) internal("", "swscale converted " + std::to_string(rows) + " rows", rows);
 }
 
-void Mp4Writer::send() {
+void MovieWriter::send() {
   Av& a = *av_;
   a.frame->pts = frames_++;
   check(avcodec_send_frame(a.codec, a.frame), file_.path().string() + ": ", "encoding failed");
   drain();
 }
 
-void Mp4Writer::finish() {
+void MovieWriter::finish() {
   if (finished_) return;
   Av& a = *av_;
   const std::string where = file_.path().string() + ": ";
@@ -200,6 +232,24 @@ void Mp4Writer::finish() {
   }
   file_.commit();
   finished_ = true;
+}
+
+Provenance read_movie_tags(const std::filesystem::path& path) {
+  AVFormatContext* format = nullptr;
+  const std::string name = path.string();
+  if (const int err = avformat_open_input(&format, name.c_str(), nullptr, nullptr); err < 0) {
+    throw InputError(name + ": not a movie libavformat can read: " + av_message(err));
+  }
+  Provenance tags;
+  const AVDictionaryEntry* e = nullptr;
+  while ((e = av_dict_get(format->metadata, "", e, AV_DICT_IGNORE_SUFFIX)) != nullptr) {
+    // Matroska (WebM) keeps tag names upper case.
+    std::string key = e->key;
+    for (char& c : key) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    tags[key] = e->value;
+  }
+  avformat_close_input(&format);
+  return tags;
 }
 
 }  // namespace flyer

@@ -1,5 +1,6 @@
-// H.264 in MP4 through libavcodec/libavformat: the encoder flow of FFmpeg's mux.c (send and
-// receive loop, flush, trailer, timestamp rescaling) in one owner type.
+// Movies through libavcodec/libavformat: H.264 in MP4 or VP9 in WebM, the encoder flow of
+// FFmpeg's mux.c (send and receive loop, flush, trailer, timestamp rescaling) in one owner
+// type. GIFs have a writer of their own (gif_writer.h): they take RGBA, not yuv420p.
 #pragma once
 
 #include <filesystem>
@@ -11,10 +12,16 @@
 
 namespace flyer {
 
+/// The movie containers `--out` chooses from its extension.
+enum class MovieFormat { kMp4, kWebm, kGif };
+/// The format of `path` by its extension (.mp4, .webm, .gif; any case); InputError naming the
+/// option `option` for another.
+MovieFormat movie_format(const std::filesystem::path& path, const std::string& option = "--out");
+
 /// Encoder settings.
-struct Mp4Options {
+struct MovieOptions {
   int fps = 30;
-  int crf = 23;                      ///< libx264 quality (lower is better, 18-23 typical).
+  int crf = 23;                      ///< Quality (lower is better): libx264 0-51, libvpx 0-63.
   std::string preset = "ultrafast";  ///< libx264 speed preset (docs/PERFORMANCE.md: the
                                      ///< fastest keeps up with the rasterizer on two cores).
   int threads = 0;                   ///< Encoder threads (0: libx264 decides).
@@ -35,18 +42,20 @@ class YuvConverter {
   void* sws_;
 };
 
-/// Writes frames of one size to an MP4 file: H.264 (libx264), yuv420p, a constant frame rate
-/// (frame n at n / fps s) and the index first (+faststart). The file is written under a
-/// temporary name and renamed by finish(); a writer destroyed before finish() leaves nothing.
-class Mp4Writer {
+/// Writes frames of one size to a movie file: H.264 (libx264) in MP4 with the index first
+/// (+faststart), or VP9 (libvpx) in WebM; yuv420p, a constant frame rate (frame n at n / fps s)
+/// and `tags` as the container's metadata. The file is written under a temporary name and
+/// renamed by finish(); a writer destroyed before finish() leaves nothing.
+class MovieWriter {
  public:
   /// `width` and `height` must be even (else InputError). Throws InputError when the file
   /// cannot be written (the user's path), std::runtime_error for internal failures (out of
   /// memory, a missing encoder, an encoder error).
-  Mp4Writer(const std::filesystem::path& path, int width, int height, const Mp4Options& options);
-  ~Mp4Writer();
-  Mp4Writer(const Mp4Writer&) = delete;
-  Mp4Writer& operator=(const Mp4Writer&) = delete;
+  MovieWriter(const std::filesystem::path& path, int width, int height, const MovieOptions& options,
+              const Provenance& tags = {});
+  ~MovieWriter();
+  MovieWriter(const MovieWriter&) = delete;
+  MovieWriter& operator=(const MovieWriter&) = delete;
 
   /// Encodes one frame already converted by a YuvConverter.
   void add(const YuvImage& frame);
@@ -66,5 +75,9 @@ class Mp4Writer {
   bool finished_ = false;
   std::unique_ptr<Av> av_;
 };
+
+/// The metadata tags of a movie file (MP4, WebM), names in lower case; InputError when it
+/// cannot be read as one.
+Provenance read_movie_tags(const std::filesystem::path& path);
 
 }  // namespace flyer
