@@ -13,6 +13,7 @@ add_library(flyer_cli STATIC
   cmd_figures.cpp
   cmd_filmstrip.cpp
   cmd_lineup.cpp
+  cmd_montage.cpp
   cmd_info.cpp
   cmd_power_curve.cpp
   cmd_render.cpp

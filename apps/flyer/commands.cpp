@@ -21,6 +21,7 @@ const std::vector<Command>& commands() {
       {"filmstrip", "consecutive images of a flight with the wingtip path", run_filmstrip,
        filmstrip_options},
       {"lineup", "creatures side by side, to scale", run_lineup, lineup_options},
+      {"montage", "several flights tiled in one movie", run_montage, montage_options},
       {"disturb", "pitch and roll disturbance experiments", run_disturb, disturb_options},
       {"strouhal", "Strouhal number of a flight", run_strouhal, strouhal_options},
       {"table", "the article's Tables 2 and 3 for a run's best", run_table, table_options},

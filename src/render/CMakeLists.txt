@@ -11,6 +11,8 @@ add_library(flyer_render STATIC
   filmstrip.cpp
   font.cpp
   frame_writers.cpp
+  montage.cpp
+  movie_output.cpp
   render_job.cpp
   renderer.cpp
   scene.cpp

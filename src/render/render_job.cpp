@@ -1,21 +1,15 @@
 #include "render/render_job.h"
 
-#include <malloc.h>
-#include <unistd.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 
-#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/hash.h"
 #include "core/version.h"
 #include "render/font.h"
-#include "render/frame_queue.h"
-#include "render/frame_writers.h"
 #include "render/gl/gl_context.h"
-#include "render/video/gif_writer.h"
+#include "render/movie_output.h"
 #include "render/video/png_writer.h"
 
 namespace flyer {
@@ -157,118 +151,25 @@ RenderResult render_movie(const FlightRecording& r, const RenderOptions& o,
                           const RenderProgress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   const int total = movie_frames(r, o);
-  // llvmpipe allocates large per-frame bins; above glibc's default mmap threshold every frame
-  // would map and zero fresh pages (measured: 5% of a 720p movie's time).
-  mallopt(M_MMAP_THRESHOLD, 128 << 20);
-  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   RenderResult result;
   GlContext context(o.width, o.height, o.threads);
   result.gl_renderer = context.renderer();
   Renderer renderer(o.width, o.height, o.aa, default_font_path());
-
-  // PNG frames go to a temporary sibling folder, renamed into place when complete.
-  std::filesystem::path frames_tmp;
-  if (!frames_dir.empty()) {
-    std::error_code ec;
-    if (std::filesystem::exists(frames_dir, ec) && !std::filesystem::is_empty(frames_dir, ec)) {
-      throw InputError("--frames: " + frames_dir.string() + " is not empty");
-    }
-    frames_tmp = frames_dir.parent_path() /
-                 ("." + frames_dir.filename().string() + ".tmp." + std::to_string(::getpid()));
-    std::filesystem::remove_all(frames_tmp, ec);
-    std::filesystem::create_directories(frames_tmp, ec);
-    if (ec)
-      throw InputError("--frames: cannot create " + frames_dir.string() + ": " + ec.message());
-  }
-  struct TempDir {
-    std::filesystem::path path;
-    bool keep = false;
-    ~TempDir() {
-      std::error_code ec;
-      if (!path.empty() && !keep) std::filesystem::remove_all(path, ec);
-    }
-  } temp_guard{frames_tmp};
-
-  // The movie: MP4 or WebM through the yuv converter and encoder stages, GIF from RGBA.
-  std::unique_ptr<MovieWriter> writer;
-  std::unique_ptr<GifWriter> gif;
-  const Provenance tags = render_provenance(r, o);
-  if (!mp4.empty()) {
-    MovieOptions m = o.mp4;
-    m.fps = o.fps;
-    if (movie_format(mp4) == MovieFormat::kGif) {
-      gif = std::make_unique<GifWriter>(mp4, o.width, o.height, o.fps);
-    } else {
-      writer = std::make_unique<MovieWriter>(mp4, o.width, o.height, m, tags);
-    }
-  }
-
-  // The writers run beside the rasterizer (render/frame_writers.h); the pool bounds how many
-  // frames are in flight, whatever the movie's length.
-  FramePool pool(4);
-  FrameWriters::EncodeSink encode;
-  if (writer) encode = [&](const YuvImage& f) { writer->add(f); };
-  FrameWriters::PngSink png;
-  if (!frames_tmp.empty()) {
-    png = [&](const Image& f, int index) {
-      char name[32];
-      std::snprintf(name, sizeof name, "frame_%05d.png", index);
-      try {
-        write_png(frames_tmp / name, f, tags);
-      } catch (const InputError& e) {
-        // The user knows the folder by the name it will have, not by its temporary one.
-        std::string what = e.what();
-        const std::string tmp = frames_tmp.string();
-        if (const auto at = what.find(tmp); at != std::string::npos)
-          what.replace(at, tmp.size(), frames_dir.string());
-        throw InputError("--frames: " + what);
-      }
-    };
-  }
-  if (gif) {
-    // The GIF takes the RGBA frames on the PNG stage's thread, after the PNG (if any).
-    png = [&, frames = std::move(png)](const Image& f, int index) {
-      if (frames) frames(f, index);
-      gif->add(f);
-    };
-  }
-  FrameWriters writers(o.width, o.height, encode, png);
-  // Without PNG frames the converter takes GL's bottom-up rows as they are.
-  const bool bottom_up = frames_tmp.empty();
+  MovieOutput output(mp4, frames_dir, o, render_provenance(r, o));
   const FlightSampler flight(r);
   const auto ghost = ghost_sampler(r, o);
   CameraRig rig(o.camera, r.morphometrics.half_span_m, r.com_at(0));
   const SceneOptions so = scene_options(o);
-  for (int i = 0; i < total && !writers.failed(); ++i) {
+  for (int i = 0; i < total && !output.failed(); ++i) {
     const double t = movie_frame_time(o, i);
     const CameraPose pose = follow(rig, flight.at(t), o, i);
-    std::shared_ptr<Image> img = pool.acquire();
-    renderer.render(frame_scene(flight, ghost.get(), t, pose, so), *img, bottom_up);
-    writers.push(img);
+    std::shared_ptr<Image> img = output.frame();
+    renderer.render(frame_scene(flight, ghost.get(), t, pose, so), *img, output.bottom_up());
+    output.push(img);
     result.frames = i + 1;
     if (progress) progress(i + 1, total);
   }
-  writers.finish();
-  if (writer) writer->finish();
-  if (gif) {
-    const std::uintmax_t bytes = gif->finish();
-    if (bytes > kGifSizeCap) {
-      char line[256];
-      std::snprintf(line, sizeof line,
-                    "%s is %.1f MB, over the %.0f MB a slide or README takes well: lower --width "
-                    "and --height, --seconds or --fps",
-                    mp4.string().c_str(), bytes / 1e6, kGifSizeCap / 1e6);
-      result.warnings.push_back(line);
-    }
-  }
-  if (!frames_tmp.empty()) {
-    std::error_code ec;
-    if (std::filesystem::exists(frames_dir, ec)) std::filesystem::remove(frames_dir, ec);
-    std::filesystem::rename(frames_tmp, frames_dir, ec);
-    if (ec) throw InputError("--frames: cannot move the frames into " + frames_dir.string());
-    temp_guard.keep = true;
-    sync_directory(frames_dir.parent_path());
-  }
+  output.finish(result);
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }
