@@ -1,11 +1,9 @@
-#include <chrono>
 #include <cstdio>
 #include <sstream>
 
 #include "cli.h"
 #include "commands.h"
 #include "core/error.h"
-#include "core/format.h"
 #include "progress.h"
 #include "render/montage.h"
 #include "render/video/movie_writer.h"
@@ -80,15 +78,8 @@ int run_montage(int argc, char** argv) {
   }
   montage_grid(static_cast<int>(flights.size()), o);  // a grid too small fails before any work
   Progress progress(r.flag("quiet"));
-  const auto t0 = std::chrono::steady_clock::now();
-  const RenderResult res = render_montage(flights, labels, o, out, [&](int done, int n) {
-    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (el < 1.0 && done < n) return;
-    char line[160];
-    std::snprintf(line, sizeof line, "montage: frame %d/%d  %.1f fps  ETA %s", done, n, done / el,
-                  format_duration((n - done) / std::max(done / el, 1e-9)).c_str());
-    progress.show(line, done == n);
-  });
+  const RenderResult res =
+      render_montage(flights, labels, o, out, frame_progress(progress, "montage: "));
   progress.finish();
   for (const std::string& w : res.warnings)
     std::fprintf(stderr, "flyer montage: warning: %s\n", w.c_str());

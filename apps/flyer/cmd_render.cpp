@@ -120,16 +120,7 @@ int run_render(int argc, char** argv) {
     }
     const int total = movie_frames(rec, o);
     warn_about_wingbeat("render", rec, o);
-    const auto t0 = std::chrono::steady_clock::now();
-    const RenderResult res = render_movie(rec, o, out, frames, [&](int done, int n) {
-      const double el =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      if (el < 1.0 && done < n) return;
-      char line[160];
-      std::snprintf(line, sizeof line, "frame %d/%d  %.1f fps  ETA %s", done, n, done / el,
-                    format_duration((n - done) / std::max(done / el, 1e-9)).c_str());
-      progress.show(line, done == n);
-    });
+    const RenderResult res = render_movie(rec, o, out, frames, frame_progress(progress));
     progress.finish();
     std::printf("renderer: %s\n", res.gl_renderer.c_str());
     if (!out.empty()) {

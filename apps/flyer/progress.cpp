@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+
 namespace flyer::cli {
 
 Progress::Progress(bool quiet) : terminal_(::isatty(STDERR_FILENO) == 1), quiet_(quiet) {}
@@ -33,6 +35,18 @@ void Progress::finish() {
   if (terminal_ && !bar_.empty()) std::fprintf(stderr, "\r\033[K");
   bar_.clear();
   std::fflush(stderr);
+}
+
+std::function<void(int, int)> frame_progress(Progress& progress, const std::string& prefix) {
+  const auto t0 = std::chrono::steady_clock::now();
+  return [&progress, prefix, t0](int done, int n) {
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (el < 1.0 && done < n) return;
+    char line[160];
+    std::snprintf(line, sizeof line, "%sframe %d/%d  %.1f fps  ETA %s", prefix.c_str(), done, n,
+                  done / el, format_duration((n - done) / std::max(done / el, 1e-9)).c_str());
+    progress.show(line, done == n);
+  };
 }
 
 }  // namespace flyer::cli

@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <functional>
 #include <mutex>
 #include <string>
 
@@ -31,5 +32,9 @@ class Progress {
   std::chrono::steady_clock::time_point last_{};
   std::string bar_;
 };
+
+/// A frame counter for the render jobs' progress callback: "PREFIXframe 12/300  25.0 fps  ETA
+/// 12s" on `progress`'s bar, from the first second on.
+std::function<void(int, int)> frame_progress(Progress& progress, const std::string& prefix = "");
 
 }  // namespace flyer::cli
