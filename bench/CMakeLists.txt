@@ -35,3 +35,8 @@ target_compile_options(convergence_study PRIVATE ${FLYER_WARNINGS})
 add_executable(bench_substeps bench_substeps.cpp)
 target_link_libraries(bench_substeps PRIVATE flyer_evolve)
 target_compile_options(bench_substeps PRIVATE ${FLYER_WARNINGS})
+
+# The movie features' cost: shadow on and off, the bare OSMesa floor, a 1080p montage.
+add_executable(bench_movie bench_movie.cpp)
+target_link_libraries(bench_movie PRIVATE flyer_render flyer_gl)
+target_compile_options(bench_movie PRIVATE ${FLYER_WARNINGS})
