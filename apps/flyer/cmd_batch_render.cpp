@@ -46,6 +46,7 @@ OptionTable batch_render_options() {
             text_opt("camera", "chase", "Camera of every movie"),
             text_opt("shard", nullptr, "Render only shard K of N"),
             text_opt("merge-index", nullptr, "Merge the shard indexes in this folder"),
+            flag_opt("montage", "Also one montage per species: SPECIES_montage.mp4"),
             substeps_option(), quiet_option()})
       .add(movie_options(true))
       .alias("jobs", "threads");
@@ -82,6 +83,9 @@ int run_batch_render(int argc, char** argv) {
   req.render.seconds = r.real("seconds");
   req.render.camera = camera_mode_from_name(r.text("camera"));
   movie_options_from(r, req.render);
+  req.montage = r.flag("montage");
+  if (req.montage && r.given("shard"))
+    throw InputError("--montage: not with --shard (a montage needs every creature)");
   req.substeps = substeps_from(r);
   Progress progress(r.flag("quiet"));
   const BatchResult res =
@@ -94,6 +98,8 @@ int run_batch_render(int argc, char** argv) {
       req.shards > 1
           ? (", shard " + std::to_string(req.shard) + " of " + std::to_string(req.shards)).c_str()
           : "");
+  for (const auto& m : res.montages) std::printf("%s\n", m.c_str());
+  if (req.montage) std::printf("%zu montages rendered\n", res.montages_rendered);
   return 0;
 }
 

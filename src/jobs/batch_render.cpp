@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -19,6 +20,7 @@
 #include "model/genome_io.h"
 #include "model/species.h"
 #include "render/filmstrip.h"
+#include "render/montage.h"
 #include "render/video/png_writer.h"
 
 namespace flyer {
@@ -130,6 +132,46 @@ void measured_from_json(const Json& j, IndexRow& r) {
   r.playback = j.at("playback").get<double>();
 }
 
+// A montage per species of its creatures in batch order, their flights flown again for the
+// movie's seconds (the same first seconds as their own movies: the physics is deterministic);
+// skipped when its stamp (genomes and settings) is up to date.
+void render_montages(const BatchRequest& req, const std::vector<Item>& items,
+                     const std::vector<IndexRow>& rows, const std::string& settings,
+                     BatchResult& result) {
+  std::map<std::string, std::vector<std::size_t>> by_species;
+  for (std::size_t k = 0; k < items.size(); ++k) by_species[items[k].species.name].push_back(k);
+  for (const auto& [species, members] : by_species) {
+    const auto path = req.out / (species + "_montage.mp4");
+    const auto stamp = req.out / (species + "_montage.stamp.json");
+    std::string key = settings;
+    for (std::size_t k : members) key += genome_to_text(items[k].genome);
+    const std::string hash = std::to_string(fnv1a(key));
+    result.montages.push_back(path);
+    if (std::filesystem::exists(path) && std::filesystem::exists(stamp)) {
+      try {
+        if (parse_json(read_file(stamp), stamp.string()).value("hash", "") == hash) continue;
+      } catch (const std::exception&) {
+      }
+    }
+    std::vector<FlightRecording> flights(members.size());
+    std::vector<std::string> labels;
+    MontageOptions mo;
+    mo.render = req.render;
+    double playback = 1.0;
+    for (std::size_t j = 0; j < members.size(); ++j) {
+      const Item& it = items[members[j]];
+      measure_creature(it.genome, it.species, it.name, req.render.seconds, &flights[j],
+                       req.substeps);
+      labels.push_back(it.name);
+      playback = std::min(playback, rows[members[j]].playback);  // the slowest member's
+    }
+    if (mo.render.playback == 0.0) mo.render.playback = playback;
+    render_montage(flights, labels, mo, path);
+    write_file_atomically(stamp, Json{{"hash", hash}, {"settings", settings}}.dump(2) + "\n");
+    ++result.montages_rendered;
+  }
+}
+
 void write_index(const std::filesystem::path& dir, const std::vector<IndexRow>& rows) {
   write_file_atomically(dir / "index.csv", index_csv(rows));
   std::vector<IndexRow> sorted = rows;
@@ -234,6 +276,11 @@ BatchResult batch_render(const BatchRequest& req, const BatchProgress& progress)
   if (error) std::rethrow_exception(error);
   result.up_to_date = skipped.load();
   result.rendered = mine.size() - result.up_to_date;
+  if (req.montage) {
+    if (req.shards > 1)
+      throw InputError("--montage: not with --shard (a montage needs every creature)");
+    render_montages(req, mine, result.rows, settings, result);
+  }
   if (req.shards == 1) {
     write_index(req.out, result.rows);
     result.index = req.out / "index.csv";

@@ -24,12 +24,17 @@ struct BatchRequest {
   /// (playback_for_wingbeat).
   RenderOptions render;
   int substeps = 0;  ///< Physics sub-steps of the flights (0: automatic).
+  /// Also one montage per species (SPECIES_montage.mp4: its creatures tiled, in batch order);
+  /// unsharded batches only.
+  bool montage = false;
 };
 
 struct BatchResult {
   std::vector<IndexRow> rows;  ///< This shard's creatures.
   std::size_t rendered = 0, up_to_date = 0;
-  std::filesystem::path index;  ///< index.csv, or index.shard-K-of-N.csv
+  std::filesystem::path index;                  ///< index.csv, or index.shard-K-of-N.csv
+  std::vector<std::filesystem::path> montages;  ///< One per species with --montage.
+  std::size_t montages_rendered = 0;
 };
 
 /// Called with a status line after each creature.

@@ -37,6 +37,19 @@ contains err.txt "--jobs is deprecated"
 stat -c '%Y %s %n' all/* | grep -v 'index\.' >after.txt
 grep -v 'index\.' before.txt | cmp -s - after.txt || fail "an up-to-date output was rewritten"
 
+# --montage: one movie per species with its creatures tiled, at the slowest playback of its
+# creatures (auto: each creature's in index.csv); up to date the second time.
+expect_status 0 "$FLYER" batch-render "${opts[@]}" --threads 2 --out all --montage
+contains out.txt "1 montages rendered"
+want=$($PY -c "import csv; print('%.6f' % (1 / min(float(r['playback']) for r in csv.DictReader(open('all/index.csv')))))")
+got=$(ffprobe -v error -show_entries format=duration -of csv=p=0 all/medium_montage.mp4)
+[ "$got" = "$want" ] || fail "the montage lasts $got s, expected $want (1 s at the slowest playback)"
+"$FLYER" info all/medium_montage.mp4 | grep -q "M1, M2, M3" || fail "the montage's tags do not name M1-M3"
+expect_status 0 "$FLYER" batch-render "${opts[@]}" --threads 2 --out all --montage
+contains out.txt "0 montages rendered"
+expect_one_line_error "$FLYER" batch-render "${opts[@]}" --shard 1/2 --montage --out x
+rm all/medium_montage.mp4 all/medium_montage.stamp.json
+
 # Two shards make exactly the files of the unsharded run.
 expect_status 0 "$FLYER" batch-render "${opts[@]}" --shard 1/2 --out sharded
 expect_status 0 "$FLYER" batch-render "${opts[@]}" --shard 2/2 --out sharded
