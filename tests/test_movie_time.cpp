@@ -13,6 +13,7 @@
 #include "render/gl/gl_context.h"
 #include "render/render_job.h"
 #include "render/renderer.h"
+#include "render/video/gif_writer.h"
 #include "render/video/png_writer.h"
 #include "test_helpers.h"
 
@@ -332,6 +333,45 @@ TEST(Ghost, CoincidesBeforeTheImpulseAndSeparatesAfterIt) {
   other.time_step_s *= 2;
   g.ghost = &other;
   EXPECT_THROW(render_still(disturbed, g, 0.1), InputError);
+}
+
+TEST(GifPalette, KeepsFewColoursExactlyAndMapsManyToNearEntries) {
+  std::vector<std::uint32_t> few(1 << 15, 0);
+  const int colours[] = {0, (31 << 10), (31 << 5), 31, (10 << 10) | (20 << 5) | 5};
+  for (int c : colours) few[c] = 100;
+  const GifPalette p = median_cut_palette(few);
+  ASSERT_EQ(p.rgb.size(), 3u * 5);
+  for (int c : colours) {
+    const int e = p.nearest[c];
+    for (int ch = 0; ch < 3; ++ch) {
+      const int c5 = (c >> (10 - 5 * ch)) & 31;
+      EXPECT_EQ(p.rgb[3 * e + ch], (c5 * 255 + 15) / 31) << c << " channel " << ch;
+    }
+  }
+  // Every 15-bit colour present: 256 entries, each colour within a small distance of its own.
+  std::vector<std::uint32_t> all(1 << 15, 1);
+  const GifPalette q = median_cut_palette(all);
+  EXPECT_EQ(q.rgb.size(), 3u * 256);
+  int worst = 0;
+  for (int c = 0; c < (1 << 15); ++c) {
+    const int e = q.nearest[c];
+    for (int ch = 0; ch < 3; ++ch) {
+      const int c8 = (((c >> (10 - 5 * ch)) & 31) * 255 + 15) / 31;
+      worst = std::max(worst, std::abs(c8 - int(q.rgb[3 * e + ch])));
+    }
+  }
+  EXPECT_LE(worst, 40);
+}
+
+TEST(Provenance, PngTagsRoundTripAndTheImageStillReads) {
+  const auto dir = test::temp_dir("png_tags");
+  Image img{4, 2, std::vector<std::uint8_t>(32, 200), false};
+  const Provenance tags = {{"flyer_creature", "S1"}, {"flyer_render", "320x240, playback 0.1"}};
+  write_png(dir / "a.png", img, tags);
+  EXPECT_EQ(read_png_tags(dir / "a.png"), tags);
+  EXPECT_EQ(read_png(dir / "a.png").rgba, img.rgba);
+  write_png(dir / "b.png", img);
+  EXPECT_TRUE(read_png_tags(dir / "b.png").empty());
 }
 
 }  // namespace

@@ -79,6 +79,19 @@ for f in slow.mp4 slow.webm still.png; do
   version=$("$FLYER" --version | sed 's/^flyer //')
   [ "$(json_get out.txt 'j["flyer_version"]')" = "$version" ] || fail "$f: version"
 done
+# The PNG's chunks are well formed: each CRC-32 matches (what a strict reader checks).
+$PY - still.png <<'PY' || fail "still.png has a bad chunk"
+import struct, sys, zlib
+b = open(sys.argv[1], "rb").read()
+at, kinds = 8, []
+while at < len(b):
+    n, kind = struct.unpack(">I4s", b[at:at + 8])
+    crc, = struct.unpack(">I", b[at + 8 + n:at + 12 + n])
+    assert zlib.crc32(b[at + 4:at + 8 + n]) == crc, kind
+    kinds.append(kind)
+    at += 12 + n
+assert kinds[0] == b"IHDR" and kinds[-1] == b"IEND" and kinds.count(b"tEXt") == 5, kinds
+PY
 expect_status 0 "$FLYER" info slow.webm
 contains out.txt "playback 0.5"
 contains out.txt "shadow off"
