@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "image_compare.h"
 #include "recording/flight_sample.h"
@@ -333,6 +334,30 @@ TEST(Ghost, CoincidesBeforeTheImpulseAndSeparatesAfterIt) {
   other.time_step_s *= 2;
   g.ghost = &other;
   EXPECT_THROW(render_still(disturbed, g, 0.1), InputError);
+}
+
+TEST(MovieOutput, AGifAndPngFramesOfOneMovieComeOutTogether) {
+  // The GIF takes its RGBA frames on the PNG stage's thread, after each PNG.
+  const FlightRecording r = golden_flight();
+  RenderOptions o = bare_options();
+  o.width = 64;
+  o.height = 48;
+  o.seconds = 0.3;
+  const auto dir = test::temp_dir("movie_output_gif");
+  const RenderResult res = render_movie(r, o, dir / "m.gif", dir / "frames");
+  EXPECT_EQ(res.frames, 9);
+  int pngs = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir / "frames")) {
+    pngs += e.path().extension() == ".png";
+    EXPECT_EQ(read_png_tags(e.path()).at("flyer_creature"), r.name);
+  }
+  EXPECT_EQ(pngs, 9);
+  const std::string gif = read_file(dir / "m.gif");
+  EXPECT_EQ(gif.substr(0, 6), "GIF89a");
+  EXPECT_TRUE(res.warnings.empty());
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
+  }
 }
 
 TEST(GifPalette, KeepsFewColoursExactlyAndMapsManyToNearEntries) {
