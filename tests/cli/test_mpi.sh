@@ -3,6 +3,12 @@ source "$(dirname "$0")/lib.sh"
 if ! "$FLYER" evolve --help | grep -q -- "--evaluator"; then fail "no --evaluator option"; fi
 command -v mpirun >/dev/null || fail "mpirun is missing (tools/bootstrap.sh installs openmpi-bin)"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+# In an AddressSanitizer build (tools/test.sh --sanitize sets ASAN_OPTIONS) the ranks' leak
+# check is off: OpenMPI leaves about 120 KB per rank in components it dlopens and unloads at
+# MPI_Finalize, whose stacks end in "<unknown module>" and so cannot be suppressed by name
+# (OpenMPI 4.1.4 has no parameter to keep them loaded). Address and UB checks stay on, and
+# the rest of the suite checks our code for leaks.
+if [ -n "${ASAN_OPTIONS:-}" ]; then export ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0"; fi
 args=(--species medium --population 25 --generations 5 --eval-seconds 6 --seed 11)
 
 digest() {
