@@ -10,11 +10,16 @@ namespace flyer::cli {
 
 OptionTable filmstrip_options() {
   OptionTable table(
-      "filmstrip", "(FLIGHT.rec | GENOME.json) --every N --count K --out STRIP.png",
+      "filmstrip",
+      "(FLIGHT.rec | GENOME.json) (--every N | --playback X [--fps F]) --count K --out STRIP.png",
       "Consecutive images of a flight side by side, the wingtip trajectory drawn over them "
-      "(the article's Figures 24-26).");
+      "(the article's Figures 24-26): every N recorded steps, or with --playback the consecutive "
+      "frames of the movie at that playback (every X / F seconds, each at its exact time).");
   table
       .add({int_opt("every", "10", 1, 1e7, "Recorded steps between images"),
+            real_opt("playback", nullptr, 0.01, 10,
+                     "Instead of --every: the frames of the movie at this playback speed"),
+            int_opt("fps", "30", 1, 240, "Frames per second of that movie"),
             int_opt("count", "8", 1, 1000, "Images"),
             int_opt("start", "0", 0, 1e9, "First recorded step"),
             int_opt("columns", "0", 0, 1000, "Images per row (default: one row)"),
@@ -37,6 +42,10 @@ int run_filmstrip(int argc, char** argv) {
   require_writable_parent(out, "--out");
   FilmstripOptions o;
   o.every = static_cast<int>(r.integer("every"));
+  if (r.given("playback")) {
+    if (r.given("every")) throw InputError("--playback: give --every or --playback, not both");
+    o.interval_s = r.real("playback") / static_cast<double>(r.integer("fps"));
+  }
   o.count = static_cast<int>(r.integer("count"));
   o.start = static_cast<int>(r.integer("start"));
   o.columns = static_cast<int>(r.integer("columns"));
@@ -57,8 +66,15 @@ int run_filmstrip(int argc, char** argv) {
   std::string renderer;
   const Image strip = render_filmstrip(rec, o, &renderer);
   write_png(out, strip);
-  std::printf("renderer: %s\n%s: %d images every %d steps (%.3f s), %dx%d\n", renderer.c_str(),
-              out.c_str(), o.count, o.every, o.every * rec.time_step_s, strip.width, strip.height);
+  if (o.interval_s > 0.0) {
+    std::printf("renderer: %s\n%s: %d images every %.4g s (playback %g at %d fps), %dx%d\n",
+                renderer.c_str(), out.c_str(), o.count, o.interval_s, r.real("playback"),
+                static_cast<int>(r.integer("fps")), strip.width, strip.height);
+  } else {
+    std::printf("renderer: %s\n%s: %d images every %d steps (%.3f s), %dx%d\n", renderer.c_str(),
+                out.c_str(), o.count, o.every, o.every * rec.time_step_s, strip.width,
+                strip.height);
+  }
   return 0;
 }
 

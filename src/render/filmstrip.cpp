@@ -28,12 +28,23 @@ Image render_filmstrip(const FlightRecording& r, const FilmstripOptions& o,
   if (o.every < 1 || o.count < 1 || o.start < 0) {
     throw InputError("--every, --count must be at least 1 and --start at least 0");
   }
-  const int last = o.start + (o.count - 1) * o.every;
-  if (last >= r.frame_count()) {
-    throw InputError("the strip needs frames up to " + std::to_string(last) +
-                     " but the recording has " + std::to_string(r.frame_count()) +
-                     " (lower --every, --count or --start)");
+  if (r.frame_count() == 0) throw InputError("the recording has no frames");
+  // The time of panel i: every `every` steps, or every interval_s seconds.
+  auto panel_time = [&](int i) {
+    return o.interval_s > 0.0 ? r.time.at(std::min(o.start, r.frame_count() - 1)) + i * o.interval_s
+                              : (o.start + i * o.every) * r.time_step_s;
+  };
+  const double end = panel_time(o.count - 1);
+  if (o.start >= r.frame_count() || end > r.time.back() + 1e-9) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "the strip needs the flight up to %.3f s but the recording ends at %.3f s "
+                  "(lower --every, --playback, --count or --start)",
+                  end, r.time.back());
+    throw InputError(buf);
   }
+  const int last =
+      std::min(r.frame_count() - 1, static_cast<int>(std::ceil(end / r.time_step_s - 1e-9)));
   const int columns = o.columns > 0 ? std::min(o.columns, o.count) : o.count;
   const int rows = (o.count + columns - 1) / columns;
   const int gap = 4;
@@ -64,16 +75,18 @@ Image render_filmstrip(const FlightRecording& r, const FilmstripOptions& o,
   if (o.ghost != nullptr && o.ghost->frame_count() > 0)
     ghost = std::make_unique<FlightSampler>(*o.ghost);
   for (int i = 0; i < o.count; ++i) {
-    const int k = o.start + i * o.every;
+    const double t = panel_time(i);
+    const FlightSample at = flight.at(t);
     CameraRig rig(o.camera, r.morphometrics.half_span_m, r.com_at(0));
-    const CameraPose pose = rig.update(r.com_at(k), r.com_velocity_at(k), 0.0);
-    Scene s = build_scene(r, flight.frame(k), pose, so);
-    if (ghost) add_ghost(s, *o.ghost, ghost->at(r.time[k]));
+    const CameraPose pose = rig.update(at.com, at.com_velocity, 0.0);
+    Scene s = build_scene(r, at, pose, so);
+    if (ghost) add_ghost(s, *o.ghost, ghost->at(t));
     s.lines.push_back(path);
     s.lines.push_back(com_path);
     if (o.labels) {
       char label[64];
-      std::snprintf(label, sizeof label, "t = %.2f s", r.time[k]);
+      std::snprintf(label, sizeof label,
+                    o.interval_s > 0.0 && o.interval_s < 0.01 ? "t = %.4f s" : "t = %.2f s", t);
       const float size = std::max(11.0f, o.panel_height * 0.055f);
       s.texts.push_back({label, size * 0.5f, size * 0.4f, size, Rgba(1, 1, 1, 1)});
     }

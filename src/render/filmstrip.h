@@ -12,8 +12,12 @@ namespace flyer {
 
 struct FilmstripOptions {
   int every = 10;  ///< Recorded steps between panels.
-  int count = 8;   ///< Panels.
-  int start = 0;   ///< First recorded step.
+  /// When positive, the seconds between panels instead of `every` (panels sampled at their
+  /// exact times: `flyer filmstrip --playback X` gives X / fps, consecutive frames of the
+  /// movie at that playback).
+  double interval_s = 0.0;
+  int count = 8;  ///< Panels.
+  int start = 0;  ///< First recorded step.
   int panel_width = 320;
   int panel_height = 320;
   int columns = 0;  ///< Panels per row (0: all in one row).

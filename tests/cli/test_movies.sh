@@ -13,6 +13,13 @@ frames() { ffprobe -v error -count_frames -select_streams v:0 -show_entries stre
 [ "$(frames normal.mp4)" = 30 ] || fail "normal.mp4 has $(frames normal.mp4) frames, expected 30"
 [ "$(frames slow.mp4)" = 60 ] || fail "slow.mp4 has $(frames slow.mp4) frames, expected 60"
 
+# A film strip at a playback shows that movie's consecutive frames: every playback / fps s.
+expect_status 0 "$FLYER" filmstrip "$REC" --playback 0.5 --fps 30 --count 4 --start 10 --out strip.png
+contains out.txt "4 images every 0.01667 s (playback 0.5 at 30 fps)"
+expect_one_line_error "$FLYER" filmstrip "$REC" --playback 0.5 --every 3 --out strip2.png
+expect_one_line_error "$FLYER" filmstrip "$REC" --playback 10 --count 8 --out strip2.png
+[ -e strip2.png ] && fail "a refused strip left a file"
+
 # The warning: S1 beats at 20 Hz, too fast for 30 frames/s; H1 at about 1 Hz is not.
 expect_status 0 "$FLYER" render "$CREATURES/small/S1.json" --seconds 0.2 --out s1.mp4 "${size[@]}"
 contains err.txt "S1 beats at 20 Hz: use --playback 0.1 or lower to see the wingbeat"
