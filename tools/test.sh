@@ -72,8 +72,12 @@ cmake --build "$build" -j "$jobs"
 stage "running every test"
 ctest --test-dir "$build" --output-on-failure -j "$jobs" "$@"
 
-stage "running tools/demo.sh (log: $build/demo.log)"
-FLYER_BUILD_DIR="$build" tools/demo.sh >"$build/demo.log" 2>&1 || { cat "$build/demo.log"; exit 1; }
+# The demo end to end with a 10-generation evolution instead of its 60 (34 s against about
+# 3 min here): every stage and output is checked; only the run is shorter. FLYER_DEMO_GENERATIONS
+# set by the caller wins.
+stage "running tools/demo.sh (${FLYER_DEMO_GENERATIONS:-10} generations; log: $build/demo.log)"
+FLYER_DEMO_GENERATIONS="${FLYER_DEMO_GENERATIONS:-10}" FLYER_BUILD_DIR="$build" tools/demo.sh \
+  >"$build/demo.log" 2>&1 || { cat "$build/demo.log"; exit 1; }
 for f in medium-flapper.rec medium-flapper.csv run/stats.csv run/checkpoint.json best1.json \
          best.mp4 best.png best_strip.png table.md table.csv; do
   [ -s "out/demo/$f" ] || { echo "demo output out/demo/$f is missing"; cat "$build/demo.log"; exit 1; }
