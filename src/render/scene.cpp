@@ -29,12 +29,6 @@ double grid_spacing_for(double half_span) {
   return std::pow(10.0, std::round(std::log10(std::max(1e-3, 2.0 * half_span))));
 }
 
-int frame_at(const FlightRecording& r, double t) {
-  if (r.frame_count() == 0) return 0;
-  const int k = static_cast<int>(std::lround(t / r.time_step_s));
-  return std::clamp(k, 0, r.frame_count() - 1);
-}
-
 bool disturbance_active(const FlightRecording& r, int frame) {
   int depth = 0;
   for (const RecordedEvent& e : r.events) {

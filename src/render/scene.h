@@ -85,9 +85,6 @@ Scene build_scene(const FlightRecording& r, const FlightSample& sample, const Ca
 /// Grid spacing suited to a creature of half span `b` (a power of ten near 2 b).
 double grid_spacing_for(double half_span);
 
-/// The frame of `r` nearest to time `t` (s), clamped to the recording.
-int frame_at(const FlightRecording& r, double t);
-
 /// True while an impulse acts at `frame`.
 bool disturbance_active(const FlightRecording& r, int frame);
 
