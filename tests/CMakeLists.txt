@@ -37,16 +37,26 @@ Evolution.GenerationDrawsHalfThePopulationAsChildren:Checkpoint.*:EvolutionRun.*
 BestCreatures.FittestFirstAndDistinctDesigns:Shipped/*")
 gtest_discover_tests(flyer_tests TEST_FILTER "-${FLYER_SLOW_TESTS}" PROPERTIES LABELS unit
                      DISCOVERY_TIMEOUT 60)
-gtest_discover_tests(flyer_tests TEST_FILTER "${FLYER_SLOW_TESTS}" PROPERTIES LABELS slow
+gtest_discover_tests(flyer_tests TEST_FILTER "${FLYER_SLOW_TESTS}" PROPERTIES LABELS slow COST 15
                      DISCOVERY_TIMEOUT 60)
 
-# End-to-end tests of the flyer program on real inputs.
+# End-to-end tests of the flyer program on real inputs. The longest (seconds in a Release build
+# on 2 cores) are given as their COST, so that a clean clone, which has no CTest timing data
+# yet, starts them first instead of ending the run on them (about a minute's tail in CI).
+set(FLYER_LONG_CLI_TESTS test_figures:71 test_mpi:70 test_evolve_resume:35 test_info:21
+    test_movies:20 test_shipped_converge:20 test_render:15 test_simulate:12 test_progress:12)
 file(GLOB FLYER_CLI_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.sh)
 foreach(script ${FLYER_CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME cli.${name}
            COMMAND bash ${script} $<TARGET_FILE:flyer> ${PROJECT_SOURCE_DIR})
-  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 600 LABELS cli)
+  set(cost 5)
+  foreach(entry ${FLYER_LONG_CLI_TESTS})
+    if(entry MATCHES "^${name}:([0-9]+)$")
+      set(cost ${CMAKE_MATCH_1})
+    endif()
+  endforeach()
+  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 600 LABELS cli COST ${cost})
 endforeach()
 
 # Our sources follow the checked-in .clang-format (tools/bootstrap.sh installs clang-format).
@@ -79,4 +89,4 @@ foreach(entry kill_resume:5 batch_kill:2 faults:0)
                    ${PROJECT_SOURCE_DIR} ${count})
 endforeach()
 set_tests_properties(soak.random_genomes soak.kill_resume soak.batch_kill soak.faults
-                     PROPERTIES LABELS soak TIMEOUT 900)
+                     PROPERTIES LABELS soak TIMEOUT 900 COST 30)

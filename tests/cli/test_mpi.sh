@@ -21,12 +21,10 @@ PY
 }
 expect_status 0 timeout 300 mpirun -np 3 "$FLYER" evolve "${args[@]}" --evaluator mpi --out mpi
 expect_status 0 "$FLYER" evolve "${args[@]}" --threads 2 --out t2
-expect_status 0 "$FLYER" evolve "${args[@]}" --threads 1 --out t1
-for d in mpi t2 t1; do digest $d; done
+# (--threads 1 against 2 and 4: Evolution.SameSeedSameRunWithOneTwoAndFourThreads.)
+for d in mpi t2; do digest $d; done
 cmp -s mpi.stats t2.stats || fail "stats differ between mpirun -np 3 and --threads 2"
-cmp -s mpi.stats t1.stats || fail "stats differ between mpirun -np 3 and --threads 1"
 cmp -s mpi.state t2.state || fail "population or hall of fame differ (mpi, threads 2)"
-cmp -s mpi.state t1.state || fail "population or hall of fame differ (mpi, threads 1)"
 grep -q '"evaluator": "mpi:3 ranks"' mpi/config.json || fail "config.json does not name the evaluator"
 
 # A worker killed mid-run ends the run within seconds, non-zero; resuming finishes it as the
