@@ -2,7 +2,9 @@
 //  - 720p end to end (render_movie to an MP4, default FXAA) with the shadow on and off,
 //    alternated three times each, best of each;
 //  - a bare OSMesa floor: a minimal loop drawing 8,000 Lambert-shaded triangles at 720p into
-//    the default framebuffer and reading them back, no anti-aliasing, no encoding;
+//    the default framebuffer and reading them back, no anti-aliasing, no encoding; twice: the
+//    mesh a third of the image high (creature-sized, the rest a cleared background) and the
+//    mesh filling the whole frame (every pixel shaded, as a movie frame's ground and sky are);
 //  - a montage of four tiles at 1080p (render_montage to an MP4).
 //   bench_movie FLIGHT.rec FRAMES
 #include <chrono>
@@ -26,14 +28,20 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// Frames per second of the floor: a UV sphere of 8,000 triangles a third of the image high.
-double osmesa_floor(int width, int height, int frames) {
+// Frames per second of the floor: a UV sphere of 8,000 triangles, `scale` times half the image
+// high (0.33: a third of it; 2.1: past every corner, so every pixel is shaded).
+struct Floor {
+  double fps = 0.0;
+  double covered = 0.0;  ///< Share of the pixels the mesh shades (the rest: the cleared colour).
+};
+Floor osmesa_floor(int width, int height, int frames, float scale) {
   GlContext context(width, height);
   const char* vs = R"(#version 330 core
 layout(location = 0) in vec3 p;
 uniform float aspect;
+uniform float scale;
 out vec3 n;
-void main() { n = p; gl_Position = vec4(p.x * 0.33 / aspect, p.y * 0.33, p.z * 0.1 + 0.5, 1.0); })";
+void main() { n = p; gl_Position = vec4(p.x * scale / aspect, p.y * scale, p.z * 0.1 + 0.5, 1.0); })";
   const char* fs = R"(#version 330 core
 in vec3 n;
 out vec4 color;
@@ -62,6 +70,7 @@ void main() { color = vec4(vec3(0.2 + 0.8 * max(dot(normalize(n), normalize(vec3
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
   glUseProgram(program);
   glUniform1f(glGetUniformLocation(program, "aspect"), float(width) / height);
+  glUniform1f(glGetUniformLocation(program, "scale"), scale);
   glEnable(GL_DEPTH_TEST);
   glViewport(0, 0, width, height);
   std::vector<unsigned char> pixels(static_cast<std::size_t>(width) * height * 4);
@@ -74,8 +83,11 @@ void main() { color = vec4(vec3(0.2 + 0.8 * max(dot(normalize(n), normalize(vec3
   frame();
   const auto t0 = std::chrono::steady_clock::now();
   for (int i = 0; i < frames; ++i) frame();
+  const double fps = frames / seconds_since(t0);
   gl::check("floor");
-  return frames / seconds_since(t0);
+  std::size_t shaded = 0;
+  for (std::size_t i = 0; i < pixels.size(); i += 4) shaded += pixels[i + 2] != 235;  // clear blue
+  return {fps, static_cast<double>(shaded) / (pixels.size() / 4)};
 }
 
 }  // namespace
@@ -99,7 +111,8 @@ int main(int argc, char** argv) {
       best = std::max(best, res.frames / res.wall_s);
     }
   }
-  const double floor = osmesa_floor(1280, 720, frames);
+  const Floor floor = osmesa_floor(1280, 720, frames, 0.33f);
+  const Floor filled = osmesa_floor(1280, 720, frames, 2.1f);
   MontageOptions m;
   m.render.width = 1920;
   m.render.height = 1080;
@@ -109,7 +122,9 @@ int main(int argc, char** argv) {
   std::filesystem::remove(out);
   std::printf(
       "{\"frames\": %d, \"shadow_on_fps\": %.1f, \"shadow_off_fps\": %.1f, \"floor_fps\": %.1f, "
+      "\"floor_covered\": %.3f, \"floor_filled_fps\": %.1f, \"floor_filled_covered\": %.3f, "
       "\"montage_1080p_4_fps\": %.1f}\n",
-      frames, best_on, best_off, floor, mont.frames / mont.wall_s);
+      frames, best_on, best_off, floor.fps, floor.covered, filled.fps, filled.covered,
+      mont.frames / mont.wall_s);
   return 0;
 }

@@ -16,6 +16,7 @@ add_executable(flyer_tests
   test_recording.cpp
   test_substeps.cpp
   test_movie_time.cpp
+  test_yuv.cpp
   test_render.cpp
   test_helpers.cpp
   test_jobs.cpp

@@ -9,7 +9,7 @@ packages=(
   build-essential cmake pkg-config clang-format
   libode-dev libeigen3-dev nlohmann-json3-dev libcxxopts-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libosmesa6-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libstb-dev
+  libosmesa6-dev libavcodec-dev libavformat-dev libavutil-dev libstb-dev
   ffmpeg python3 python3-matplotlib python3-numpy strace chromium
   libopenmpi-dev openmpi-bin
 )

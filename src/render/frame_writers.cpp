@@ -1,6 +1,6 @@
 #include "render/frame_writers.h"
 
-#include "render/video/movie_writer.h"
+#include "render/video/yuv.h"
 
 namespace flyer {
 
@@ -10,7 +10,6 @@ FrameWriters::FrameWriters(int width, int height, EncodeSink encode, PngSink png
   for (int i = 0; i < 3; ++i) yuv_free_.push_back(std::make_unique<YuvImage>());
   if (encode_) {
     convert_thread_ = std::thread([this] {
-      YuvConverter converter(width_, height_);
       while (auto f = to_convert_.pop()) {
         if (error_.failed()) continue;
         std::unique_ptr<YuvImage> yuv;
@@ -21,7 +20,7 @@ FrameWriters::FrameWriters(int width, int height, EncodeSink encode, PngSink png
           yuv_free_.pop_back();
         }
         try {
-          converter.convert(**f, *yuv);
+          rgba_to_yuv420p(**f, *yuv);
         } catch (...) {
           error_.set(std::current_exception());
         }

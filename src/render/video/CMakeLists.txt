@@ -1,8 +1,8 @@
 # flyer_video: images to files: PNG (stb), MP4, WebM and GIF (libav). Knows nothing of GL or scenes.
-pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
-add_library(flyer_video STATIC gif_writer.cpp movie_writer.cpp png_writer.cpp)
+add_library(flyer_video STATIC gif_writer.cpp movie_writer.cpp png_writer.cpp yuv.cpp)
 target_include_directories(flyer_video PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(flyer_video PUBLIC flyer_core PRIVATE PkgConfig::LIBAV PkgConfig::STB)
 target_compile_options(flyer_video PRIVATE ${FLYER_WARNINGS})

@@ -4,7 +4,6 @@ extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
 #include <libavutil/opt.h>
-#include <libswscale/swscale.h>
 }
 
 #include <cctype>
@@ -96,7 +95,8 @@ MovieWriter::MovieWriter(const std::filesystem::path& path, int width, int heigh
   a.codec->gop_size = 2 * o.fps;
   a.codec->thread_count = o.threads;
   a.codec->color_range = AVCOL_RANGE_MPEG;
-  a.codec->colorspace = AVCOL_SPC_SMPTE170M;  // swscale's default matrix (BT.601)
+  a.codec->colorspace = AVCOL_SPC_SMPTE170M;              // rgba_to_yuv420p's matrix (BT.601)
+  a.codec->chroma_sample_location = AVCHROMA_LOC_CENTER;  // and its 2x2 means
   a.codec->color_primaries = AVCOL_PRI_SMPTE170M;
   a.codec->color_trc = AVCOL_TRC_SMPTE170M;
   if (a.format->oformat->flags & AVFMT_GLOBALHEADER) a.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
@@ -178,36 +178,6 @@ void MovieWriter::add(const YuvImage& img) {
     }
   }
   send();
-}
-
-YuvConverter::YuvConverter(int width, int height)
-    : width_(width),
-      height_(height),
-      sws_(sws_getContext(width, height, AV_PIX_FMT_RGBA, width, height, AV_PIX_FMT_YUV420P,
-                          SWS_FAST_BILINEAR, nullptr, nullptr, nullptr)) {
-  if (sws_ == nullptr) internal("", "swscale cannot convert RGBA to yuv420p");
-}
-
-YuvConverter::~YuvConverter() {
-  sws_freeContext(static_cast<SwsContext*>(sws_));
-}
-
-void YuvConverter::convert(const Image& img, YuvImage& out) {
-  out.width = width_;
-  out.height = height_;
-  out.y.resize(static_cast<std::size_t>(width_) * height_);
-  out.u.resize(static_cast<std::size_t>(width_ / 2) * (height_ / 2));
-  out.v.resize(out.u.size());
-  const int row = width_ * 4;
-  const uint8_t* src[1] = {img.bottom_up
-                               ? img.rgba.data() + static_cast<std::size_t>(height_ - 1) * row
-                               : img.rgba.data()};
-  const int stride[1] = {img.bottom_up ? -row : row};
-  uint8_t* dst[3] = {out.y.data(), out.u.data(), out.v.data()};
-  const int dst_stride[3] = {width_, width_ / 2, width_ / 2};
-  const int rows =
-      sws_scale(static_cast<SwsContext*>(sws_), src, stride, 0, height_, dst, dst_stride);
-  if (rows != height_) internal("", "swscale converted " + std::to_string(rows) + " rows", rows);
 }
 
 void MovieWriter::send() {

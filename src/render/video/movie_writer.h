@@ -27,21 +27,6 @@ struct MovieOptions {
   int threads = 0;                   ///< Encoder threads (0: libx264 decides).
 };
 
-/// Converts RGBA frames to yuv420p (BT.601, limited range) with swscale. One per thread: a
-/// movie converts on its own thread, beside the rasterizer and the encoder.
-class YuvConverter {
- public:
-  YuvConverter(int width, int height);
-  ~YuvConverter();
-  YuvConverter(const YuvConverter&) = delete;
-  YuvConverter& operator=(const YuvConverter&) = delete;
-  void convert(const Image& rgba, YuvImage& out);
-
- private:
-  int width_, height_;
-  void* sws_;
-};
-
 /// Writes frames of one size to a movie file: H.264 (libx264) in MP4 with the index first
 /// (+faststart), or VP9 (libvpx) in WebM; yuv420p, a constant frame rate (frame n at n / fps s)
 /// and `tags` as the container's metadata. The file is written under a temporary name and
@@ -57,7 +42,7 @@ class MovieWriter {
   MovieWriter(const MovieWriter&) = delete;
   MovieWriter& operator=(const MovieWriter&) = delete;
 
-  /// Encodes one frame already converted by a YuvConverter.
+  /// Encodes one frame (rgba_to_yuv420p converts the renderer's).
   void add(const YuvImage& frame);
   /// Flushes the encoder, writes the trailer and moves the file into place.
   void finish();
