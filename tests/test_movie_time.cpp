@@ -399,5 +399,28 @@ TEST(Provenance, PngTagsRoundTripAndTheImageStillReads) {
   EXPECT_TRUE(read_png_tags(dir / "b.png").empty());
 }
 
+TEST(Provenance, GifTagsLongerThanOneSubBlockRoundTripAndTheGifStillDecodes) {
+  const auto dir = test::temp_dir("gif_tags");
+  const Provenance tags = {{"flyer_creature", "S1"}, {"flyer_render", std::string(600, 'x')}};
+  {
+    GifWriter g(dir / "a.gif", 8, 6, 10, tags);
+    Image img{8, 6, std::vector<std::uint8_t>(8 * 6 * 4, 90), false};
+    for (int i = 0; i < 3; ++i) g.add(img);
+    g.finish();
+  }
+  EXPECT_EQ(read_gif_tags(dir / "a.gif"), tags);
+  const std::string gif = read_file(dir / "a.gif");
+  EXPECT_EQ(gif.back(), '\x3B');  // the trailer still ends it
+  // Without tags, none; cut short, refused.
+  {
+    GifWriter g(dir / "b.gif", 8, 6, 10);
+    g.add(Image{8, 6, std::vector<std::uint8_t>(8 * 6 * 4, 90), false});
+    g.finish();
+  }
+  EXPECT_TRUE(read_gif_tags(dir / "b.gif").empty());
+  write_file_atomically(dir / "c.gif", gif.substr(0, gif.size() - 40));
+  EXPECT_THROW(read_gif_tags(dir / "c.gif"), InputError);
+}
+
 }  // namespace
 }  // namespace flyer

@@ -12,6 +12,7 @@
 #include "recording/recording.h"
 #include "render/filmstrip.h"
 #include "render/render_job.h"
+#include "render/render_tags.h"
 #include "render/video/png_writer.h"
 
 namespace flyer::cli {
@@ -140,7 +141,8 @@ int run_disturb(int argc, char** argv) {
       fo.camera = ro.camera;
       fo.ghost = &res.undisturbed;
       fo.panel_width = fo.panel_height = 240;
-      write_png(sub / "sequence.png", render_filmstrip(res.disturbed, fo));
+      write_png(sub / "sequence.png", render_filmstrip(res.disturbed, fo),
+                filmstrip_provenance(res.disturbed, fo));
     }
     all.push_back(m);
     std::printf("%s: peak %.2f deg, back within 10%% %s, altitude lost %.3f m, %s%s%s\n",

@@ -4,6 +4,7 @@
 #include "commands.h"
 #include "core/error.h"
 #include "render/filmstrip.h"
+#include "render/render_tags.h"
 #include "render/video/png_writer.h"
 
 namespace flyer::cli {
@@ -65,7 +66,7 @@ int run_filmstrip(int argc, char** argv) {
   const FlightRecording rec = recording_or_simulation(args[0], r, seconds);
   std::string renderer;
   const Image strip = render_filmstrip(rec, o, &renderer);
-  write_png(out, strip);
+  write_png(out, strip, filmstrip_provenance(rec, o));
   if (o.interval_s > 0.0) {
     std::printf("renderer: %s\n%s: %d images every %.4g s (playback %g at %d fps), %dx%d\n",
                 renderer.c_str(), out.c_str(), o.count, o.interval_s, r.real("playback"),

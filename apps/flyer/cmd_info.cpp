@@ -1,4 +1,3 @@
-#include <cctype>
 #include <cstdio>
 #include <iostream>
 
@@ -7,13 +6,12 @@
 #include "core/error.h"
 #include "core/json_fields.h"
 #include "model/substeps.h"
-#include "render/video/movie_writer.h"
-#include "render/video/png_writer.h"
+#include "render/video/provenance.h"
 
 namespace flyer::cli {
 
 OptionTable info_options() {
-  OptionTable table("info", "(GENOME | MOVIE.mp4|webm | IMAGE.png) [--json]",
+  OptionTable table("info", "(GENOME | MOVIE.mp4|webm|gif | IMAGE.png) [--json]",
                     "Morphometrics of a genome's creature at the neutral pose (SPEC section 4) "
                     "and its characteristic speeds; for a movie or image flyer rendered, its "
                     "provenance: the creature, the genome's hash, the flyer version and the "
@@ -26,13 +24,8 @@ int run_info(int argc, char** argv) {
   const OptionTable table = info_options();
   const Args result = table.parse(argc, argv);
   const auto args = result.positionals(1, 1, "GENOME (a genome file), a movie or a PNG");
-  std::string ext = std::filesystem::path(args[0]).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext == ".gif")
-    throw InputError(args[0] +
-                     ": a GIF carries no provenance tags (libav's GIF muxer writes none)");
-  if (ext == ".png" || ext == ".mp4" || ext == ".webm") {
-    Provenance tags = ext == ".png" ? read_png_tags(args[0]) : read_movie_tags(args[0]);
+  if (is_tagged_media(args[0])) {
+    Provenance tags = read_provenance(args[0]);
     std::erase_if(tags, [](const auto& kv) { return !kv.first.starts_with("flyer_"); });
     if (!tags.contains("flyer_version")) {
       throw InputError(args[0] + ": no flyer provenance tags (not rendered by this flyer)");

@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "progress.h"
 #include "render/render_job.h"
+#include "render/render_tags.h"
 #include "render/video/movie_writer.h"
 #include "render/video/png_writer.h"
 
@@ -108,7 +109,7 @@ int run_render(int argc, char** argv) {
     so.aa = anti_aliasing_from_name(r.given("aa") ? r.text("aa") : "msaa");
     std::string renderer;
     const Image img = render_still(rec, so, r.real("at"), &renderer);
-    write_png(still, img, render_provenance(rec, so));
+    write_png(still, img, still_provenance(rec, so, r.real("at")));
     std::printf("renderer: %s\n%s: %dx%d still at t = %.3f s\n", renderer.c_str(), still.c_str(),
                 img.width, img.height, r.real("at"));
   }

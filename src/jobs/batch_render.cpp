@@ -21,6 +21,7 @@
 #include "model/species.h"
 #include "render/filmstrip.h"
 #include "render/montage.h"
+#include "render/render_tags.h"
 #include "render/video/png_writer.h"
 
 namespace flyer {
@@ -83,7 +84,8 @@ void render_item(const Item& it, const BatchRequest& req, const std::string& gen
   render_movie(rec, o, out / row.movie, {});
   RenderOptions so = o;
   so.aa = AntiAliasing::kMsaa;
-  write_png(out / row.still, render_still(rec, so, 0.5 * o.seconds), render_provenance(rec, so));
+  write_png(out / row.still, render_still(rec, so, 0.5 * o.seconds),
+            still_provenance(rec, so, 0.5 * o.seconds));
   FilmstripOptions fo;
   fo.camera = CameraMode::kSide;
   fo.count = 8;
@@ -94,7 +96,7 @@ void render_item(const Item& it, const BatchRequest& req, const std::string& gen
     fo.start = 0;
     fo.every = std::max(1, (rec.frame_count() - 1) / 7);
   }
-  write_png(out / row.strip, render_filmstrip(rec, fo), render_provenance(rec, o));
+  write_png(out / row.strip, render_filmstrip(rec, fo), filmstrip_provenance(rec, fo));
   write_file_atomically(out / (it.id + ".genome.json"), genome_text);
   const Morphometrics& mm = m.morphometrics;
   row.mass_kg = mm.mass_kg;

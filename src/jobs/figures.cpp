@@ -20,6 +20,7 @@
 #include "model/species.h"
 #include "recording/recording_start.h"
 #include "render/filmstrip.h"
+#include "render/render_tags.h"
 #include "render/video/png_writer.h"
 #include "sim/flight.h"
 
@@ -70,7 +71,8 @@ void write_csv(const std::filesystem::path& p, const std::string& text) {
 
 // A film strip of whatever the flight offers: eight images over the first seconds of steady
 // flight, or over what there is of a short one.
-Image sequence_strip(const FlightRecording& r, CameraMode camera) {
+void write_sequence_strip(const std::filesystem::path& path, const FlightRecording& r,
+                          CameraMode camera) {
   FilmstripOptions o;
   o.count = 8;
   o.camera = camera;
@@ -82,7 +84,7 @@ Image sequence_strip(const FlightRecording& r, CameraMode camera) {
   const int usable = span >= 7 ? span : frames - 1;
   o.every = std::max(1, usable / (o.count - 1));
   o.count = std::min(o.count, usable / o.every + 1);
-  return render_filmstrip(r, o);
+  write_png(path, render_filmstrip(r, o), filmstrip_provenance(r, o));
 }
 
 }  // namespace
@@ -298,7 +300,8 @@ FiguresResult make_figures(const FiguresRequest& req) {
     fo.count = std::max(1, std::min(8, left / fo.every + 1));
     fo.camera = CameraMode::kChase;
     fo.panel_width = fo.panel_height = 260;
-    write_png(out / "fig21_roll_sequence.png", render_filmstrip(roll_flight, fo));
+    write_png(out / "fig21_roll_sequence.png", render_filmstrip(roll_flight, fo),
+              filmstrip_provenance(roll_flight, fo));
     say("fig21_roll_sequence.png drawn");
   }
   const std::pair<const char*, const char*> sequences[] = {{"fig24_heavy_sequence.png", "heavy"},
@@ -312,7 +315,7 @@ FiguresResult make_figures(const FiguresRequest& req) {
     FlightRecording rec;
     simulate_flight(develop(c.genome, c.species), o, &rec);
     if (rec.frame_count() < 2) throw InputError(c.name + ": the creature cannot fly at all");
-    write_png(out / file, sequence_strip(rec, CameraMode::kSide));
+    write_sequence_strip(out / file, rec, CameraMode::kSide);
     say(std::string(file) + " drawn");
   }
   say("drawing the charts and PDFs (tools/figures.py)");

@@ -14,6 +14,7 @@ add_library(flyer_render STATIC
   montage.cpp
   movie_output.cpp
   render_job.cpp
+  render_tags.cpp
   renderer.cpp
   scene.cpp
 )

@@ -9,6 +9,7 @@
 #include "render/font.h"
 #include "render/gl/gl_context.h"
 #include "render/movie_output.h"
+#include "render/render_tags.h"
 
 namespace flyer {
 

@@ -40,7 +40,7 @@ MovieOutput::MovieOutput(const std::filesystem::path& movie,
     MovieOptions m = o.mp4;
     m.fps = o.fps;
     if (movie_format(movie) == MovieFormat::kGif) {
-      gif_ = std::make_unique<GifWriter>(movie, o.width, o.height, o.fps);
+      gif_ = std::make_unique<GifWriter>(movie, o.width, o.height, o.fps, tags);
     } else {
       writer_ = std::make_unique<MovieWriter>(movie, o.width, o.height, m, tags);
     }

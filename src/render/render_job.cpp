@@ -5,11 +5,10 @@
 #include <cstdio>
 
 #include "core/error.h"
-#include "core/hash.h"
-#include "core/version.h"
 #include "render/font.h"
 #include "render/gl/gl_context.h"
 #include "render/movie_output.h"
+#include "render/render_tags.h"
 #include "render/video/png_writer.h"
 
 namespace flyer {
@@ -29,25 +28,6 @@ int movie_frames(const FlightRecording& r, const RenderOptions& o) {
     throw InputError(buf);
   }
   return std::max(1, static_cast<int>(std::lround(seconds / o.playback * o.fps)));
-}
-
-Provenance render_provenance(const FlightRecording& r, const RenderOptions& o) {
-  char genome[17];
-  std::snprintf(genome, sizeof genome, "%016llx",
-                static_cast<unsigned long long>(fnv1a(r.genome.dump())));
-  char options[256];
-  std::snprintf(options, sizeof options,
-                "%dx%d, %d fps, %s camera, %g s of flight, playback %g, aa %s, trails %g s, "
-                "hud %s, shadow %s%s",
-                o.width, o.height, o.fps, camera_mode_name(o.camera),
-                o.seconds > 0 ? o.seconds : (r.time.empty() ? 0.0 : r.time.back()), o.playback,
-                anti_aliasing_name(o.aa), o.trail_seconds, o.hud ? "on" : "off",
-                o.shadow ? "on" : "off", o.ghost != nullptr ? ", ghost" : "");
-  return {{"flyer_creature", r.name.empty() ? "creature" : r.name},
-          {"flyer_species", r.species},
-          {"flyer_genome_fnv1a", genome},
-          {"flyer_version", flyer_build_version()},
-          {"flyer_render", options}};
 }
 
 double movie_frame_time(const RenderOptions& o, int frame) {

@@ -54,14 +54,10 @@ using RenderProgress = std::function<void(int, int)>;
 /// Throws InputError when the recording is shorter than asked or empty.
 int movie_frames(const FlightRecording& r, const RenderOptions& o);
 
-/// The provenance tags of a movie or image of `r` rendered with `o`: flyer_creature,
-/// flyer_species, flyer_genome_fnv1a (FNV-1a of the genome document, compact JSON),
-/// flyer_version (git describe at build time) and flyer_render (the render options).
-Provenance render_provenance(const FlightRecording& r, const RenderOptions& o);
-
 /// Renders the movie to `mp4` (if not empty: .mp4, .webm or .gif by its extension) and/or PNG
 /// frames frame_00000.png ... into `frames_dir` (if not empty; it must not exist or be
-/// empty), each carrying render_provenance. Outputs appear only when complete.
+/// empty), each carrying render_provenance (render/render_tags.h). Outputs appear only when
+/// complete.
 RenderResult render_movie(const FlightRecording& r, const RenderOptions& o,
                           const std::filesystem::path& mp4, const std::filesystem::path& frames_dir,
                           const RenderProgress& progress = nullptr);

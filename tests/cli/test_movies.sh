@@ -79,7 +79,7 @@ fi
 # Provenance: MP4, WebM and PNG carry the creature, the genome's hash, the version and the
 # render options; flyer info prints them.
 expect_status 0 "$FLYER" render "$REC" --still still.png --at 0.5 "${size[@]}"
-for f in slow.mp4 slow.webm still.png; do
+for f in slow.mp4 slow.webm slow.gif still.png; do
   expect_status 0 "$FLYER" info "$f" --json
   [ "$(json_get out.txt 'j["flyer_creature"]')" = medium-flapper ] || fail "$f: creature"
   [ "$(json_get out.txt 'len(j["flyer_genome_fnv1a"])')" = 16 ] || fail "$f: genome hash"
@@ -102,6 +102,11 @@ PY
 expect_status 0 "$FLYER" info slow.webm
 contains out.txt "playback 0.5"
 contains out.txt "shadow off"
+expect_status 0 "$FLYER" info still.png
+contains out.txt "still at t = 0.5 s"
+expect_status 0 "$FLYER" filmstrip "$REC" --out strip.png --count 3 --every 5 --width 64 --height 64
+expect_status 0 "$FLYER" info strip.png
+contains out.txt "film strip of 3 panels 64x64, every 5 steps from step 0"
 
 # Bad input: one line, exit 2, nothing left behind.
 for p in 0 -1 10.5 abc; do
@@ -113,5 +118,11 @@ expect_one_line_error "$FLYER" batch-render --runs nowhere --out b --playback 11
 ls -a | grep -q '^bad\.\|\.tmp\.' && fail "a refused render left a file: $(ls -a)"
 printf 'not a png' >fake.png
 expect_one_line_error "$FLYER" info fake.png
-expect_one_line_error "$FLYER" info slow.gif
+# A GIF cut short, and one without flyer's comment.
+head -c 2000 slow.gif >cut.gif
+expect_one_line_error "$FLYER" info cut.gif
+contains err.txt "truncated GIF"
+ffmpeg -v error -f lavfi -i color=c=red:s=16x16:d=0.2 -r 10 plain.gif
+expect_one_line_error "$FLYER" info plain.gif
+contains err.txt "no flyer provenance tags"
 echo ok

@@ -2,7 +2,7 @@
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
-add_library(flyer_video STATIC gif_writer.cpp movie_writer.cpp png_writer.cpp yuv.cpp)
+add_library(flyer_video STATIC gif_writer.cpp movie_writer.cpp png_writer.cpp provenance.cpp yuv.cpp)
 target_include_directories(flyer_video PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(flyer_video PUBLIC flyer_core PRIVATE PkgConfig::LIBAV PkgConfig::STB)
 target_compile_options(flyer_video PRIVATE ${FLYER_WARNINGS})

@@ -7,6 +7,7 @@ extern "C" {
 
 #include <algorithm>
 #include <array>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
@@ -28,6 +29,34 @@ std::string av_error(int code) {
   char buf[AV_ERROR_MAX_STRING_SIZE] = {0};
   av_strerror(code, buf, sizeof buf);
   return buf;
+}
+
+// A GIF's data sub-blocks: a length byte (1-255) and that many bytes each, ended by a zero.
+std::string sub_blocks(const std::string& text) {
+  std::string out;
+  for (std::size_t at = 0; at < text.size(); at += 255) {
+    const std::size_t n = std::min<std::size_t>(255, text.size() - at);
+    out += static_cast<char>(n);
+    out += text.substr(at, n);
+  }
+  out += '\0';
+  return out;
+}
+
+// Puts a comment extension with `tags` before the trailer byte (0x3B) libav's muxer ended
+// the file with: comments may stand between any two blocks.
+void append_comment(const std::filesystem::path& path, const Provenance& tags,
+                    const std::string& where) {
+  std::string text;
+  for (const auto& [k, v] : tags) text += k + "=" + v + "\n";
+  const std::string block = "\x21\xFE" + sub_blocks(text) + "\x3B";
+  std::FILE* f = std::fopen(path.c_str(), "r+b");
+  if (f == nullptr) throw InputError(where + "cannot reopen to tag it");
+  bool ok = std::fseek(f, -1, SEEK_END) == 0 && std::fgetc(f) == 0x3B &&
+            std::fseek(f, -1, SEEK_END) == 0 &&
+            std::fwrite(block.data(), 1, block.size(), f) == block.size();
+  ok = std::fclose(f) == 0 && ok;
+  if (!ok) throw InputError(where + "cannot write its tags");
 }
 
 }  // namespace
@@ -117,8 +146,15 @@ GifPalette median_cut_palette(const std::vector<std::uint32_t>& histogram) {
   return p;
 }
 
-GifWriter::GifWriter(const std::filesystem::path& path, int width, int height, int fps)
-    : file_(path), width_(width), height_(height), fps_(fps), histogram_(kColours, 0), row_(width) {
+GifWriter::GifWriter(const std::filesystem::path& path, int width, int height, int fps,
+                     const Provenance& tags)
+    : file_(path),
+      width_(width),
+      height_(height),
+      fps_(fps),
+      tags_(tags),
+      histogram_(kColours, 0),
+      row_(width) {
   if (width <= 0 || height <= 0 || width > 65535 || height > 65535) {
     throw InputError(path.string() + ": a GIF needs dimensions from 1 to 65535");
   }
@@ -247,10 +283,67 @@ std::uintmax_t GifWriter::finish() {
   if (const int r = avio_closep(&format->pb); r < 0) {
     throw InputError(where + "cannot close: " + av_error(r));
   }
+  if (!tags_.empty()) append_comment(file_.temp_path(), tags_, where);
   std::error_code ec;
   const std::uintmax_t size = std::filesystem::file_size(file_.temp_path(), ec);
   file_.commit();
   return ec ? 0 : size;
+}
+
+Provenance read_gif_tags(const std::filesystem::path& path) {
+  std::string bytes;
+  if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
+    char buf[1 << 16];
+    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) bytes.append(buf, n);
+    std::fclose(f);
+  } else {
+    throw InputError(path.string() + ": cannot read");
+  }
+  const std::string name = path.string();
+  if (bytes.size() < 13 ||
+      (bytes.compare(0, 6, "GIF89a") != 0 && bytes.compare(0, 6, "GIF87a") != 0)) {
+    throw InputError(name + ": not a GIF image");
+  }
+  auto byte = [&](std::size_t at) -> unsigned {
+    if (at >= bytes.size()) throw InputError(name + ": a truncated GIF");
+    return static_cast<unsigned char>(bytes[at]);
+  };
+  // Skips a colour table when `packed` says there is one; returns the position after it.
+  auto table = [](std::size_t at, unsigned packed) {
+    return (packed & 0x80) != 0 ? at + 3 * (std::size_t{2} << (packed & 7)) : at;
+  };
+  // Reads sub-blocks from `at`; returns the position after their zero and their bytes.
+  auto blocks = [&](std::size_t at, std::string* data) {
+    for (unsigned n; (n = byte(at)) != 0; at += 1 + n) {
+      if (at + 1 + n > bytes.size()) throw InputError(name + ": a truncated GIF");
+      if (data != nullptr) data->append(bytes, at + 1, n);
+    }
+    return at + 1;
+  };
+  Provenance tags;
+  for (std::size_t at = table(13, byte(10));;) {
+    const unsigned kind = byte(at);
+    if (kind == 0x3B) break;  // the trailer
+    if (kind == 0x21) {       // an extension: its label, then sub-blocks
+      std::string text;
+      const bool comment = byte(at + 1) == 0xFE;
+      at = blocks(at + 2, comment ? &text : nullptr);
+      for (std::size_t line = 0; line < text.size();) {
+        std::size_t end = text.find('\n', line);
+        if (end == std::string::npos) end = text.size();
+        const std::size_t eq = text.find('=', line);
+        if (eq < end) tags[text.substr(line, eq - line)] = text.substr(eq + 1, end - eq - 1);
+        line = end + 1;
+      }
+    } else if (kind == 0x2C) {  // an image: descriptor, local table, LZW code size, data
+      at = blocks(table(at + 10, byte(at + 9)) + 1, nullptr);
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02X", kind);
+      throw InputError(name + ": not a well-formed GIF (a block " + hex + " where none can be)");
+    }
+  }
+  return tags;
 }
 
 }  // namespace flyer

@@ -15,11 +15,13 @@ namespace flyer {
 
 /// Takes RGBA frames, keeps them (as 15-bit colour, in a temporary file) and a histogram of
 /// their colours; finish() chooses the 256-colour palette and encodes every frame with libav's
-/// GIF encoder and muxer (looping forever, frame n at n / fps s), then renames the file into
-/// place. A writer destroyed before finish() leaves nothing.
+/// GIF encoder and muxer (looping forever, frame n at n / fps s), adds `tags` as a comment
+/// extension ("key=value" lines, the GIF's only text block), then renames the file into place.
+/// A writer destroyed before finish() leaves nothing.
 class GifWriter {
  public:
-  GifWriter(const std::filesystem::path& path, int width, int height, int fps);
+  GifWriter(const std::filesystem::path& path, int width, int height, int fps,
+            const Provenance& tags = {});
   ~GifWriter();
   GifWriter(const GifWriter&) = delete;
   GifWriter& operator=(const GifWriter&) = delete;
@@ -33,6 +35,7 @@ class GifWriter {
  private:
   PendingFile file_;
   int width_, height_, fps_;
+  Provenance tags_;
   long long frames_ = 0;
   std::FILE* store_ = nullptr;            ///< The frames, 2 bytes a pixel.
   std::vector<std::uint32_t> histogram_;  ///< Pixels of each 15-bit colour.
@@ -46,5 +49,9 @@ struct GifPalette {
   std::vector<std::uint8_t> nearest;  ///< 32768 entries.
 };
 GifPalette median_cut_palette(const std::vector<std::uint32_t>& histogram);
+
+/// The tags of a GIF's comment extensions ("key=value" lines; empty when it has none).
+/// InputError when the file cannot be read or is not a well-formed GIF.
+Provenance read_gif_tags(const std::filesystem::path& path);
 
 }  // namespace flyer
