@@ -25,7 +25,7 @@ add_library(flyer_cli STATIC
   progress.cpp
 )
 target_include_directories(flyer_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(flyer_cli PUBLIC flyer_jobs PRIVATE cxxopts::cxxopts)
+target_link_libraries(flyer_cli PUBLIC flyer_jobs flyer_export PRIVATE cxxopts::cxxopts)
 target_compile_options(flyer_cli PRIVATE ${FLYER_WARNINGS})
 if(FLYER_WITH_MPI)
   target_link_libraries(flyer_cli PRIVATE flyer_mpi)

@@ -2,18 +2,21 @@
 
 #include "cli.h"
 #include "commands.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
+#include "export/recording_npz.h"
 #include "recording/recording.h"
 #include "recording/recording_csv.h"
 
 namespace flyer::cli {
 
 OptionTable export_options() {
-  OptionTable table("export", "FLIGHT.rec --csv OUT.csv",
-                    "Writes a recording's trajectories (centre of mass, wingtips, attitude, speed, "
-                    "joint angles and torques) as CSV.");
-  table.add({required(text_opt("csv", nullptr, "Output CSV file ('-' for stdout)"),
-                      "where to write the CSV")});
+  OptionTable table("export", "FLIGHT.rec [--csv OUT.csv] [--npz OUT.npz]",
+                    "Writes a recording for other programs: its trajectories as CSV (centre of "
+                    "mass, wingtips, attitude, speed, joint angles and torques) and/or its arrays "
+                    "as a NumPy archive (tools/flyer_rec.py reads the same; docs/FORMATS.md).");
+  table.add({text_opt("csv", nullptr, "Output CSV file ('-' for stdout)"),
+             text_opt("npz", nullptr, "Output NumPy archive (.npz)")});
   return table;
 }
 
@@ -21,12 +24,22 @@ int run_export(int argc, char** argv) {
   const OptionTable table = export_options();
   const Args r = table.parse(argc, argv);
   const auto args = r.positionals(1, 1, "FLIGHT.rec (a flight recording)");
-  const std::string csv = r.text("csv");
-  if (csv != "-") require_writable_parent(csv, "--csv");
+  if (!r.given("csv") && !r.given("npz")) {
+    throw InputError("flyer export: give --csv OUT.csv and/or --npz OUT.npz");
+  }
+  const std::string csv = r.given("csv") ? r.text("csv") : "";
+  const std::string npz = r.given("npz") ? r.text("npz") : "";
+  if (!csv.empty() && csv != "-") require_writable_parent(csv, "--csv");
+  if (!npz.empty()) require_writable_parent(npz, "--npz");
   const FlightRecording recording = read_recording_file(args[0]);
-  write_output(csv, recording_to_csv(recording));
-  if (csv != "-") {
-    std::cout << csv << ": " << recording.frame_count() << " frames\n";
+  if (!csv.empty()) {
+    write_output(csv, recording_to_csv(recording));
+    if (csv != "-") std::cout << csv << ": " << recording.frame_count() << " frames\n";
+  }
+  if (!npz.empty()) {
+    write_file_atomically(npz, recording_to_npz(recording));
+    std::cout << npz << ": " << recording.frame_count() << " frames, " << recording.body_count()
+              << " bodies, " << recording.dof_count() << " dofs\n";
   }
   return 0;
 }

@@ -93,6 +93,10 @@ struct Attitude {
 };
 Attitude attitude_of(const Quat& q);
 
+/// The metadata block of a recording's file (docs/FORMATS.md): creature, genome, species,
+/// options, bodies, membrane owners, tail, tips, dofs, summary, events.
+Json recording_metadata(const FlightRecording& recording);
+
 /// Serialises a recording into the bytes of a version 1 file.
 std::string encode_recording(const FlightRecording& recording);
 /// Decodes a recording; throws InputError naming `source` when the bytes are not a complete,

@@ -68,42 +68,6 @@ Json vec_json(const Vec3& v) {
   return Json::array({v.x(), v.y(), v.z()});
 }
 
-Json metadata(const FlightRecording& r) {
-  Json j;
-  j["creature"] = {{"name", r.name},
-                   {"species", r.species},
-                   {"time_step_s", r.time_step_s},
-                   {"cycle_period_s", r.cycle_period_s},
-                   {"morphometrics", morphometrics_to_json(r.morphometrics)}};
-  j["genome"] = r.genome;
-  j["species"] = r.species_text;
-  j["options"] = r.options;
-  Json bodies = Json::array();
-  for (const RecordedBody& b : r.bodies) {
-    Json caps = Json::array();
-    for (const Capsule& c : b.capsules) {
-      caps.push_back(
-          {{"start", vec_json(c.start)}, {"end", vec_json(c.end)}, {"radius", c.radius}});
-    }
-    bodies.push_back(
-        {{"name", b.name}, {"side", enum_name(kSideNames, b.side)}, {"capsules", caps}});
-  }
-  j["bodies"] = bodies;
-  j["membrane_owners"] = r.membrane_owner;
-  j["tail"] = r.has_tail;
-  j["tips"] = {{"right", {{"body", r.right_tip.body}, {"point", vec_json(r.right_tip.local)}}},
-               {"left", {{"body", r.left_tip.body}, {"point", vec_json(r.left_tip.local)}}}};
-  j["dofs"] = r.dof_names;
-  j["summary"] = flight_summary_to_json(r.summary);
-  Json events = Json::array();
-  for (const RecordedEvent& e : r.events) {
-    events.push_back(
-        {{"step", e.step}, {"kind", e.kind}, {"value", vec_json(e.value)}, {"detail", e.detail}});
-  }
-  j["events"] = events;
-  return j;
-}
-
 // Reads the metadata object into `r`, recording every problem in `fr`.
 void read_metadata(const Json& j, FieldReader& fr, FlightRecording& r) {
   auto vec = [&](const Json& obj, const std::string& path, const char* key) {
@@ -199,6 +163,42 @@ void read_metadata(const Json& j, FieldReader& fr, FlightRecording& r) {
 
 }  // namespace
 
+Json recording_metadata(const FlightRecording& r) {
+  Json j;
+  j["creature"] = {{"name", r.name},
+                   {"species", r.species},
+                   {"time_step_s", r.time_step_s},
+                   {"cycle_period_s", r.cycle_period_s},
+                   {"morphometrics", morphometrics_to_json(r.morphometrics)}};
+  j["genome"] = r.genome;
+  j["species"] = r.species_text;
+  j["options"] = r.options;
+  Json bodies = Json::array();
+  for (const RecordedBody& b : r.bodies) {
+    Json caps = Json::array();
+    for (const Capsule& c : b.capsules) {
+      caps.push_back(
+          {{"start", vec_json(c.start)}, {"end", vec_json(c.end)}, {"radius", c.radius}});
+    }
+    bodies.push_back(
+        {{"name", b.name}, {"side", enum_name(kSideNames, b.side)}, {"capsules", caps}});
+  }
+  j["bodies"] = bodies;
+  j["membrane_owners"] = r.membrane_owner;
+  j["tail"] = r.has_tail;
+  j["tips"] = {{"right", {{"body", r.right_tip.body}, {"point", vec_json(r.right_tip.local)}}},
+               {"left", {{"body", r.left_tip.body}, {"point", vec_json(r.left_tip.local)}}}};
+  j["dofs"] = r.dof_names;
+  j["summary"] = flight_summary_to_json(r.summary);
+  Json events = Json::array();
+  for (const RecordedEvent& e : r.events) {
+    events.push_back(
+        {{"step", e.step}, {"kind", e.kind}, {"value", vec_json(e.value)}, {"detail", e.detail}});
+  }
+  j["events"] = events;
+  return j;
+}
+
 Vec3 FlightRecording::position(int frame, int body) const {
   const float* p = &poses[(static_cast<std::size_t>(frame) * bodies.size() + body) * 7];
   return {p[0], p[1], p[2]};
@@ -236,7 +236,7 @@ Attitude attitude_of(const Quat& q) {
 
 std::string encode_recording(const FlightRecording& r) {
   Sizes s;
-  const std::string meta = metadata(r).dump();
+  const std::string meta = recording_metadata(r).dump();
   s.metadata_bytes = static_cast<std::uint32_t>(meta.size());
   s.frames = static_cast<std::uint32_t>(r.frame_count());
   s.bodies = static_cast<std::uint32_t>(r.body_count());

@@ -1,32 +1,72 @@
 source "$(dirname "$0")/lib.sh"
-
-expect_status 0 "$FLYER" simulate "$CREATURES/small/flapper.json" --seconds 1 --out f.rec
-expect_status 0 "$FLYER" export f.rec --csv f.csv
-contains f.csv "time_s,com_x_m,com_y_m,com_z_m"
-$PY - f.csv <<'PYEOF' || fail "export columns"
+# A shipped creature's flight read in Python (tools/flyer_rec.py) and from `flyer export --npz`
+# gives the numbers `flyer export --csv` prints; damaged files raise a clear error.
+NUMPY_PY=/usr/bin/python3  # Debian's, with python3-numpy (tools/bootstrap.sh)
+$NUMPY_PY -c "import numpy" 2>/dev/null || fail "no numpy for $NUMPY_PY (tools/bootstrap.sh installs python3-numpy)"
+expect_status 0 "$FLYER" simulate "$CREATURES/small/S1.json" --seconds 2 --out s1.rec
+expect_status 0 "$FLYER" export s1.rec --csv s1.csv --npz s1.npz
+contains out.txt "s1.npz: "
+$NUMPY_PY - "$ROOT/tools" <<'PY' || fail "flyer_rec.py, the .npz and the CSV disagree"
 import csv, sys
-rows = list(csv.DictReader(open(sys.argv[1])))
-assert len(rows) == 201, len(rows)  # small species: dt = 0.005 s
-assert abs(float(rows[-1]["time_s"]) - 1.0) < 1e-9
-for col in ("tip_r_z_m", "tip_l_z_m", "pitch_deg", "forward_speed_m_s"):
-    assert col in rows[0], col
-# Symmetric flight: the wingtips mirror each other.
-assert all(abs(float(r["tip_r_y_m"]) + float(r["tip_l_y_m"])) < 1e-4 for r in rows)
-PYEOF
-
-# Truncated and corrupted recordings: refused, and no CSV appears.
-size=$(stat -c %s f.rec)
-head -c $((size / 2)) f.rec >half.rec
-expect_one_line_error "$FLYER" export half.rec --csv half.csv
+sys.path.insert(0, sys.argv[1])
+import numpy as np
+import flyer_rec
+r = flyer_rec.read("s1.rec")
+z = flyer_rec.load_npz("s1.npz")
+assert set(r) == set(z), (sorted(r), sorted(z))
+for k in r:
+    if k == "metadata":
+        assert r[k] == z[k]
+    else:
+        assert r[k].dtype == z[k].dtype and r[k].shape == z[k].shape, k
+        assert np.array_equal(r[k], z[k]), k
+rows = list(csv.DictReader(open("s1.csv")))
+F = len(r["time"])
+assert len(rows) == F, (len(rows), F)
+col = lambda name: np.array([float(row[name]) for row in rows])
+def close(a, b, what, tol=1e-6):
+    err = np.max(np.abs(a - b) / np.maximum(1.0, np.abs(b)))
+    assert err < tol, (what, err)
+close(r["time"], col("time_s"), "time")
+for i, axis in enumerate("xyz"):
+    close(r["com"][:, i], col(f"com_{axis}_m"), "com")
+    close(r["com_velocity"][:, i], col(f"com_v{axis}_m_s"), "velocity")
+meta = r["metadata"]
+for side, key in (("right", "r"), ("left", "l")):
+    tip = meta["tips"][side]
+    p = flyer_rec.point(r, tip["body"], tip["point"])
+    for i, axis in enumerate("xyz"):
+        close(p[:, i], col(f"tip_{key}_{axis}_m"), f"{side} wingtip", 1e-5)
+for j, name in enumerate(meta["dofs"]):
+    close(np.degrees(r["joint_angle"][:, j].astype(np.float64)), col(f"{name}_deg"), name, 1e-5)
+    close(r["joint_torque"][:, j], col(f"{name}_torque_n_m"), name + " torque")
+assert r["body_position"].shape[1] == len(meta["bodies"])
+assert r["membrane_vertices"].shape[1:] == (len(meta["membrane_owners"]), 3, 3)
+print("arrays", F, "frames")
+PY
+# Damaged recordings: a clear error in Python, and exit 2 from flyer.
+head -c 5000 s1.rec >cut.rec
+cp s1.rec flipped.rec
+printf '\x55' | dd of=flipped.rec bs=1 seek=3000 conv=notrunc status=none
+$NUMPY_PY - "$ROOT/tools" <<'PY' || fail "flyer_rec.py accepted a damaged recording"
+import sys
+sys.path.insert(0, sys.argv[1])
+import flyer_rec
+for name, words in (("cut.rec", "truncated"), ("flipped.rec", "checksum mismatch"), ("s1.csv", "not a flyer recording")):
+    try:
+        flyer_rec.read(name)
+    except flyer_rec.RecordingError as e:
+        assert name in str(e) and words in str(e), str(e)
+    else:
+        raise SystemExit(name + " was read")
+PY
+$NUMPY_PY "$ROOT/tools/flyer_rec.py" cut.rec >out.txt 2>err.txt && fail "flyer_rec.py exit 0 on a cut file"
 contains err.txt "truncated"
-[ -e half.csv ] && fail "a CSV was written from a truncated recording"
-cp f.rec flip.rec
-printf '\x55' | dd of=flip.rec bs=1 seek=$((size / 3)) conv=notrunc status=none
-expect_one_line_error "$FLYER" export flip.rec --csv flip.csv
-contains err.txt "checksum"
-[ -e flip.csv ] && fail "a CSV was written from a corrupted recording"
-echo "not a recording" >junk.rec
-expect_one_line_error "$FLYER" export junk.rec --csv junk.csv
-expect_one_line_error "$FLYER" export f.rec
-expect_one_line_error "$FLYER" export missing.rec --csv m.csv
+for f in cut.rec flipped.rec; do
+  expect_one_line_error "$FLYER" export "$f" --npz bad.npz
+done
+expect_one_line_error "$FLYER" export s1.rec
+contains err.txt "--npz"
+expect_one_line_error "$FLYER" export s1.rec --npz nowhere/x.npz
+ls -a | grep -q '^bad\.\|\.tmp\.' && fail "a refused export left a file: $(ls -a)"
 echo ok
