@@ -4,6 +4,7 @@
 #include "commands.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "export/gltf.h"
 #include "export/recording_npz.h"
 #include "recording/recording.h"
 #include "recording/recording_csv.h"
@@ -11,12 +12,15 @@
 namespace flyer::cli {
 
 OptionTable export_options() {
-  OptionTable table("export", "FLIGHT.rec [--csv OUT.csv] [--npz OUT.npz]",
-                    "Writes a recording for other programs: its trajectories as CSV (centre of "
-                    "mass, wingtips, attitude, speed, joint angles and torques) and/or its arrays "
-                    "as a NumPy archive (tools/flyer_rec.py reads the same; docs/FORMATS.md).");
+  OptionTable table(
+      "export", "FLIGHT.rec [--csv OUT.csv] [--npz OUT.npz] [--gltf OUT.glb]",
+      "Writes a recording for other programs: its trajectories as CSV (centre of "
+      "mass, wingtips, attitude, speed, joint angles and torques) and/or its arrays "
+      "as a NumPy archive (tools/flyer_rec.py reads the same) and/or the flight as an "
+      "animated glTF 2.0 binary for Blender and three.js (docs/FORMATS.md).");
   table.add({text_opt("csv", nullptr, "Output CSV file ('-' for stdout)"),
-             text_opt("npz", nullptr, "Output NumPy archive (.npz)")});
+             text_opt("npz", nullptr, "Output NumPy archive (.npz)"),
+             text_opt("gltf", nullptr, "Output animated glTF binary (.glb)")});
   return table;
 }
 
@@ -24,13 +28,15 @@ int run_export(int argc, char** argv) {
   const OptionTable table = export_options();
   const Args r = table.parse(argc, argv);
   const auto args = r.positionals(1, 1, "FLIGHT.rec (a flight recording)");
-  if (!r.given("csv") && !r.given("npz")) {
-    throw InputError("flyer export: give --csv OUT.csv and/or --npz OUT.npz");
+  if (!r.given("csv") && !r.given("npz") && !r.given("gltf")) {
+    throw InputError("flyer export: give --csv OUT.csv, --npz OUT.npz and/or --gltf OUT.glb");
   }
   const std::string csv = r.given("csv") ? r.text("csv") : "";
   const std::string npz = r.given("npz") ? r.text("npz") : "";
   if (!csv.empty() && csv != "-") require_writable_parent(csv, "--csv");
   if (!npz.empty()) require_writable_parent(npz, "--npz");
+  const std::string gltf = r.given("gltf") ? r.text("gltf") : "";
+  if (!gltf.empty()) require_writable_parent(gltf, "--gltf");
   const FlightRecording recording = read_recording_file(args[0]);
   if (!csv.empty()) {
     write_output(csv, recording_to_csv(recording));
@@ -40,6 +46,11 @@ int run_export(int argc, char** argv) {
     write_file_atomically(npz, recording_to_npz(recording));
     std::cout << npz << ": " << recording.frame_count() << " frames, " << recording.body_count()
               << " bodies, " << recording.dof_count() << " dofs\n";
+  }
+  if (!gltf.empty()) {
+    write_file_atomically(gltf, recording_to_glb(recording));
+    std::cout << gltf << ": " << recording.body_count() << " bodies, " << recording.frame_count()
+              << " keyframes\n";
   }
   return 0;
 }

@@ -1,6 +1,7 @@
 # flyer_export: recordings as files other programs read: NumPy archives (Python), glTF
 # binaries (Blender, three.js) and the report viewer's flight data. No ODE, no GL, no libav.
 add_library(flyer_export STATIC
+  gltf.cpp
   npz_writer.cpp
   recording_npz.cpp
 )

@@ -42,6 +42,9 @@ class FlightSampler {
   FlightSample frame(int frame) const;
 
   const FlightRecording& recording() const { return r_; }
+  /// The body carrying vertex `k` (0-2) of membrane `m`, and tail vertex `k`.
+  int membrane_carrier(int m, int k) const { return membrane_carriers_[m][k]; }
+  int tail_carrier(int k) const { return tail_carriers_[k]; }
 
  private:
   Vec3 carried(const Vec3& v0, const Vec3& v1, int body, int k, double s,
