@@ -3,7 +3,7 @@
 # Installs the Debian packages flyer needs, by name, only when one is missing; with
 # "sanitize", also clang and its sanitizer and libFuzzer runtimes (tools/test.sh --sanitize,
 # tools/fuzz.sh). Then the test-only tools Debian lacks, from the npm registry at the versions
-# tools/npm/package-lock.json pins (the Khronos glTF validator), when they are missing.
+# tools/npm/package-lock.json pins (the Khronos glTF validator, playwright-core), when missing.
 set -euo pipefail
 
 packages=(
@@ -40,7 +40,7 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 npm_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)/npm"
-if [ ! -d "$npm_dir/node_modules/gltf-validator" ]; then
-  echo "bootstrap: npm ci in tools/npm (the glTF validator, for the tests)"
+if [ ! -d "$npm_dir/node_modules/gltf-validator" ] || [ ! -d "$npm_dir/node_modules/playwright-core" ]; then
+  echo "bootstrap: npm ci in tools/npm (the glTF validator and playwright-core, for the tests)"
   npm ci --prefix "$npm_dir" --no-audit --no-fund --loglevel=error >/dev/null
 fi

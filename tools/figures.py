@@ -3,7 +3,7 @@
 beside every PNG (the renderer's images included). Each file is written under a temporary
 name and renamed, so a failure leaves no partial figure.
 
-usage: tools/figures.py FIG_DIR"""
+usage: tools/figures.py FIG_DIR [--only fig14,fig15]   (--only: those charts, PNG only)"""
 import csv
 import glob
 import json
@@ -28,8 +28,11 @@ def col(data, name):
     return [float(r[name]) for r in data if r[name] != ""]
 
 
+EXTENSIONS = ("png", "pdf")
+
+
 def save(fig, out, name):
-    for ext in ("png", "pdf"):
+    for ext in EXTENSIONS:
         final = os.path.join(out, f"{name}.{ext}")
         tmp = os.path.join(out, f".{name}.tmp.{ext}")
         fig.savefig(tmp, dpi=150, bbox_inches="tight")
@@ -281,7 +284,16 @@ def fig23(out, data):
 def main():
     out = sys.argv[1]
     data = os.path.join(out, "data")
-    for draw in (fig08, fig10, fig11, fig14, fig15, fig17, fig18, fig19, fig20, fig22, fig23):
+    charts = (fig08, fig10, fig11, fig14, fig15, fig17, fig18, fig19, fig20, fig22, fig23)
+    if len(sys.argv) == 4 and sys.argv[2] == "--only":
+        global EXTENSIONS
+        EXTENSIONS = ("png",)
+        wanted = sys.argv[3].split(",")
+        for draw in charts:
+            if draw.__name__ in wanted:
+                draw(out, data)
+        return
+    for draw in charts:
         draw(out, data)
     for name in ("fig16_lineup", "fig21_roll_sequence", "fig24_heavy_sequence", "fig25_medium_sequence",
                  "fig26_small_sequence"):

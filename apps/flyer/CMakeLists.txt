@@ -11,6 +11,7 @@ add_library(flyer_cli STATIC
   cmd_evolve.cpp
   cmd_export.cpp
   cmd_figures.cpp
+  cmd_report.cpp
   cmd_filmstrip.cpp
   cmd_lineup.cpp
   cmd_montage.cpp

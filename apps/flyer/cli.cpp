@@ -150,6 +150,14 @@ SimOptions sim_options_from(const Args& args) {
   return o;
 }
 
+std::vector<std::filesystem::path> run_directories(const Args& r) {
+  std::vector<std::filesystem::path> runs;
+  for (const auto& d : r.list("runs")) runs.emplace_back(d);
+  for (const auto& d : r.positionals(0, 100, "run directories")) runs.emplace_back(d);
+  if (runs.empty()) r.require("runs");
+  return runs;
+}
+
 void require_writable_parent(const std::filesystem::path& path, const std::string& option) {
   std::filesystem::path dir = path.parent_path();
   if (dir.empty()) dir = ".";

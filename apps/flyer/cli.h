@@ -73,4 +73,8 @@ void write_output(const std::string& path, const std::string& text);
 /// The directory that will hold `path` exists and is writable; otherwise InputError.
 void require_writable_parent(const std::filesystem::path& path, const std::string& option);
 
+/// The run directories of a command that takes them as --runs DIR... and/or as positionals
+/// (figures, report); with none given, InputError "--runs: required (...)".
+std::vector<std::filesystem::path> run_directories(const Args& r);
+
 }  // namespace flyer::cli

@@ -28,9 +28,7 @@ int run_figures(int argc, char** argv) {
   const OptionTable table = figures_options();
   const Args r = table.parse(argc, argv);
   FiguresRequest req;
-  for (const auto& d : r.list("runs")) req.runs.push_back(d);
-  for (const auto& d : r.positionals(0, 100, "run directories")) req.runs.push_back(d);
-  if (req.runs.empty()) r.require("runs");
+  req.runs = run_directories(r);
   r.require("out");
   for (const auto& c : r.list("creatures")) req.creatures.push_back(c);
   req.out = r.text("out");

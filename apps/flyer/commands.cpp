@@ -26,6 +26,8 @@ const std::vector<Command>& commands() {
       {"strouhal", "Strouhal number of a flight", run_strouhal, strouhal_options},
       {"table", "the article's Tables 2 and 3 for a run's best", run_table, table_options},
       {"figures", "every figure of the paper, PNG and PDF", run_figures, figures_options},
+      {"report", "an offline HTML report of runs, with a 3D flight viewer", run_report,
+       report_options},
       {"batch-render", "movies, stills and strips of every run's best", run_batch_render,
        batch_render_options},
   };

@@ -14,6 +14,7 @@ OptionTable disturb_options();
 OptionTable evolve_options();
 OptionTable export_options();
 OptionTable figures_options();
+OptionTable report_options();
 OptionTable filmstrip_options();
 OptionTable info_options();
 OptionTable lineup_options();
@@ -42,6 +43,7 @@ int run_strouhal(int argc, char** argv);
 int run_table(int argc, char** argv);
 int run_disturb(int argc, char** argv);
 int run_figures(int argc, char** argv);
+int run_report(int argc, char** argv);
 int run_batch_render(int argc, char** argv);
 
 }  // namespace flyer::cli

@@ -111,6 +111,20 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
   pending.commit();
 }
 
+bool write_file_if_changed(const std::filesystem::path& path, std::string_view contents) {
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(path, ec) &&
+      std::filesystem::file_size(path, ec) == contents.size() && !ec) {
+    try {
+      if (read_file(path) == contents) return false;
+    } catch (const InputError&) {
+      // unreadable: write it again
+    }
+  }
+  write_file_atomically(path, contents);
+  return true;
+}
+
 std::string read_file(const std::filesystem::path& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {

@@ -12,6 +12,10 @@ namespace flyer {
 /// and an InputError names the path.
 void write_file_atomically(const std::filesystem::path& path, std::string_view contents);
 
+/// The same, but only when `path` does not already hold exactly `contents`: a job re-run over
+/// its own outputs leaves what did not change untouched, dates and all. Returns whether it wrote.
+bool write_file_if_changed(const std::filesystem::path& path, std::string_view contents);
+
 /// fsyncs a folder, so that a rename into it survives a power cut; InputError on failure.
 void sync_directory(const std::filesystem::path& dir);
 

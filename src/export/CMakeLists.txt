@@ -4,6 +4,7 @@ add_library(flyer_export STATIC
   gltf.cpp
   npz_writer.cpp
   recording_npz.cpp
+  viewer_data.cpp
 )
 target_include_directories(flyer_export PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(flyer_export PUBLIC flyer_recording)

@@ -17,6 +17,7 @@
 #include "evolve/best_creatures.h"
 #include "evolve/checkpoint.h"
 #include "experiments/creature_table.h"
+#include "export/viewer_data.h"
 #include "model/genome_io.h"
 #include "model/species.h"
 #include "render/filmstrip.h"
@@ -98,6 +99,13 @@ void render_item(const Item& it, const BatchRequest& req, const std::string& gen
   }
   write_png(out / row.strip, render_filmstrip(rec, fo), filmstrip_provenance(rec, fo));
   write_file_atomically(out / (it.id + ".genome.json"), genome_text);
+  if (req.report_data) {
+    write_file_atomically(out / (it.id + ".flight.js"), viewer_flight_script(rec, it.id));
+    CreatureRow named = m;
+    named.source = it.run;
+    named.fitness = it.fitness;
+    write_file_atomically(out / (it.id + ".row.csv"), creature_table_csv({named}));
+  }
   const Morphometrics& mm = m.morphometrics;
   row.mass_kg = mm.mass_kg;
   row.wing_area_m2 = mm.wing_area_m2;
@@ -175,11 +183,11 @@ void render_montages(const BatchRequest& req, const std::vector<Item>& items,
 }
 
 void write_index(const std::filesystem::path& dir, const std::vector<IndexRow>& rows) {
-  write_file_atomically(dir / "index.csv", index_csv(rows));
+  write_file_if_changed(dir / "index.csv", index_csv(rows));
   std::vector<IndexRow> sorted = rows;
   std::sort(sorted.begin(), sorted.end(),
             [](const IndexRow& a, const IndexRow& b) { return a.order < b.order; });
-  write_file_atomically(dir / "index.md", "# Rendered creatures\n\n" + index_markdown(sorted));
+  write_file_if_changed(dir / "index.md", "# Rendered creatures\n\n" + index_markdown(sorted));
 }
 
 }  // namespace
@@ -237,7 +245,9 @@ BatchResult batch_render(const BatchRequest& req, const BatchProgress& progress)
         bool fresh = false;
         if (std::filesystem::exists(stamp) && std::filesystem::exists(req.out / row.movie) &&
             std::filesystem::exists(req.out / row.still) &&
-            std::filesystem::exists(req.out / row.strip)) {
+            std::filesystem::exists(req.out / row.strip) &&
+            (!req.report_data || (std::filesystem::exists(req.out / (it.id + ".flight.js")) &&
+                                  std::filesystem::exists(req.out / (it.id + ".row.csv"))))) {
           try {
             const Json s = parse_json(read_file(stamp), stamp.string());
             fresh = s.value("hash", std::string()) == std::to_string(stamp_hash);

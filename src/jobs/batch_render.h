@@ -27,6 +27,9 @@ struct BatchRequest {
   /// Also one montage per species (SPECIES_montage.mp4: its creatures tiled, in batch order);
   /// unsharded batches only.
   bool montage = false;
+  /// Also, per creature, what `flyer report` shows beside the pictures: ID.flight.js (the
+  /// viewer's flight, export/viewer_data.h) and ID.row.csv (its Tables 2 and 3 row).
+  bool report_data = false;
 };
 
 struct BatchResult {

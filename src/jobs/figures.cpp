@@ -89,16 +89,34 @@ void write_sequence_strip(const std::filesystem::path& path, const FlightRecordi
 
 }  // namespace
 
-FiguresResult make_figures(const FiguresRequest& req) {
-  auto say = [&](const std::string& line) {
-    if (req.progress) req.progress(line);
-  };
-  // matplotlib first: no figure is started without it.
+namespace {
+
+std::string python_with_matplotlib() {
   const std::string py = python();
   if (run_program({py, "-c", "import matplotlib, numpy"}, true) != 0) {
     throw InputError("matplotlib is missing for " + py +
                      " (install Debian's python3-matplotlib, or set FLYER_PYTHON)");
   }
+  return py;
+}
+
+}  // namespace
+
+void draw_figure_charts(const std::filesystem::path& out, const std::string& only) {
+  const std::string py = python_with_matplotlib();
+  const int status = run_program({py, figures_script(), out.string(), "--only", only}, false);
+  if (status != 0) {
+    throw InputError("tools/figures.py failed (exit " + std::to_string(status) + ") on " +
+                     (out / "data").string());
+  }
+}
+
+FiguresResult make_figures(const FiguresRequest& req) {
+  auto say = [&](const std::string& line) {
+    if (req.progress) req.progress(line);
+  };
+  // matplotlib first: no figure is started without it.
+  const std::string py = python_with_matplotlib();
   std::vector<EvolutionState> states;
   for (const auto& dir : req.runs) states.push_back(read_checkpoint(dir));
   const std::filesystem::path& out = req.out;

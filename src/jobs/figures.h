@@ -27,4 +27,9 @@ struct FiguresResult {
 /// folder cannot be made, or tools/figures.py fails.
 FiguresResult make_figures(const FiguresRequest& request);
 
+/// Draws only the charts `only` names (comma-separated, e.g. "fig14,fig15") from the CSV files
+/// in OUT/data with tools/figures.py, PNG only. InputError when matplotlib is missing or the
+/// script fails.
+void draw_figure_charts(const std::filesystem::path& out, const std::string& only);
+
 }  // namespace flyer
