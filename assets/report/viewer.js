@@ -38,11 +38,23 @@
     const meta = flight.meta;
     const B = meta.bodies.length;
     const F = meta.frames;
-    const positions = decode(flight.positions, Float32Array);
-    const rotations = decode(flight.rotations, Int16Array);
-    const pos = (f, b) => { const i = (f * (B + 1) + 1 + b) * 3; return new THREE.Vector3(positions[i], positions[i + 1], positions[i + 2]); };
-    const com = (f) => { const i = f * (B + 1) * 3; return new THREE.Vector3(positions[i], positions[i + 1], positions[i + 2]); };
-    const rot = (f, b) => { const i = (f * B + b) * 4; return new THREE.Quaternion(rotations[i], rotations[i + 1], rotations[i + 2], rotations[i + 3]).normalize(); };
+    // Samples (docs/FORMATS.md): the centre of mass as float32, each body's offset from it and
+    // rotation as six 12-bit values packed two in three bytes.
+    const comData = decode(flight.com, Float32Array);
+    const packed = decode(flight.poses, Uint8Array);
+    const values = new Float32Array(F * B * 6);
+    for (let i = 0, j = 0; i < values.length; i += 2, j += 3) {
+      values[i] = (packed[j] | ((packed[j + 1] & 0xf) << 8)) - 2048;
+      values[i + 1] = ((packed[j + 1] >> 4) | (packed[j + 2] << 4)) - 2048;
+    }
+    const unit = meta.offset_scale;
+    const com = (f) => new THREE.Vector3(comData[3 * f], comData[3 * f + 1], comData[3 * f + 2]);
+    const pos = (f, b) => { const i = (f * B + b) * 6; return com(f).add(new THREE.Vector3(values[i] * unit, values[i + 1] * unit, values[i + 2] * unit)); };
+    const rot = (f, b) => {
+      const i = (f * B + b) * 6;
+      const x = values[i + 3] / 2047, y = values[i + 4] / 2047, z = values[i + 5] / 2047;
+      return new THREE.Quaternion(x, y, z, Math.sqrt(Math.max(0, 1 - x * x - y * y - z * z))).normalize();
+    };
 
     const canvas = document.createElement("canvas");
     canvas.width = 800;
@@ -122,27 +134,34 @@
     let frame = 0, playing = true, time = 0, last = null;
     const self = { canvas: canvas, frames: F, rendered: 0, element: element };
 
+    // The flight at sample position `f` (fractional: positions lerped, rotations slerped).
     function show(f) {
-      frame = Math.max(0, Math.min(F - 1, f | 0));
+      const t = Math.max(0, Math.min(F - 1, f));
+      const k = Math.min(F - 2, Math.floor(t)), s = F > 1 ? t - k : 0;
+      const k1 = F > 1 ? k + 1 : k;
+      frame = Math.round(t);
+      const at = (b) => ({ p: pos(k, b).lerp(pos(k1, b), s), q: rot(k, b).slerp(rot(k1, b), s) });
+      const poses = [];
       for (let b = 0; b < B; ++b) {
-        bodies[b].position.copy(pos(frame, b));
-        bodies[b].quaternion.copy(rot(frame, b));
+        poses.push(at(b));
+        bodies[b].position.copy(poses[b].p);
+        bodies[b].quaternion.copy(poses[b].q);
       }
-      carried.forEach((v, k) => {
-        new THREE.Vector3(v[1], v[2], v[3]).applyQuaternion(rot(frame, v[0])).add(pos(frame, v[0])).toArray(wingPositions, 3 * k);
+      carried.forEach((v, i) => {
+        new THREE.Vector3(v[1], v[2], v[3]).applyQuaternion(poses[v[0]].q).add(poses[v[0]].p).toArray(wingPositions, 3 * i);
       });
       wingGeometry.attributes.position.needsUpdate = true;
       wingGeometry.computeVertexNormals();
       const n = Math.max(1, Math.round(TRAIL_S / meta.dt));
       const from = Math.max(0, frame - n);
-      for (const t of trails) t.geometry.setDrawRange(from, frame - from + 1);
+      for (const tr of trails) tr.geometry.setDrawRange(from, frame - from + 1);
       // The camera keeps its offset from the creature as it flies.
-      const c = com(frame);
+      const c = com(k).lerp(com(k1), s);
       camera.position.add(c.clone().sub(orbit.target));
       orbit.target.copy(c);
       orbit.update();
       slider.value = String(frame);
-      clock.textContent = "t = " + (frame * meta.dt).toFixed(2) + " s";
+      clock.textContent = "t = " + (t * meta.dt).toFixed(2) + " s";
       renderer.render(scene, camera);
       self.rendered++;
     }
@@ -163,7 +182,7 @@
         if (last !== null) time += (now - last) / 1000 * Number(speed.value);
         last = now;
         if (time > (F - 1) * meta.dt) time = 0;
-        show(Math.round(time / meta.dt));
+        show(time / meta.dt);
       } else {
         renderer.render(scene, camera);  // the orbit camera still moves
         self.rendered++;

@@ -44,6 +44,40 @@ assert r["body_position"].shape[1] == len(meta["bodies"])
 assert r["membrane_vertices"].shape[1:] == (len(meta["membrane_owners"]), 3, 3)
 print("arrays", F, "frames")
 PY
+# The report viewer's flight script: its samples decode (12-bit packing) to the recording's
+# poses (glTF axes) within their quantisation; 45 s of S1 would stay under 2 MB.
+expect_status 0 "$FLYER" export s1.rec --viewer s1.js
+$NUMPY_PY - "$ROOT/tools" <<'PY' || fail "the viewer's flight script disagrees with the recording"
+import base64, json, re, sys
+sys.path.insert(0, sys.argv[1])
+import numpy as np
+import flyer_rec
+r = flyer_rec.read("s1.rec")
+text = open("s1.js").read()
+body = json.loads(re.search(r"\] = (\{.*\});\s*$", text, re.S).group(1))
+meta = body["meta"]
+B, F = len(meta["bodies"]), meta["frames"]
+com = np.frombuffer(base64.b64decode(body["com"]), "<f4").reshape(F, 3)
+raw = np.frombuffer(base64.b64decode(body["poses"]), np.uint8).reshape(-1, 3).astype(np.int32)
+values = np.empty(2 * len(raw), np.int32)
+values[0::2] = raw[:, 0] | ((raw[:, 1] & 15) << 8)
+values[1::2] = (raw[:, 1] >> 4) | (raw[:, 2] << 4)
+values = (values - 2048).reshape(F, B, 6)
+duration = r["time"][-1]
+assert F == int(np.floor(duration / meta["dt"] + 1e-9)) + 1, (F, duration, meta["dt"])
+gl = lambda v: np.stack([v[..., 0], v[..., 2], -v[..., 1]], -1)  # flyer axes to glTF's
+assert np.allclose(com[0], gl(r["com"][0]), atol=1e-5)
+offsets = values[0, :, 0:3] * meta["offset_scale"]
+want = gl(r["body_position"][0].astype(np.float64) - r["com"][0])
+assert np.max(np.abs(offsets - want)) <= meta["offset_scale"], np.max(np.abs(offsets - want))
+q = r["body_quaternion"][0].astype(np.float64)
+q = q * np.where(q[:, :1] < 0, -1, 1)
+assert np.max(np.abs(values[0, :, 3:6] / 2047 - gl(q[:, 1:4]))) <= 1 / 2047
+samples = len(body["com"]) + len(body["poses"])  # the part that grows with the flight
+for_45_s = len(text) - samples + samples * 45 / duration
+assert for_45_s < 2e6, for_45_s
+print("viewer script", len(text), "bytes,", round(for_45_s), "for 45 s")
+PY
 # Damaged recordings: a clear error in Python, and exit 2 from flyer.
 head -c 5000 s1.rec >cut.rec
 cp s1.rec flipped.rec
