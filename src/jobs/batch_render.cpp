@@ -16,6 +16,7 @@
 #include "core/version.h"
 #include "evolve/best_creatures.h"
 #include "evolve/checkpoint.h"
+#include "evolve/convergence.h"
 #include "experiments/creature_table.h"
 #include "export/viewer_data.h"
 #include "model/genome_io.h"
@@ -105,6 +106,17 @@ void render_item(const Item& it, const BatchRequest& req, const std::string& gen
     named.source = it.run;
     named.fitness = it.fitness;
     write_file_atomically(out / (it.id + ".row.csv"), creature_table_csv({named}));
+    // The convergence verdict (SPEC section 7): the 45 s flight again at twice its sub-steps.
+    const ConvergenceFlight coarse = fly_for_convergence(it.genome, it.species, 45.0, req.substeps);
+    const ConvergenceFlight fine =
+        fly_for_convergence(it.genome, it.species, 45.0, 2 * coarse.substeps);
+    const std::vector<std::string> differences = convergence_differences(coarse, fine);
+    write_file_atomically(out / (it.id + ".converge.json"), Json{{"converged", differences.empty()},
+                                                                 {"substeps", coarse.substeps},
+                                                                 {"seconds", 45.0},
+                                                                 {"differences", differences}}
+                                                                    .dump(2) +
+                                                                "\n");
   }
   const Morphometrics& mm = m.morphometrics;
   row.mass_kg = mm.mass_kg;

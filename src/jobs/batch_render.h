@@ -28,7 +28,8 @@ struct BatchRequest {
   /// unsharded batches only.
   bool montage = false;
   /// Also, per creature, what `flyer report` shows beside the pictures: ID.flight.js (the
-  /// viewer's flight, export/viewer_data.h) and ID.row.csv (its Tables 2 and 3 row).
+  /// viewer's flight, export/viewer_data.h), ID.row.csv (its Tables 2 and 3 row) and
+  /// ID.converge.json (its convergence verdict: the 45 s flight at twice the sub-steps).
   bool report_data = false;
 };
 

@@ -158,6 +158,25 @@ std::string power_curve_svg(double speed_ratio) {
          "\" fill=\"none\" stroke=\"#c60\" stroke-width=\"2\"/>" + tail;
 }
 
+// The verdict of the convergence test (SPEC section 7) as batch-render wrote it.
+std::string convergence_html(const std::filesystem::path& path) {
+  const Json j = parse_json(read_file(path), path.string());
+  const int n = j.value("substeps", 1);
+  std::string out = std::string("<p class=\"") +
+                    (j.value("converged", false) ? "converged\"><b>Converged</b>"
+                                                 : "diverged\"><b>Not converged</b>") +
+                    ": its " + format_number(j.value("seconds", 45.0)) + " s flight at " +
+                    std::to_string(n) + " sub-steps a step and at " + std::to_string(2 * n) +
+                    " agree" + (j.value("converged", false) ? "" : " not") +
+                    " within the tolerances of SPEC section 7.</p>\n";
+  if (const auto d = j.find("differences"); d != j.end() && !d->empty()) {
+    out += "<ul>\n";
+    for (const auto& x : *d) out += "<li>" + html(x.get<std::string>()) + "</li>\n";
+    out += "</ul>\n";
+  }
+  return out;
+}
+
 std::filesystem::path three_dir() {
   if (const char* p = std::getenv("FLYER_THREE_DIR"); p != nullptr && *p) return p;
   return "/usr/share/javascript/three";
@@ -293,6 +312,8 @@ ReportResult make_report(const ReportRequest& req) {
       body += "<h2>Still and film strip</h2>\n<img src=\"media/" + html(r->still) +
               "\" alt=\"still\" width=\"640\"><br>\n<img src=\"media/" + html(r->strip) +
               "\" alt=\"film strip\" class=\"strip\">\n";
+      body += "<h2>Convergence</h2>\n" +
+              convergence_html(req.out / "media" / (r->id + ".converge.json"));
       body += "<h2>Table 2</h2>\n" + table(one, kTable2);
       body += "<h2>Strouhal number and flight (Table 3)</h2>\n" + table(one, kTable3);
       body += "<h2>Power curve</h2>\n" +

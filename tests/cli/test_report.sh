@@ -39,6 +39,10 @@ print("report ok:", len(pages), "pages")
 PY
 grep -q "Table 3" rep/run-runA.html || fail "no Table 3 on the run page"
 grep -q "strouhal\|St = fA/U" rep/creature-runA-M1.html || fail "no Strouhal number on the creature page"
+grep -q "converged\"><b>Converged</b>\|diverged\"><b>Not converged</b>" rep/creature-runA-M1.html ||
+  fail "no convergence verdict on the creature page"
+[ "$(json_get rep/media/runA-M1.converge.json 'j["substeps"] >= 1 and j["seconds"] == 45')" = True ] ||
+  fail "runA-M1.converge.json: $(cat rep/media/runA-M1.converge.json)"
 # Re-running changes nothing: no file is written, none renders again.
 before=$(find rep -type f -printf '%p %T@\n' | sort | md5sum)
 expect_status 0 "$FLYER" report --runs runA runB --out rep --top 1 --seconds 2 --jobs 2
