@@ -10,6 +10,7 @@ set(FLYER_FUZZ_TARGETS
   index_csv:flyer_jobs
   flight_options:flyer_model
   options:flyer_cli
+  media_tags:flyer_video
 )
 foreach(entry ${FLYER_FUZZ_TARGETS})
   string(REPLACE ":" ";" parts ${entry})

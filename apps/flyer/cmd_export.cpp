@@ -32,8 +32,7 @@ int run_export(int argc, char** argv) {
   const Args r = table.parse(argc, argv);
   const auto args = r.positionals(1, 1, "FLIGHT.rec (a flight recording)");
   if (!r.given("csv") && !r.given("npz") && !r.given("gltf") && !r.given("viewer")) {
-    throw InputError(
-        "flyer export: give --csv OUT.csv, --npz OUT.npz, --gltf OUT.glb and/or --viewer OUT.js");
+    throw InputError("--csv, --npz, --gltf or --viewer: required (where to write the flight)");
   }
   const std::string csv = r.given("csv") ? r.text("csv") : "";
   const std::string npz = r.given("npz") ? r.text("npz") : "";

@@ -100,7 +100,7 @@ for f in cut.rec flipped.rec; do
   expect_one_line_error "$FLYER" export "$f" --npz bad.npz
 done
 expect_one_line_error "$FLYER" export s1.rec
-contains err.txt "--npz"
+contains err.txt "--csv, --npz, --gltf or --viewer: required"
 expect_one_line_error "$FLYER" export s1.rec --npz nowhere/x.npz
 ls -a | grep -q '^bad\.\|\.tmp\.' && fail "a refused export left a file: $(ls -a)"
 echo ok

@@ -25,7 +25,7 @@ contains err.txt "--seconds"
 expect_one_line_error "$FLYER" evolve --species small --generations 1
 contains err.txt "--out: required (a new run directory, or --resume DIR)"
 expect_one_line_error "$FLYER" export "$REC"
-contains err.txt "--csv: required (where to write the CSV)"
+contains err.txt "--csv, --npz, --gltf or --viewer: required (where to write the flight)"
 
 # One name per idea: --threads; the old spellings work for one release with a note.
 expect_status 0 "$FLYER" render "$REC" --render-threads 1 --still old.png --at 0.5 --width 64 --height 48

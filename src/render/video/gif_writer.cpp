@@ -11,6 +11,7 @@ extern "C" {
 #include <cstring>
 #include <stdexcept>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 
 namespace flyer {
@@ -291,15 +292,10 @@ std::uintmax_t GifWriter::finish() {
 }
 
 Provenance read_gif_tags(const std::filesystem::path& path) {
-  std::string bytes;
-  if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
-    char buf[1 << 16];
-    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) bytes.append(buf, n);
-    std::fclose(f);
-  } else {
-    throw InputError(path.string() + ": cannot read");
-  }
-  const std::string name = path.string();
+  return parse_gif_tags(read_file(path), path.string());
+}
+
+Provenance parse_gif_tags(const std::string& bytes, const std::string& name) {
   if (bytes.size() < 13 ||
       (bytes.compare(0, 6, "GIF89a") != 0 && bytes.compare(0, 6, "GIF87a") != 0)) {
     throw InputError(name + ": not a GIF image");

@@ -53,5 +53,7 @@ GifPalette median_cut_palette(const std::vector<std::uint32_t>& histogram);
 /// The tags of a GIF's comment extensions ("key=value" lines; empty when it has none).
 /// InputError when the file cannot be read or is not a well-formed GIF.
 Provenance read_gif_tags(const std::filesystem::path& path);
+/// The same from a GIF's bytes; `name` names it in errors.
+Provenance parse_gif_tags(const std::string& bytes, const std::string& name);
 
 }  // namespace flyer

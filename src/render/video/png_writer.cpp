@@ -55,14 +55,17 @@ void write_png(const std::filesystem::path& path, const Image& image, const Prov
 }
 
 Provenance read_png_tags(const std::filesystem::path& path) {
-  const std::string bytes = read_file(path);
+  return parse_png_tags(read_file(path), path.string());
+}
+
+Provenance parse_png_tags(const std::string& bytes, const std::string& name) {
   if (bytes.size() < kSignature || bytes.compare(0, kSignature, "\x89PNG\r\n\x1a\n") != 0) {
-    throw InputError(path.string() + ": not a PNG image");
+    throw InputError(name + ": not a PNG image");
   }
   Provenance tags;
   for (std::size_t at = kSignature; at + 12 <= bytes.size();) {
     const std::uint32_t n = get32(bytes, at);
-    if (n > bytes.size() - at - 12) throw InputError(path.string() + ": a truncated PNG chunk");
+    if (n > bytes.size() - at - 12) throw InputError(name + ": a truncated PNG chunk");
     const std::string type = bytes.substr(at + 4, 4);
     if (type == "tEXt") {
       const std::string body = bytes.substr(at + 8, n);

@@ -15,6 +15,8 @@ std::string encode_png(const Image& image, const Provenance& tags = {});
 void write_png(const std::filesystem::path& path, const Image& image, const Provenance& tags = {});
 /// The tEXt chunks of a PNG file; InputError when it is not a PNG.
 Provenance read_png_tags(const std::filesystem::path& path);
+/// The same from a PNG's bytes; `name` names it in errors.
+Provenance parse_png_tags(const std::string& bytes, const std::string& name);
 /// Reads a PNG (for tests and comparisons) as RGBA; throws InputError if unreadable.
 Image read_png(const std::filesystem::path& path);
 
