@@ -82,11 +82,14 @@ PY
 head -c 5000 s1.rec >cut.rec
 cp s1.rec flipped.rec
 printf '\x55' | dd of=flipped.rec bs=1 seek=3000 conv=notrunc status=none
+cp s1.rec v2.rec
+printf '\x02' | dd of=v2.rec bs=1 seek=8 conv=notrunc status=none  # the version field
 $NUMPY_PY - "$ROOT/tools" <<'PY' || fail "flyer_rec.py accepted a damaged recording"
 import sys
 sys.path.insert(0, sys.argv[1])
 import flyer_rec
-for name, words in (("cut.rec", "truncated"), ("flipped.rec", "checksum mismatch"), ("s1.csv", "not a flyer recording")):
+for name, words in (("cut.rec", "truncated"), ("flipped.rec", "checksum mismatch"),
+                    ("v2.rec", "recording version 2"), ("s1.csv", "not a flyer recording")):
     try:
         flyer_rec.read(name)
     except flyer_rec.RecordingError as e:
@@ -96,9 +99,10 @@ for name, words in (("cut.rec", "truncated"), ("flipped.rec", "checksum mismatch
 PY
 $NUMPY_PY "$ROOT/tools/flyer_rec.py" cut.rec >out.txt 2>err.txt && fail "flyer_rec.py exit 0 on a cut file"
 contains err.txt "truncated"
-for f in cut.rec flipped.rec; do
+for f in cut.rec flipped.rec v2.rec; do
   expect_one_line_error "$FLYER" export "$f" --npz bad.npz
 done
+contains err.txt "v2.rec"
 expect_one_line_error "$FLYER" export s1.rec
 contains err.txt "--csv, --npz, --gltf or --viewer: required"
 expect_one_line_error "$FLYER" export s1.rec --npz nowhere/x.npz
