@@ -18,7 +18,9 @@
 #include "evolve/checkpoint.h"
 #include "evolve/convergence.h"
 #include "experiments/creature_table.h"
+#include "experiments/disturbance.h"
 #include "export/viewer_data.h"
+#include "model/development.h"
 #include "model/genome_io.h"
 #include "model/species.h"
 #include "render/filmstrip.h"
@@ -69,6 +71,33 @@ std::vector<Item> batch_items(const BatchRequest& req) {
   return items;
 }
 
+// The article's three disturbances (SPEC section 11) with `flyer disturb`'s defaults: pitch up
+// and down, 10 N m for 10 steps, and roll, 100 N m for one step; each its metrics, or why there
+// are none (a flight that ends before the impulse, or before the 2000 steps after it).
+Json disturbance_json(const Item& it, int substeps) {
+  const CreatureModel model = develop(it.genome, it.species);
+  Json out = Json::object();
+  for (const auto& [name, axis, torque, steps] :
+       {std::tuple{"pitch_up", DisturbanceAxis::kPitchUp, 10.0, 10},
+        std::tuple{"pitch_down", DisturbanceAxis::kPitchDown, 10.0, 10},
+        std::tuple{"roll", DisturbanceAxis::kRoll, 100.0, 1}}) {
+    DisturbanceSpec spec;
+    spec.axis = axis;
+    spec.torque = torque;
+    spec.steps = steps;
+    spec.substeps = substeps;
+    try {
+      Json m = run_disturbance(model, spec).metrics;
+      m["torque_n_m"] = torque;
+      m["steps"] = steps;
+      out[name] = m;
+    } catch (const InputError& e) {
+      out[name] = {{"none", e.what()}};
+    }
+  }
+  return out;
+}
+
 // The movie, still, strip and genome of one creature; the Table 2 values of its row.
 void render_item(const Item& it, const BatchRequest& req, const std::string& genome_text,
                  IndexRow& row) {
@@ -111,6 +140,8 @@ void render_item(const Item& it, const BatchRequest& req, const std::string& gen
     const ConvergenceFlight fine =
         fly_for_convergence(it.genome, it.species, 45.0, 2 * coarse.substeps);
     const std::vector<std::string> differences = convergence_differences(coarse, fine);
+    write_file_atomically(out / (it.id + ".disturb.json"),
+                          disturbance_json(it, req.substeps).dump(2) + "\n");
     write_file_atomically(out / (it.id + ".converge.json"), Json{{"converged", differences.empty()},
                                                                  {"substeps", coarse.substeps},
                                                                  {"seconds", 45.0},

@@ -29,7 +29,8 @@ struct BatchRequest {
   bool montage = false;
   /// Also, per creature, what `flyer report` shows beside the pictures: ID.flight.js (the
   /// viewer's flight, export/viewer_data.h), ID.row.csv (its Tables 2 and 3 row) and
-  /// ID.converge.json (its convergence verdict: the 45 s flight at twice the sub-steps).
+  /// ID.converge.json (its convergence verdict: the 45 s flight at twice the sub-steps) and
+  /// ID.disturb.json (pitch up, pitch down and roll disturbances, as flyer disturb's defaults).
   bool report_data = false;
 };
 

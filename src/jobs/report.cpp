@@ -1,5 +1,6 @@
 #include "jobs/report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -177,6 +178,42 @@ std::string convergence_html(const std::filesystem::path& path) {
   return out;
 }
 
+// The disturbance experiments batch-render ran (SPEC section 11), one row each.
+std::string disturbance_html(const std::filesystem::path& path) {
+  const Json j = parse_json(read_file(path), path.string());
+  std::string out =
+      "<table>\n<tr><th>impulse</th><th>peak deviation (deg)</th><th>back within 10% (s)</th>"
+      "<th>altitude lost (m)</th><th>crashed</th><th>path</th></tr>\n";
+  auto cell = [](const Json& m, const char* key) -> std::string {
+    const auto v = m.find(key);
+    if (v == m.end()) return "";
+    if (v->is_null()) return "never";
+    if (v->is_number()) return short_number(v->get<double>());
+    if (v->is_boolean()) return v->get<bool>() ? "yes" : "no";
+    return v->is_string() ? v->get<std::string>() : v->dump();
+  };
+  for (const auto& [name, m] : j.items()) {
+    std::string label = name;
+    std::replace(label.begin(), label.end(), '_', ' ');
+    if (m.contains("torque_n_m")) {
+      const std::string steps = cell(m, "steps");
+      label +=
+          ", " + cell(m, "torque_n_m") + " N m for " + steps + (steps == "1" ? " step" : " steps");
+    }
+    out += "<tr><td>" + html(label) + "</td>";
+    if (m.contains("none")) {
+      out += "<td colspan=\"5\">none: " + html(m["none"].get<std::string>()) + "</td></tr>\n";
+      continue;
+    }
+    for (const char* key :
+         {"peak_deviation_deg", "return_within_10pct_s", "altitude_lost_m", "crashed", "path"}) {
+      out += "<td>" + html(cell(m, key)) + "</td>";
+    }
+    out += "</tr>\n";
+  }
+  return out + "</table>\n";
+}
+
 std::filesystem::path three_dir() {
   if (const char* p = std::getenv("FLYER_THREE_DIR"); p != nullptr && *p) return p;
   return "/usr/share/javascript/three";
@@ -314,6 +351,8 @@ ReportResult make_report(const ReportRequest& req) {
               "\" alt=\"film strip\" class=\"strip\">\n";
       body += "<h2>Convergence</h2>\n" +
               convergence_html(req.out / "media" / (r->id + ".converge.json"));
+      body += "<h2>Disturbances</h2>\n" +
+              disturbance_html(req.out / "media" / (r->id + ".disturb.json"));
       body += "<h2>Table 2</h2>\n" + table(one, kTable2);
       body += "<h2>Strouhal number and flight (Table 3)</h2>\n" + table(one, kTable3);
       body += "<h2>Power curve</h2>\n" +

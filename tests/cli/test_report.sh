@@ -41,6 +41,9 @@ grep -q "Table 3" rep/run-runA.html || fail "no Table 3 on the run page"
 grep -q "strouhal\|St = fA/U" rep/creature-runA-M1.html || fail "no Strouhal number on the creature page"
 grep -q "converged\"><b>Converged</b>\|diverged\"><b>Not converged</b>" rep/creature-runA-M1.html ||
   fail "no convergence verdict on the creature page"
+grep -q "<h2>Disturbances</h2>" rep/creature-runA-M1.html || fail "no disturbances on the creature page"
+[ "$(json_get rep/media/runA-M1.disturb.json 'sorted(j) == ["pitch_down", "pitch_up", "roll"]')" = True ] ||
+  fail "runA-M1.disturb.json: $(head -c 400 rep/media/runA-M1.disturb.json)"
 [ "$(json_get rep/media/runA-M1.converge.json 'j["substeps"] >= 1 and j["seconds"] == 45')" = True ] ||
   fail "runA-M1.converge.json: $(cat rep/media/runA-M1.converge.json)"
 # Re-running changes nothing: no file is written, none renders again.
