@@ -45,7 +45,8 @@ gtest_discover_tests(flyer_tests TEST_FILTER "${FLYER_SLOW_TESTS}" PROPERTIES LA
 # on 2 cores) are given as their COST, so that a clean clone, which has no CTest timing data
 # yet, starts them first instead of ending the run on them (about a minute's tail in CI).
 set(FLYER_LONG_CLI_TESTS test_figures:71 test_mpi:70 test_evolve_resume:35 test_info:21
-    test_movies:20 test_shipped_converge:20 test_render:15 test_simulate:12 test_progress:12)
+    test_report:40 test_movies:20 test_shipped_converge:20 test_render:15 test_simulate:12
+    test_progress:12)
 file(GLOB FLYER_CLI_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.sh)
 foreach(script ${FLYER_CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)

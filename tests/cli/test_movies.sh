@@ -53,7 +53,9 @@ if command -v chromium >/dev/null; then
 const results = {};
 function done() {
   if (Object.keys(results).length === 3)
-    document.getElementById("out").textContent = "RESULT " + JSON.stringify(results);
+    // In a fixed order: the two videos report in whichever order they load.
+    document.getElementById("out").textContent =
+        "RESULT " + JSON.stringify({gif: results.gif, mp4: results.mp4, webm: results.webm});
 }
 for (const id of ["mp4", "webm"]) {
   const v = document.getElementById(id);
@@ -67,11 +69,16 @@ if (g.complete) gif(); else { g.addEventListener("load", gif);
   g.addEventListener("error", () => { results.gif = {error: 1}; done(); }); }
 </script></body></html>
 HTML
+  # A profile of its own (a second Chromium on one profile hands its page to the first and
+  # prints nothing) and no background networking (this machine's closed network).
   timeout 120 chromium --headless --no-sandbox --disable-gpu --allow-file-access-from-files \
-    --virtual-time-budget=10000 --dump-dom "file://$PWD/page.html" 2>/dev/null >dom.txt
+    --user-data-dir="$PWD/chromium-profile" --no-first-run --disable-background-networking \
+    --disable-component-update --disable-sync \
+    --virtual-time-budget=10000 --dump-dom "file://$PWD/page.html" 2>chromium.err >dom.txt
   got=$(sed -n 's/.*RESULT \(.*\)<\/pre>.*/\1/p' dom.txt)
   want='{"gif":{"width":320,"height":240},"mp4":{"duration":2,"width":320,"height":240},"webm":{"duration":2,"width":320,"height":240}}'
-  [ "$got" = "$want" ] || fail "Chromium read back: ${got:-nothing} (expected $want)"
+  [ "$got" = "$want" ] ||
+    fail "Chromium read back: ${got:-nothing} (expected $want); $(grep -v 'dbus\|gcm\|GPU' chromium.err | tail -3)"
 else
   fail "chromium is missing (tools/bootstrap.sh installs it)"
 fi
