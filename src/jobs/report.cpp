@@ -127,20 +127,21 @@ const std::vector<std::pair<std::string, std::string>> kTable3 = {
     {"end_reason", "ended"},
     {"fitness", "fitness"}};
 
-// The article's nondimensional power curve P = 1/(2V) + V^3/2 (V in units of V_mp, so P(1) =
-// 1 is the minimum) as an inline SVG, with the creature's mean speed marked.
+// The power curve P = A/V + C V^3 (model/power_curve.h) made nondimensional by its minimum:
+// with u = V / V_mp, P / P_mp = 3 / (4u) + u^3 / 4 (its minimum 1 at u = 1), as an inline SVG
+// with the creature's mean speed marked.
 std::string power_curve_svg(double speed_ratio) {
-  const double w = 360, h = 220, x0 = 40, y0 = 190, sx = 130, sy = 60;
-  auto p = [](double v) { return (0.5 / v + 0.5 * v * v * v); };  // P(1) = 1
+  const double w = 360, h = 220, x0 = 40, y0 = 190, sx = 140, sy = 60;
+  auto p = [](double u) { return 0.75 / u + 0.25 * u * u * u; };
   std::string path;
   for (int i = 0; i <= 100; ++i) {
-    const double v = 0.3 + 2.2 * i / 100.0;
+    const double v = 0.3 + 1.9 * i / 100.0;
     char buf[48];
     std::snprintf(buf, sizeof buf, "%s%.1f,%.1f", i ? " L" : "M", x0 + sx * v,
                   y0 - sy * std::min(p(v), 3.0));
     path += buf;
   }
-  const double v = std::clamp(speed_ratio, 0.3, 2.5);
+  const double v = std::clamp(speed_ratio, 0.3, 2.2);
   const double mx = x0 + sx * v, my = y0 - sy * std::min(p(v), 3.0);
   char head[512], tail[512];
   std::snprintf(head, sizeof head,
@@ -166,10 +167,11 @@ std::string convergence_html(const std::filesystem::path& path) {
   std::string out = std::string("<p class=\"") +
                     (j.value("converged", false) ? "converged\"><b>Converged</b>"
                                                  : "diverged\"><b>Not converged</b>") +
-                    ": its " + format_number(j.value("seconds", 45.0)) + " s flight at " +
-                    std::to_string(n) + " sub-steps a step and at " + std::to_string(2 * n) +
-                    " agree" + (j.value("converged", false) ? "" : " not") +
-                    " within the tolerances of SPEC section 7.</p>\n";
+                    ": flown for up to " + short_number(j.value("seconds", 45.0)) + " s at " +
+                    std::to_string(n) + " physics sub-steps a step and at " +
+                    std::to_string(2 * n) + ", its flights" +
+                    (j.value("converged", false) ? "" : " do not") +
+                    " agree within the tolerances of SPEC section 7.</p>\n";
   if (const auto d = j.find("differences"); d != j.end() && !d->empty()) {
     out += "<ul>\n";
     for (const auto& x : *d) out += "<li>" + html(x.get<std::string>()) + "</li>\n";
