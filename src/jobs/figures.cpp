@@ -102,6 +102,10 @@ std::string python_with_matplotlib() {
 
 }  // namespace
 
+void require_figure_python() {
+  python_with_matplotlib();
+}
+
 void draw_figure_charts(const std::filesystem::path& out, const std::string& only) {
   const std::string py = python_with_matplotlib();
   const int status = run_program({py, figures_script(), out.string(), "--only", only}, false);

@@ -32,4 +32,8 @@ FiguresResult make_figures(const FiguresRequest& request);
 /// script fails.
 void draw_figure_charts(const std::filesystem::path& out, const std::string& only);
 
+/// InputError unless the Python that draws the charts has matplotlib (checked before a job
+/// makes anything).
+void require_figure_python();
+
 }  // namespace flyer

@@ -241,6 +241,7 @@ ReportResult make_report(const ReportRequest& req) {
     }
     states.push_back(read_checkpoint(dir));
   }
+  require_figure_python();
   const auto three = three_dir();
   for (const char* f : {"three.min.js", "examples/js/controls/OrbitControls.js"}) {
     if (!std::filesystem::exists(three / f)) {

@@ -65,6 +65,9 @@ expect_one_line_error "$FLYER" report --runs notarun --out rep2
 expect_one_line_error "$FLYER" report --runs runA --out runA/report
 contains err.txt "inside the run"
 [ -e runA/report ] && fail "a refused report left runA/report"
+FLYER_PYTHON=false expect_one_line_error "$FLYER" report --runs runA --out rep4
+contains err.txt "matplotlib"
+[ -e rep4 ] && fail "a report without matplotlib left rep4"
 FLYER_THREE_DIR=/nonexistent expect_one_line_error "$FLYER" report --runs runA --out rep3
 contains err.txt "libjs-three"
 [ -e rep3 ] && fail "a refused report left rep3"
