@@ -43,26 +43,28 @@ int run_export(int argc, char** argv) {
   const std::string viewer = r.given("viewer") ? r.text("viewer") : "";
   if (!viewer.empty()) require_writable_parent(viewer, "--viewer");
   const FlightRecording recording = read_recording_file(args[0]);
+  // With the CSV on standard output, the other outputs' lines go to standard error.
+  std::ostream& say = csv == "-" ? std::cerr : std::cout;
   if (!csv.empty()) {
     write_output(csv, recording_to_csv(recording));
     if (csv != "-") std::cout << csv << ": " << recording.frame_count() << " frames\n";
   }
   if (!npz.empty()) {
     write_file_atomically(npz, recording_to_npz(recording));
-    std::cout << npz << ": " << recording.frame_count() << " frames, " << recording.body_count()
-              << " bodies, " << recording.dof_count() << " dofs\n";
+    say << npz << ": " << recording.frame_count() << " frames, " << recording.body_count()
+        << " bodies, " << recording.dof_count() << " dofs\n";
   }
   if (!gltf.empty()) {
     write_file_atomically(gltf, recording_to_glb(recording));
-    std::cout << gltf << ": " << recording.body_count() << " bodies, " << recording.frame_count()
-              << " keyframes\n";
+    say << gltf << ": " << recording.body_count() << " bodies, " << recording.frame_count()
+        << " keyframes\n";
   }
   if (!viewer.empty()) {
     const std::string script =
         viewer_flight_script(recording, std::filesystem::path(args[0]).stem().string());
     write_file_atomically(viewer, script);
-    std::cout << viewer << ": " << script.size() << " bytes for " << recording.time.back()
-              << " s of flight\n";
+    say << viewer << ": " << script.size() << " bytes for " << recording.time.back()
+        << " s of flight\n";
   }
   return 0;
 }

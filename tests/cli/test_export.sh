@@ -6,6 +6,10 @@ $NUMPY_PY -c "import numpy" 2>/dev/null || fail "no numpy for $NUMPY_PY (tools/b
 expect_status 0 "$FLYER" simulate "$CREATURES/small/S1.json" --seconds 2 --out s1.rec
 expect_status 0 "$FLYER" export s1.rec --csv s1.csv --npz s1.npz
 contains out.txt "s1.npz: "
+# The CSV on standard output stays a CSV when other outputs are written beside it.
+expect_status 0 "$FLYER" export s1.rec --csv - --npz s1b.npz
+cmp -s out.txt s1.csv || fail "export --csv - with --npz: standard output is not the CSV"
+contains err.txt "s1b.npz: "
 $NUMPY_PY - "$ROOT/tools" <<'PY' || fail "flyer_rec.py, the .npz and the CSV disagree"
 import csv, sys
 sys.path.insert(0, sys.argv[1])
