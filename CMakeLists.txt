@@ -8,6 +8,11 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Each target's sources compiled in batches (CMake's unity build): from a clean clone on 2 cores
+# the Release build takes 192 s instead of 389 s (docs/PERFORMANCE.md, "build"), the same bits
+# (a flight's recording and a seeded run's checkpoint compared). -DCMAKE_UNITY_BUILD=OFF builds
+# file by file, which is quicker after a one-file edit.
+set(CMAKE_UNITY_BUILD ON CACHE BOOL "Compile each target's sources in batches")
 
 # Determinism: no fused multiply-add contraction, no host-specific instructions.
 add_compile_options(-ffp-contract=off)

@@ -9,6 +9,7 @@ cd "$root"
 echo "== tools/demo.sh: installing what is missing (Debian packages; minutes on a fresh machine)"
 tools/bootstrap.sh
 build="${FLYER_BUILD_DIR:-build}"
+export CMAKE_GENERATOR="${CMAKE_GENERATOR:-Ninja}"  # for a new build folder (as tools/test.sh)
 echo "== tools/demo.sh: configuring $build (Release)"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
 echo "== tools/demo.sh: building flyer on $(nproc) cores (about 5 minutes the first time)"

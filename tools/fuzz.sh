@@ -23,6 +23,7 @@ for t in "${targets[@]}"; do [ -x "$build/fuzz/fuzz_$t" ] || missing+=("fuzz_$t"
 if [ ${#missing[@]} -gt 0 ]; then
   echo "== tools/fuzz.sh: building ${missing[*]} in $build"
   tools/bootstrap.sh sanitize
+  export CMAKE_GENERATOR="${CMAKE_GENERATOR:-Ninja}"  # for a new build folder (bootstrap installs it)
   CXX="$(command -v clang++ || command -v clang++-14)" cmake -S . -B "$build" \
     -DCMAKE_BUILD_TYPE=None -DFLYER_SANITIZE=address,undefined -DFLYER_FUZZ=ON \
     -DFLYER_BENCH=OFF >/dev/null
@@ -44,11 +45,18 @@ run_one() {
     -artifact_prefix="fuzz-crashes/$t/" "$corpus" >"$out/$t.log" 2>&1 || true
 }
 echo "== tools/fuzz.sh: ${#targets[@]} targets, $seconds s each, two at a time (logs in $out)"
-for ((i = 0; i < ${#targets[@]}; i += 2)); do
-  run_one "${targets[i]}" &
-  [ $((i + 1)) -lt ${#targets[@]} ] && run_one "${targets[i + 1]}" &
-  wait
+# A pool of two: the next target starts as soon as either finishes (an odd count no longer
+# ends on one core).
+running=0
+for t in "${targets[@]}"; do
+  if [ "$running" -ge 2 ]; then
+    wait -n
+    running=$((running - 1))
+  fi
+  run_one "$t" &
+  running=$((running + 1))
 done
+wait
 
 printf '%-16s %12s %10s %8s %8s\n' target executions exec/s corpus crashes
 failed=0

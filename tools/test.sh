@@ -29,6 +29,10 @@ if [ "${1:-}" = "--sanitize" ]; then
   esac
 fi
 jobs="$(nproc)"
+# A new build folder gets Ninja (tools/bootstrap.sh installs it): its finer-grained ordering
+# keeps both cores busy while libraries link (docs/PERFORMANCE.md, "build"); a folder that
+# exists keeps the generator it was made with.
+export CMAKE_GENERATOR="${CMAKE_GENERATOR:-Ninja}"
 stage() { echo "== tools/test.sh: $*"; }
 
 if [ -n "$sanitize" ]; then
