@@ -43,6 +43,16 @@ for attempt in 1 2 3; do
   ls run/best | grep -c json | grep -qx 9 || fail "best/ should hold 9 genomes"
 done
 
+# A run kept as its config.json and checkpoint.json alone (as docs/results/ keeps the long
+# runs) resumes: best/ and the rest are made again from the checkpoint.
+mkdir kept
+cp ref/config.json ref/checkpoint.json kept/
+expect_status 0 "$FLYER" evolve --resume kept --threads 2
+digest kept
+cmp -s ref.stats kept.stats || fail "a run kept as config and checkpoint resumed to other stats"
+cmp -s ref.state kept.state || fail "a run kept as config and checkpoint resumed to another population"
+[ -s kept/best/gen_0008.json ] && [ -s kept/hall_of_fame.json ] || fail "kept/: best/ or hall of fame not made again"
+
 # Extending a finished run continues it.
 expect_status 0 "$FLYER" evolve --resume run --generations 9 --threads 2
 [ "$(wc -l <run/stats.csv)" -eq 11 ] || fail "resume --generations 9 did not add a row"
