@@ -47,6 +47,14 @@ gtest_discover_tests(flyer_tests TEST_FILTER "${FLYER_SLOW_TESTS}" PROPERTIES LA
 set(FLYER_LONG_CLI_TESTS test_figures:71 test_mpi:70 test_evolve_resume:35 test_info:21
     test_report:40 test_movies:20 test_shipped_converge:20 test_render:15 test_simulate:12
     test_progress:12)
+# A sanitizer build runs 3-10 times slower (ASan: test_converge 272 s against 30), so its
+# limits are six times the Release build's.
+set(FLYER_TIMEOUT_SCALE 1)
+if(FLYER_SANITIZE)
+  set(FLYER_TIMEOUT_SCALE 6)
+endif()
+math(EXPR FLYER_CLI_TIMEOUT "600 * ${FLYER_TIMEOUT_SCALE}")
+math(EXPR FLYER_SOAK_TIMEOUT "900 * ${FLYER_TIMEOUT_SCALE}")
 file(GLOB FLYER_CLI_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.sh)
 foreach(script ${FLYER_CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
@@ -58,7 +66,7 @@ foreach(script ${FLYER_CLI_TESTS})
       set(cost ${CMAKE_MATCH_1})
     endif()
   endforeach()
-  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 600 LABELS cli COST ${cost})
+  set_tests_properties(cli.${name} PROPERTIES TIMEOUT ${FLYER_CLI_TIMEOUT} LABELS cli COST ${cost})
 endforeach()
 
 # Our sources follow the checked-in .clang-format (tools/bootstrap.sh installs clang-format).
@@ -91,4 +99,4 @@ foreach(entry kill_resume:5 batch_kill:2 faults:0)
                    ${PROJECT_SOURCE_DIR} ${count})
 endforeach()
 set_tests_properties(soak.random_genomes soak.kill_resume soak.batch_kill soak.faults
-                     PROPERTIES LABELS soak TIMEOUT 900 COST 30)
+                     PROPERTIES LABELS soak TIMEOUT ${FLYER_SOAK_TIMEOUT} COST 30)
