@@ -9,9 +9,10 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Each target's sources compiled in batches (CMake's unity build): from a clean clone on 2 cores
-# the Release build takes 192 s instead of 389 s (docs/PERFORMANCE.md, "build"), the same bits
-# (a flight's recording and a seeded run's checkpoint compared). -DCMAKE_UNITY_BUILD=OFF builds
-# file by file, which is quicker after a one-file edit.
+# the Release build takes 147 s with Ninja instead of 350 s file by file with Makefiles
+# (bench/build_bench.sh, docs/PERFORMANCE.md "build"), the same bits (a flight's recording and a
+# seeded run's checkpoint compared). -DCMAKE_UNITY_BUILD=OFF builds file by file, which is
+# quicker after a one-file edit and catches a source that compiles only beside its batch.
 set(CMAKE_UNITY_BUILD ON CACHE BOOL "Compile each target's sources in batches")
 
 # Determinism: no fused multiply-add contraction, no host-specific instructions.

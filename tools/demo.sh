@@ -12,7 +12,7 @@ build="${FLYER_BUILD_DIR:-build}"
 export CMAKE_GENERATOR="${CMAKE_GENERATOR:-Ninja}"  # for a new build folder (as tools/test.sh)
 echo "== tools/demo.sh: configuring $build (Release)"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
-echo "== tools/demo.sh: building flyer on $(nproc) cores (about 5 minutes the first time)"
+echo "== tools/demo.sh: building flyer on $(nproc) cores (about 3 minutes the first time)"
 if [ -t 1 ]; then
   cmake --build "$build" -j "$(nproc)" --target flyer  # the build's progress, on a terminal
 else
