@@ -95,10 +95,8 @@ EvolutionState resume(const RunRequest& req, Evaluator& evaluator, RunObserver& 
   observer.log("resuming " + req.dir.string() + " at generation " +
                std::to_string(state.generation) + " of " +
                std::to_string(state.config.generations));
-  // Files derived from the checkpoint may be a generation ahead of it: rewrite them. best/ may
-  // be missing too: a run kept as config.json and checkpoint.json alone (docs/results/).
-  std::filesystem::create_directories(req.dir / "best", ec);
-  if (ec) throw InputError((req.dir / "best").string() + ": cannot create: " + ec.message());
+  // Files derived from the checkpoint may be a generation ahead of it, or missing (a run kept
+  // as config.json and checkpoint.json alone, as docs/results/ keeps them): rewrite them.
   save_generation(req.dir, state);
   config_file["generations"] = state.config.generations;
   config_file["threads"] = req.threads;

@@ -24,8 +24,6 @@ void create_run_dir(const std::filesystem::path& dir, const Json& config) {
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError(dir.string() + ": cannot create the run directory: " + ec.message());
   write_file_atomically(dir / "config.json", config.dump(2) + "\n");
-  std::filesystem::create_directories(dir / "best", ec);
-  if (ec) throw InputError(dir.string() + ": cannot create the run directory: " + ec.message());
 }
 
 std::string individual_genome_text(const Individual& i, const std::string& name) {
@@ -43,6 +41,10 @@ void save_generation(const std::filesystem::path& dir, const EvolutionState& s) 
   std::string csv = stats_csv_header();
   for (const GenerationStats& g : s.stats) csv += stats_csv_row(g);
   write_file_atomically(dir / "stats.csv", csv);
+  // best/ is made here, not with the directory: a resumed run may have lost it.
+  std::error_code ec;
+  std::filesystem::create_directories(dir / "best", ec);
+  if (ec) throw InputError((dir / "best").string() + ": cannot create: " + ec.message());
   char name[32];
   std::snprintf(name, sizeof name, "gen_%04d", s.generation);
   write_file_atomically(dir / "best" / (std::string(name) + ".json"),

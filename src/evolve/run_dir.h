@@ -15,7 +15,7 @@ void create_run_dir(const std::filesystem::path& dir, const Json& config);
 
 /// Saves a finished generation: the checkpoint first (atomically), then the files derived from
 /// it, which a resumed run rewrites from the checkpoint: stats.csv, best/gen_NNNN.json of every
-/// generation not written yet and hall_of_fame.json.
+/// generation not written yet and hall_of_fame.json (best/ made when missing).
 void save_generation(const std::filesystem::path& dir, const EvolutionState& state);
 
 /// The genome file of an individual, its fitness and sub-scores under "meta".
