@@ -5,11 +5,11 @@
 # targets, tools/test.sh --sanitize address,undefined --fast), each per file with Makefiles
 # against unity batches with Ninja (the defaults since 2026-12-17). Then the two Release
 # builds fly M1 for 10 s: their recordings must be the same bytes. Pause other work first;
-# it takes about 25 minutes on two cores. bench/build_bench.sh release skips the sanitizer pair.
+# it takes about 20 minutes on two cores. bench/build_bench.sh release skips the sanitizer pair.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
-which="${1:-all}"
+mode="${1:-all}"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 jobs="$(nproc)"
@@ -45,7 +45,7 @@ for b in release-files release-unity; do
 done
 same=no
 cmp -s "$work/release-files.rec" "$work/release-unity.rec" && same=yes
-if [ "$which" != release ]; then
+if [ "$mode" != release ]; then
   fuzz=($(sed -n 's/^  \([a-z_]*\):.*/fuzz_\1/p' fuzz/CMakeLists.txt))
   clang="$(command -v clang++ || command -v clang++-14)"
   for v in "sanitize-files:Unix Makefiles:OFF" "sanitize-unity:Ninja:ON"; do

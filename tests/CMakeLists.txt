@@ -47,8 +47,9 @@ gtest_discover_tests(flyer_tests TEST_FILTER "${FLYER_SLOW_TESTS}" PROPERTIES LA
 set(FLYER_LONG_CLI_TESTS test_figures:71 test_mpi:70 test_evolve_resume:35 test_info:21
     test_report:40 test_movies:20 test_shipped_converge:20 test_render:15 test_simulate:12
     test_progress:12)
-# A sanitizer build runs 3-10 times slower (ASan: test_converge 272 s against 30), so its
-# limits are six times the Release build's.
+# A sanitizer build runs slower (2026-12-17, on 2 cores: the CLI tests took 1,525 s of CPU under
+# ASan+UBSan and 701 under TSan against 414 in Release; test_evolve_resume 326 s against 67, and
+# more on a loaded machine), so its limits are six times the Release build's.
 set(FLYER_TIMEOUT_SCALE 1)
 if(FLYER_SANITIZE)
   set(FLYER_TIMEOUT_SCALE 6)
