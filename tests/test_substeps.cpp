@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/hash.h"
 #include "evolve/convergence.h"
+#include "evolve/qualification.h"
 #include "model/development.h"
 #include "model/genome_io.h"
 #include "model/substeps.h"
@@ -221,6 +222,59 @@ TEST(Convergence, CoarseStepArtefactIsCaughtAndTheDefaultConverges) {
   const ConvergenceCheck fine = check_convergence(g, heavy, 45.0, 0);
   EXPECT_TRUE(fine.converged()) << fine.differences.front();
   EXPECT_EQ(fine.flights[1].substeps, 2 * fine.flights[0].substeps);
+}
+
+Qualification synthetic_qualification(const ConvergenceFlight& cruise) {
+  const ConvergenceFlight evaluation = synthetic(EndReason::kCompleted, 45, 13.0, 10.0, 10.5, 1.5);
+  Qualification q;
+  q.viable = true;
+  q.evaluation.flights = {evaluation, evaluation, evaluation};
+  q.cruise.flights = {cruise, cruise, cruise};
+  q.wing_loading_g_cm2 = 0.6;
+  q.aspect_ratio = 12.0;
+  q.speed_ratio = 0.95;
+  return q;
+}
+
+TEST(Qualification, NamesEachBrokenConditionOfTheShippingRule) {
+  const Species medium = load_species("medium");
+  const QualificationRule rule;
+  const ConvergenceFlight cruise = synthetic(EndReason::kCompleted, 120, 13.0, 10.0, 11.0, 1.5);
+  Qualification q = synthetic_qualification(cruise);
+  EXPECT_TRUE(qualification_failures(q, medium, rule).empty());
+  auto only = [&](const Qualification& x) {
+    const auto f = qualification_failures(x, medium, rule);
+    return f.size() == 1 ? f[0] : "(" + std::to_string(f.size()) + " failures)";
+  };
+  // A converged crash before the end of the long flight.
+  const ConvergenceFlight crash = synthetic(EndReason::kCrashed, 81.1, 13.0, 10.0, 0.0, 1.0);
+  EXPECT_EQ(only(synthetic_qualification(crash)), "120 s flight ends crashed at 81.1 s");
+  // The long flight differs at twice the sub-steps.
+  Qualification unconverged = q;
+  unconverged.cruise.flights[1] = synthetic(EndReason::kCompleted, 120, 13.0, 10.0, 3.0, 1.5);
+  unconverged.cruise.differences =
+      convergence_differences(unconverged.cruise.flights[0], unconverged.cruise.flights[1]);
+  EXPECT_EQ(only(unconverged).rfind("120 s flight not converged (end altitude", 0), 0u);
+  // The evaluation differs at twice the sub-steps.
+  Qualification evaluation = q;
+  evaluation.evaluation.flights[1] = synthetic(EndReason::kCrashed, 30, 13.0, 10.0, 0.0, 1.0);
+  evaluation.evaluation.differences =
+      convergence_differences(evaluation.evaluation.flights[0], evaluation.evaluation.flights[1]);
+  EXPECT_EQ(only(evaluation).rfind("45 s flight not converged (ends completed vs crashed", 0), 0u);
+  // Too slow: 0.8 V_mp is the least.
+  Qualification slow = q;
+  slow.speed_ratio = 0.79;
+  EXPECT_EQ(only(slow), "120 s flight at 0.79 V_mp (< 0.80)");
+  slow.speed_ratio = 0.8;
+  EXPECT_TRUE(qualification_failures(slow, medium, rule).empty());
+  // Wings loaded above the species' range.
+  Qualification loaded = q;
+  loaded.wing_loading_g_cm2 = 1.05;
+  loaded.morph_error = 0.05;
+  EXPECT_EQ(only(loaded).rfind("wings out of range (loading 1.050 g/cm^2, range 0.3-1;", 0), 0u);
+  Qualification dead = q;
+  dead.viable = false;
+  EXPECT_EQ(only(dead), "not viable");
 }
 
 }  // namespace

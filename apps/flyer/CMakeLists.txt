@@ -17,6 +17,7 @@ add_library(flyer_cli STATIC
   cmd_montage.cpp
   cmd_info.cpp
   cmd_power_curve.cpp
+  cmd_qualify.cpp
   cmd_render.cpp
   cmd_simulate.cpp
   cmd_strouhal.cpp

@@ -2,12 +2,14 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <thread>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -83,6 +85,55 @@ int substeps_from(const Args& args) {
 
 Servo parse_servo(const std::string& text) {
   return enum_from_name(kServoNames, "--servo", text);
+}
+
+std::vector<Opt> convergence_test_options() {
+  return {text_opt("substeps", "auto",
+                   "Sub-steps of the flight under test: auto (the default rule) or 1 to 1000 "
+                   "(1: the bare species step)"),
+          int_opt("threads", nullptr, 1, 4096, "Flights at once (default: all cores)"),
+          text_opt("servo", "exact",
+                   "Joint servo integration: exact (the default) or euler (the first runs')"),
+          text_opt("launch", "eq14",
+                   "Launch altitude, as flyer evolve --launch: eq14 or fixed (the species' "
+                   "start height)")};
+}
+
+EvalOptions convergence_eval_options_from(const Args& args) {
+  EvalOptions how;
+  how.servo = parse_servo(args.text("servo"));
+  how.launch = enum_from_name(kLaunchNames, "--launch", args.text("launch"));
+  return how;
+}
+
+int convergence_threads_from(const Args& args) {
+  return args.given("threads")
+             ? static_cast<int>(args.integer("threads"))
+             : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+GenomeFiles genome_files_from(const Args& args) {
+  GenomeFiles out;
+  out.paths = args.positionals(1, 100000, "GENOME... (genome files)");
+  for (const std::string& path : out.paths) {
+    out.genomes.push_back(read_genome_file(path));
+    out.species.push_back(load_species(out.genomes.back().species));
+  }
+  return out;
+}
+
+Json convergence_check_json(const ConvergenceCheck& check) {
+  Json j = {{"converged", check.converged()},
+            {"differences", check.differences},
+            {"fine_differences", check.fine_differences},
+            {"flights", Json::array()}};
+  for (const ConvergenceFlight& f : check.flights) {
+    Json flight = flight_summary_to_json(f.flight);
+    flight["substeps"] = f.substeps;
+    flight["fitness"] = f.eval.fitness;
+    j["flights"].push_back(flight);
+  }
+  return j;
 }
 
 Opt quiet_option() {

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "evolve/convergence.h"
 #include "model/creature_model.h"
 #include "model/sim_options.h"
 #include "options.h"
@@ -61,6 +62,24 @@ void warn_about_wingbeat(const char* command, const FlightRecording& r, const Re
 Opt substeps_option();
 /// --substeps of `args`: 0 for auto; InputError out of range.
 int substeps_from(const Args& args);
+
+/// The options of the commands that fly creatures at several sub-steps to test them (converge,
+/// qualify): --substeps, --threads, --servo and --launch.
+std::vector<Opt> convergence_test_options();
+/// Their EvalOptions (servo and launch), and --threads (default: every core).
+EvalOptions convergence_eval_options_from(const Args& args);
+int convergence_threads_from(const Args& args);
+
+/// The genome files given as positionals (1 or more) with their species.
+struct GenomeFiles {
+  std::vector<std::string> paths;
+  std::vector<Genome> genomes;
+  std::vector<Species> species;
+};
+GenomeFiles genome_files_from(const Args& args);
+/// A convergence test as JSON: converged, differences, fine_differences and its flights
+/// (each a flight summary with its sub-steps and fitness).
+Json convergence_check_json(const ConvergenceCheck& check);
 
 /// The value of --substeps: 0 for "auto", else 1 to kMaxSubsteps; InputError otherwise.
 int parse_substeps(const std::string& text);

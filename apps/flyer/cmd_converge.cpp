@@ -12,17 +12,6 @@
 #include "model/species.h"
 
 namespace flyer::cli {
-namespace {
-
-Json flight_json(const ConvergenceFlight& f) {
-  Json j = flight_summary_to_json(f.flight);
-  j["substeps"] = f.substeps;
-  j["fitness"] = f.eval.fitness;
-  return j;
-}
-
-}  // namespace
-
 OptionTable converge_options() {
   OptionTable table(
       "converge", "GENOME... [--substeps N] [--seconds S] [--threads T] [--json]",
@@ -31,16 +20,8 @@ OptionTable converge_options() {
       "same way (crash times within 5%), with mean speed within 2%, end altitude within "
       "max(2.5 m, 20% of the altitude change) and fitness within 2%. Exit 0 when every creature "
       "converges, 3 when one does not.");
-  table.add({text_opt("substeps", "auto",
-                      "Sub-steps of the flight under test: auto (the default rule) or 1 to 1000 "
-                      "(1: the bare species step)"),
-             real_opt("seconds", "45", 0.01, 1e5, "Seconds to fly"),
-             int_opt("threads", nullptr, 1, 4096, "Flights at once (default: all cores)"),
-             text_opt("servo", "exact",
-                      "Joint servo integration: exact (the default) or euler (the first runs')"),
-             text_opt("launch", "eq14",
-                      "Launch altitude, as flyer evolve --launch: eq14 or fixed (the species' "
-                      "start height)"),
+  table.add(convergence_test_options());
+  table.add({real_opt("seconds", "45", 0.01, 1e5, "Seconds to fly"),
              flag_opt("json", "Print one JSON array")});
   return table;
 }
@@ -48,21 +29,14 @@ OptionTable converge_options() {
 int run_converge(int argc, char** argv) {
   const OptionTable table = converge_options();
   const Args r = table.parse(argc, argv);
-  const auto args = r.positionals(1, 100000, "GENOME... (genome files)");
+  const GenomeFiles in = genome_files_from(r);
+  const auto& args = in.paths;
+  const auto& genomes = in.genomes;
+  const auto& species = in.species;
   const int substeps = substeps_from(r);
   const double seconds = r.real("seconds");
-  const int threads = r.given("threads")
-                          ? static_cast<int>(r.integer("threads"))
-                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<Genome> genomes;
-  std::vector<Species> species;
-  for (const std::string& path : args) {
-    genomes.push_back(read_genome_file(path));
-    species.push_back(load_species(genomes.back().species));
-  }
-  EvalOptions how;
-  how.servo = parse_servo(r.text("servo"));
-  how.launch = enum_from_name(kLaunchNames, "--launch", r.text("launch"));
+  const int threads = convergence_threads_from(r);
+  const EvalOptions how = convergence_eval_options_from(r);
   const std::vector<ConvergenceCheck> checks =
       check_convergence(genomes, species, seconds, substeps, threads, how);
 
@@ -73,16 +47,12 @@ int run_converge(int argc, char** argv) {
     all = all && c.converged();
     const std::string name = genomes[g].name.empty() ? args[g] : genomes[g].name;
     if (r.flag("json")) {
-      Json j = {{"file", args[g]},
-                {"name", genomes[g].name},
-                {"species", species[g].name},
-                {"seconds", seconds},
-                {"substeps", c.flights[0].substeps},
-                {"converged", c.converged()},
-                {"differences", c.differences},
-                {"fine_differences", c.fine_differences},
-                {"flights", Json::array()}};
-      for (const ConvergenceFlight& f : c.flights) j["flights"].push_back(flight_json(f));
+      Json j = convergence_check_json(c);
+      j["file"] = args[g];
+      j["name"] = genomes[g].name;
+      j["species"] = species[g].name;
+      j["seconds"] = seconds;
+      j["substeps"] = c.flights[0].substeps;
       out.push_back(j);
       continue;
     }

@@ -11,6 +11,8 @@ const std::vector<Command>& commands() {
       {"simulate", "simulate and record a flight", run_simulate, simulate_options},
       {"converge", "check that flights do not depend on the time step", run_converge,
        converge_options},
+      {"qualify", "whether creatures meet the rule for shipping them", run_qualify,
+       qualify_options},
       {"export", "write a recording's trajectories as CSV", run_export, export_options},
       {"power-curve", "minimum-power and maximum-range speeds", run_power_curve,
        power_curve_options},

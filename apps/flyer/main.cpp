@@ -17,7 +17,7 @@ void usage(std::ostream& out) {
   }
   out << "\nflyer help COMMAND (or flyer COMMAND --help) shows a command's options.\n"
       << "Exit status: 0 done, 1 internal error, 2 bad input (the message names it), 3 flyer\n"
-      << "converge: the flight does not converge.\n";
+      << "converge: a flight does not converge; flyer qualify: a creature does not qualify.\n";
 }
 
 void print_error(const std::string& command, const std::string& message) {

@@ -4,6 +4,7 @@ add_library(flyer_evolve STATIC
   best_creatures.cpp
   checkpoint.cpp
   convergence.cpp
+  qualification.cpp
   evaluation.cpp
   evaluator.cpp
   evolution.cpp

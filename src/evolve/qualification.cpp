@@ -1,0 +1,79 @@
+#include "evolve/qualification.h"
+
+#include <cstdio>
+
+#include "model/development.h"
+
+namespace flyer {
+namespace {
+
+std::string joined(const std::vector<std::string>& parts) {
+  std::string out;
+  for (const std::string& p : parts) out += (out.empty() ? "" : "; ") + p;
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> qualification_failures(const Qualification& q, const Species& species,
+                                                const QualificationRule& rule) {
+  if (!q.viable) return {"not viable"};
+  std::vector<std::string> out;
+  char text[200];
+  if (!q.evaluation.converged()) {
+    std::snprintf(text, sizeof text, "%g s flight not converged (", rule.seconds);
+    out.push_back(text + joined(q.evaluation.differences) + ")");
+  }
+  // Converged (below) means the finer flight ends the same way, so a crash is checked once.
+  const FlightSummary& cruise = q.cruise.flights.at(0).flight;
+  if (cruise.end_reason != EndReason::kCompleted) {
+    std::snprintf(text, sizeof text, "%g s flight ends %s at %.1f s", rule.cruise_seconds,
+                  end_reason_name(cruise.end_reason), cruise.flight_time_s);
+    out.push_back(text);
+  }
+  if (!q.cruise.converged()) {
+    std::snprintf(text, sizeof text, "%g s flight not converged (", rule.cruise_seconds);
+    out.push_back(text + joined(q.cruise.differences) + ")");
+  }
+  if (!(q.speed_ratio >= rule.min_speed_ratio)) {
+    std::snprintf(text, sizeof text, "%g s flight at %.2f V_mp (< %.2f)", rule.cruise_seconds,
+                  q.speed_ratio, rule.min_speed_ratio);
+    out.push_back(text);
+  }
+  if (q.morph_error > 0) {
+    std::snprintf(text, sizeof text,
+                  "wings out of range (loading %.3f g/cm^2, range %g-%g; AR %.2f, range %g-%g)",
+                  q.wing_loading_g_cm2, species.wing_loading_g_cm2.lo,
+                  species.wing_loading_g_cm2.hi, q.aspect_ratio, species.aspect_ratio.lo,
+                  species.aspect_ratio.hi);
+    out.push_back(text);
+  }
+  return out;
+}
+
+std::vector<Qualification> qualify(const std::vector<Genome>& genomes,
+                                   const std::vector<Species>& species,
+                                   const QualificationRule& rule, int substeps, int threads,
+                                   const EvalOptions& how) {
+  const std::vector<ConvergenceCheck> evaluation =
+      check_convergence(genomes, species, rule.seconds, substeps, threads, how);
+  const std::vector<ConvergenceCheck> cruise =
+      check_convergence(genomes, species, rule.cruise_seconds, substeps, threads, how);
+  std::vector<Qualification> out(genomes.size());
+  for (std::size_t g = 0; g < genomes.size(); ++g) {
+    Qualification& q = out[g];
+    const CreatureModel model = develop(genomes[g], species[g]);
+    const Morphometrics& m = model.morphometrics;
+    q.viable = model.viable;
+    q.evaluation = evaluation[g];
+    q.cruise = cruise[g];
+    q.wing_loading_g_cm2 = m.wing_loading_g_cm2();
+    q.aspect_ratio = m.aspect_ratio;
+    q.morph_error = morphological_error(m, species[g]);
+    q.speed_ratio = m.v_mp_m_s > 0 ? q.cruise.flights[0].flight.mean_speed_m_s / m.v_mp_m_s : 0.0;
+    q.failures = qualification_failures(q, species[g], rule);
+  }
+  return out;
+}
+
+}  // namespace flyer

@@ -1,0 +1,45 @@
+// The rule a creature must meet before flyer ships it (the article-runs issue): its 45 s
+// evaluation converges, it flies twice and more that long converged without crashing near its
+// minimum-power speed, and its wings are inside the species' ranges.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "evolve/convergence.h"
+
+namespace flyer {
+
+/// What qualifies a creature.
+struct QualificationRule {
+  double seconds = 45.0;          ///< The convergence test over the evaluation (s).
+  double cruise_seconds = 120.0;  ///< The long flight, converged and completed (s).
+  double min_speed_ratio = 0.8;   ///< Its mean speed at least this times V_mp.
+};
+
+/// One creature against the rule.
+struct Qualification {
+  bool viable = false;
+  ConvergenceCheck evaluation;      ///< Over rule.seconds.
+  ConvergenceCheck cruise;          ///< Over rule.cruise_seconds.
+  double wing_loading_g_cm2 = 0.0;  ///< g/cm^2.
+  double aspect_ratio = 0.0;
+  double morph_error = 0.0;           ///< Relative deviation outside the loading and AR ranges.
+  double speed_ratio = 0.0;           ///< Mean speed of the cruise at its sub-steps / V_mp.
+  std::vector<std::string> failures;  ///< One phrase per broken condition; empty: qualifies.
+  bool qualifies() const { return failures.empty(); }
+};
+
+/// The conditions of `rule` that `q` (everything but its failures filled) breaks, one phrase
+/// each, e.g. "120 s flight ends crashed at 49.9 s"; empty when it qualifies.
+std::vector<std::string> qualification_failures(const Qualification& q, const Species& species,
+                                                const QualificationRule& rule);
+
+/// Checks every genome against `rule` (their flights spread over `threads` threads; the result
+/// does not depend on the count). `substeps` 0 is the automatic rule.
+std::vector<Qualification> qualify(const std::vector<Genome>& genomes,
+                                   const std::vector<Species>& species,
+                                   const QualificationRule& rule, int substeps, int threads,
+                                   const EvalOptions& how = {});
+
+}  // namespace flyer
