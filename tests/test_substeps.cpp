@@ -264,7 +264,7 @@ TEST(Qualification, NamesEachBrokenConditionOfTheShippingRule) {
   // Too slow: 0.8 V_mp is the least.
   Qualification slow = q;
   slow.speed_ratio = 0.79;
-  EXPECT_EQ(only(slow), "120 s flight at 0.79 V_mp (< 0.80)");
+  EXPECT_EQ(only(slow), "120 s flight at 0.790 V_mp (< 0.8)");
   slow.speed_ratio = 0.8;
   EXPECT_TRUE(qualification_failures(slow, medium, rule).empty());
   // Wings loaded above the species' range.

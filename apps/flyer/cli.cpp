@@ -112,6 +112,21 @@ int convergence_threads_from(const Args& args) {
              : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
+std::vector<Opt> qualification_rule_options() {
+  return {real_opt("seconds", "45", 0.01, 1e5, "The evaluation's length (s)"),
+          real_opt("cruise-seconds", "120", 0.01, 1e5, "The long flight's length (s)"),
+          real_opt("min-speed-ratio", "0.8", 0.0, 10.0,
+                   "Least mean speed of the long flight, in V_mp")};
+}
+
+QualificationRule qualification_rule_from(const Args& args) {
+  QualificationRule rule;
+  rule.seconds = args.real("seconds");
+  rule.cruise_seconds = args.real("cruise-seconds");
+  rule.min_speed_ratio = args.real("min-speed-ratio");
+  return rule;
+}
+
 GenomeFiles genome_files_from(const Args& args) {
   GenomeFiles out;
   out.paths = args.positionals(1, 100000, "GENOME... (genome files)");

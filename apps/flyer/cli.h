@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "evolve/convergence.h"
+#include "evolve/qualification.h"
 #include "model/creature_model.h"
 #include "model/sim_options.h"
 #include "options.h"
@@ -69,6 +70,11 @@ std::vector<Opt> convergence_test_options();
 /// Their EvalOptions (servo and launch), and --threads (default: every core).
 EvalOptions convergence_eval_options_from(const Args& args);
 int convergence_threads_from(const Args& args);
+
+/// The shipping rule's options (qualify, best --qualified): --seconds, --cruise-seconds and
+/// --min-speed-ratio, and the rule they give.
+std::vector<Opt> qualification_rule_options();
+QualificationRule qualification_rule_from(const Args& args);
 
 /// The genome files given as positionals (1 or more) with their species.
 struct GenomeFiles {

@@ -15,17 +15,28 @@ namespace flyer::cli {
 
 OptionTable best_options() {
   OptionTable table(
-      "best", "RUN_DIR [--top N] [--out DIR --prefix P] [--json]",
+      "best", "RUN_DIR [--top N] [--qualified [--candidates C]] [--out DIR --prefix P] [--json]",
       "The best distinct creatures of an evolution run (hall of fame and final population; "
       "designs differing by under 2% in mass, span, wing area and frequency count once). "
-      "--out writes them as genome files P1.json ... PN.json.");
+      "--qualified keeps only those that meet the shipping rule of flyer qualify (flown as the "
+      "run evaluated them), looking at up to --candidates of them in order of fitness and "
+      "saying why each one it skips fails. --out writes them as genome files P1.json ... "
+      "PN.json.");
   table.add({text_opt("runs", nullptr, "The run directory (or give it as RUN_DIR)"),
              int_opt("top", "4", 1, 1000, "How many"),
+             flag_opt("qualified", "Only creatures that meet the rule of flyer qualify"),
+             int_opt("candidates", "40", 1, 1000,
+                     "With --qualified: how many of the best distinct to look at"),
+             int_opt("threads", nullptr, 1, 4096,
+                     "With --qualified: flights at once (default: all cores)"),
              text_opt("out", nullptr, "Folder for the genome files"),
              text_opt("prefix", nullptr,
                       "File and creature name prefix (default: S, M or H by "
                       "species)"),
              flag_opt("json", "Print a JSON array")});
+  std::vector<Opt> rule = qualification_rule_options();
+  for (Opt& o : rule) o.group = "With --qualified";
+  table.add(rule);
   return table;
 }
 
@@ -51,11 +62,29 @@ int run_best(int argc, char** argv) {
       throw InputError("--out: cannot create the folder " + out.string());
     }
   }
-  const std::vector<Individual> best = best_distinct(state, top);
+  std::vector<Individual> best;
+  if (r.flag("qualified")) {
+    const int candidates = static_cast<int>(r.integer("candidates"));
+    for (const QualifiedCandidate& c :
+         best_qualified(state, top, std::max(top, candidates), qualification_rule_from(r),
+                        convergence_threads_from(r))) {
+      if (c.qualification.qualifies()) {
+        best.push_back(c.individual);
+        continue;
+      }
+      std::string why;
+      for (const std::string& f : c.qualification.failures) why += (why.empty() ? "" : "; ") + f;
+      std::fprintf(stderr, "flyer best: skipped id %llu (fitness %.4f): %s\n",
+                   static_cast<unsigned long long>(c.individual.id), c.individual.result.fitness,
+                   why.c_str());
+    }
+  } else {
+    best = best_distinct(state, top);
+  }
   Json list = Json::array();
   if (!r.flag("json")) {
-    std::printf("%s: generation %d, %zu distinct creatures\n", args[0].c_str(), state.generation,
-                best.size());
+    std::printf("%s: generation %d, %zu distinct creatures%s\n", args[0].c_str(), state.generation,
+                best.size(), r.flag("qualified") ? " that meet the shipping rule" : "");
     std::printf("%-5s %7s %6s %8s %8s %7s %9s %8s %9s %7s\n", "name", "id", "born", "fitness",
                 "flight_s", "V/Vmp", "mass_kg", "span_m", "WL_g/cm2", "AR");
   }

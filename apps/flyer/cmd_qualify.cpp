@@ -30,11 +30,8 @@ OptionTable qualify_options() {
       "least --min-speed-ratio times V_mp; and its wing loading and aspect ratio are inside the "
       "species' ranges. Exit 0 when every creature qualifies, 3 when one does not.");
   table.add(convergence_test_options());
-  table.add({real_opt("seconds", "45", 0.01, 1e5, "The evaluation's length (s)"),
-             real_opt("cruise-seconds", "120", 0.01, 1e5, "The long flight's length (s)"),
-             real_opt("min-speed-ratio", "0.8", 0.0, 10.0,
-                      "Least mean speed of the long flight, in V_mp"),
-             flag_opt("json", "Print one JSON array")});
+  table.add(qualification_rule_options());
+  table.add({flag_opt("json", "Print one JSON array")});
   return table;
 }
 
@@ -45,10 +42,7 @@ int run_qualify(int argc, char** argv) {
   const auto& args = in.paths;
   const auto& genomes = in.genomes;
   const auto& species = in.species;
-  QualificationRule rule;
-  rule.seconds = r.real("seconds");
-  rule.cruise_seconds = r.real("cruise-seconds");
-  rule.min_speed_ratio = r.real("min-speed-ratio");
+  const QualificationRule rule = qualification_rule_from(r);
   const std::vector<Qualification> results =
       qualify(genomes, species, rule, substeps_from(r), convergence_threads_from(r),
               convergence_eval_options_from(r));

@@ -77,4 +77,29 @@ std::vector<Individual> best_distinct(const EvolutionState& state, int n, double
   return chosen;
 }
 
+std::vector<QualifiedCandidate> best_qualified(const EvolutionState& state, int n, int candidates,
+                                               const QualificationRule& rule, int threads) {
+  const std::vector<Individual> pool = best_distinct(state, candidates);
+  const Species& species = state.config.species;
+  const EvalOptions& how = state.config.eval;
+  std::vector<QualifiedCandidate> out;
+  int passed = 0;
+  // A batch of one creature per thread keeps the threads busy (three flights each) without
+  // flying many beyond the n-th that qualifies.
+  const std::size_t batch = static_cast<std::size_t>(std::max(1, threads));
+  for (std::size_t start = 0; start < pool.size() && passed < n; start += batch) {
+    std::vector<Genome> genomes;
+    for (std::size_t k = start; k < std::min(pool.size(), start + batch); ++k) {
+      genomes.push_back(pool[k].genome);
+    }
+    const std::vector<Qualification> verdicts = qualify(
+        genomes, std::vector<Species>(genomes.size(), species), rule, how.substeps, threads, how);
+    for (std::size_t k = 0; k < verdicts.size() && passed < n; ++k) {
+      out.push_back({pool[start + k], verdicts[k]});
+      passed += verdicts[k].qualifies() ? 1 : 0;
+    }
+  }
+  return out;
+}
+
 }  // namespace flyer

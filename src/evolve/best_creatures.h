@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "evolve/evolution.h"
+#include "evolve/qualification.h"
 
 namespace flyer {
 
@@ -17,5 +18,18 @@ inline constexpr double kDistinctDifference = 0.02;
 /// converged population has fewer designs than that, the fittest remaining distinct genomes.
 std::vector<Individual> best_distinct(const EvolutionState& state, int n,
                                       double min_difference = kDistinctDifference);
+
+/// A candidate best_qualified looked at and the shipping rule's verdict on it.
+struct QualifiedCandidate {
+  Individual individual;
+  Qualification qualification;
+};
+
+/// The fittest `n` distinct creatures of the run that meet `rule`, flown as the run evaluated
+/// them (its sub-steps, servo and launch): best_distinct's first `candidates`, qualified in that
+/// order, a few at a time on `threads` threads, until `n` pass. Returns every candidate it
+/// flew, in order; those that qualify are the pick.
+std::vector<QualifiedCandidate> best_qualified(const EvolutionState& state, int n, int candidates,
+                                               const QualificationRule& rule, int threads);
 
 }  // namespace flyer

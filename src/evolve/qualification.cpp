@@ -36,7 +36,7 @@ std::vector<std::string> qualification_failures(const Qualification& q, const Sp
     out.push_back(text + joined(q.cruise.differences) + ")");
   }
   if (!(q.speed_ratio >= rule.min_speed_ratio)) {
-    std::snprintf(text, sizeof text, "%g s flight at %.2f V_mp (< %.2f)", rule.cruise_seconds,
+    std::snprintf(text, sizeof text, "%g s flight at %.3f V_mp (< %g)", rule.cruise_seconds,
                   q.speed_ratio, rule.min_speed_ratio);
     out.push_back(text);
   }

@@ -1,8 +1,9 @@
 # flyer qualify: the shipping rule (45 s converged; 120 s converged, completed, >= 0.8 V_mp;
-# wings in range) on real flights. The first runs' M1 glides down from 10 m and crashes at
-# 49.9 s, so it fails the 120 s flight, and only that; over a shorter rule it qualifies.
+# wings in range) on real flights. The first runs' M1 (kept in tests/data) glides down from
+# 10 m and crashes at 49.9 s, so it fails the 120 s flight, and only that; over a shorter rule
+# it qualifies.
 source "$(dirname "$0")/lib.sh"
-M1="$CREATURES/medium/M1.json"
+M1="$GENOMES/first_runs_M1.json"
 expect_status 3 "$FLYER" qualify "$M1" --threads 2
 contains out.txt "M1 (medium): does NOT qualify (120 s flight ends crashed at 49.9 s)"
 expect_status 0 "$FLYER" qualify "$M1" --seconds 5 --cruise-seconds 10 --threads 2 --json
@@ -14,7 +15,7 @@ $PY -c "import sys; r=float(sys.argv[1]); sys.exit(0 if 0.8 <= r <= 1.2 else 1)"
 # Asking for more speed than it flies fails that condition alone.
 expect_status 3 "$FLYER" qualify "$M1" --seconds 5 --cruise-seconds 10 --min-speed-ratio 1.5
 contains out.txt "10 s flight at"
-contains out.txt "V_mp (< 1.50))"
+contains out.txt "V_mp (< 1.5))"
 # Input errors are one line naming the option or file.
 expect_one_line_error "$FLYER" qualify "$M1" --cruise-seconds 0
 expect_one_line_error "$FLYER" qualify "$M1" --launch high
