@@ -4,7 +4,7 @@
 # (tools/test.sh's) and CI's sanitizer pass (clang ASan+UBSan, the unit tests and the fuzz
 # targets, tools/test.sh --sanitize address,undefined --fast), each per file with Makefiles
 # against unity batches with Ninja (the defaults since 2026-12-17). Then the two Release
-# builds fly M1 for 10 s: their recordings must be the same bytes. Pause other work first;
+# builds fly the first runs' M1 (tests/data) for 10 s: their recordings must be the same bytes. Pause other work first;
 # it takes about 20 minutes on two cores. bench/build_bench.sh release skips the sanitizer pair.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -40,7 +40,7 @@ build() {
 build release-files "Unix Makefiles" OFF -DCMAKE_BUILD_TYPE=Release --
 build release-unity Ninja ON -DCMAKE_BUILD_TYPE=Release --
 for b in release-files release-unity; do
-  "$work/$b/apps/flyer/flyer" simulate assets/creatures/medium/M1.json --seconds 10 \
+  "$work/$b/apps/flyer/flyer" simulate tests/data/genomes/first_runs_M1.json --seconds 10 \
     --out "$work/$b.rec" >/dev/null
 done
 same=no

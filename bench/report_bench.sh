@@ -3,7 +3,8 @@
 # of three runs (one a species, 4 creatures each) built once, then its pages and charts built
 # again with the movies already rendered, and re-run with nothing changed; its size on disk;
 # the viewer's data for 45 s of flight (S1 without gravity, so that it flies the whole 45 s,
-# and M1) and its frame rate in headless Chromium (SwiftShader). Pause other work first.
+# and the first runs' M1, tests/data) and its frame rate in headless Chromium (SwiftShader).
+# Pause other work first.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -27,7 +28,7 @@ size=$(du -sb "$work/rep" | cut -f1)
 media=$(du -sb "$work/rep/media" | cut -f1)
 creatures=$(ls "$work/rep"/creature-*.html | wc -l)
 "$flyer" simulate assets/creatures/small/S1.json --seconds 45 --no-gravity --out "$work/s1.rec" >/dev/null
-"$flyer" simulate assets/creatures/medium/M1.json --seconds 45 --out "$work/m1.rec" >/dev/null
+"$flyer" simulate tests/data/genomes/first_runs_M1.json --seconds 45 --out "$work/m1.rec" >/dev/null
 s1=$("$flyer" export "$work/s1.rec" --viewer "$work/s1.js" | sed -E 's/.*: ([0-9]+) bytes for ([0-9.]+) s.*/\1 \2/')
 m1=$("$flyer" export "$work/m1.rec" --viewer "$work/m1.js" | sed -E 's/.*: ([0-9]+) bytes for ([0-9.]+) s.*/\1 \2/')
 node tests/cli/report_check.js tools/npm/node_modules "$work/rep" --fps >"$work/check.json"

@@ -66,7 +66,7 @@ TEST(Strouhal, TooShortAFlightIsRefused) {
 }
 
 TEST(Disturbance, PitchUpWithoutGravityTurnsTheNoseUpAndTheTwinIsUntouched) {
-  const CreatureModel m = test::shipped_creature("medium", "M1");
+  const CreatureModel m = test::data_creature("first_runs_M1.json");
   DisturbanceSpec spec;
   spec.axis = DisturbanceAxis::kPitchUp;
   spec.torque = 10.0;
@@ -108,7 +108,7 @@ TEST(Disturbance, PitchUpWithoutGravityTurnsTheNoseUpAndTheTwinIsUntouched) {
 }
 
 TEST(Disturbance, PitchDownTurnsTheNoseDown) {
-  const CreatureModel m = test::shipped_creature("medium", "M1");
+  const CreatureModel m = test::data_creature("first_runs_M1.json");
   DisturbanceSpec spec;
   spec.axis = DisturbanceAxis::kPitchDown;
   spec.gravity = false;
@@ -217,11 +217,11 @@ TEST(Disturbance, RollPathRuleSplitsAtAQuarterOfTheStartingHeight) {
   EXPECT_STREQ(roll_path_name(RollPath::kFallingSpiral), "falling_spiral");
 }
 
-// Pinned outcome of a shipped creature: M1 (a converged 45 s flyer) rolled by 100 N m for one
-// step. A change of the physics or of the experiment moves these on purpose, and then the
-// pins are updated with the reason in the commit.
-TEST(Disturbance, RollOfTheShippedM1IsPinned) {
-  const CreatureModel m = test::shipped_creature("medium", "M1");
+// Pinned outcome of the first runs' M1 (tests/data; a converged 45 s flyer, shipped until the
+// article runs replaced it) rolled by 100 N m for one step. A change of the physics or of the
+// experiment moves these on purpose, and then the pins are updated with the reason in the commit.
+TEST(Disturbance, RollOfTheFirstRunsM1IsPinned) {
+  const CreatureModel m = test::data_creature("first_runs_M1.json");
   DisturbanceSpec spec = roll_spec();
   spec.after_steps = 500;
   const DisturbanceResult r = run_disturbance(m, spec);

@@ -20,6 +20,11 @@ std::filesystem::path data_path(const std::string& relative) {
   return std::filesystem::path(FLYER_TEST_DATA) / relative;
 }
 
+CreatureModel data_creature(const std::string& genome_file) {
+  const Genome g = read_genome_file(data_path("genomes/" + genome_file));
+  return develop(g, load_species(g.species));
+}
+
 std::filesystem::path temp_dir(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() /
                    ("flyer_test_" + name + "_" + std::to_string(::getpid()));

@@ -16,6 +16,8 @@ std::filesystem::path creature_path(const std::string& species, const std::strin
 CreatureModel shipped_creature(const std::string& species, const std::string& name);
 /// A file under tests/data.
 std::filesystem::path data_path(const std::string& relative);
+/// The creature of a genome file under tests/data/genomes, e.g. "first_runs_M1.json".
+CreatureModel data_creature(const std::string& genome_file);
 /// A fresh empty directory for one test.
 std::filesystem::path temp_dir(const std::string& name);
 
