@@ -25,7 +25,8 @@ OptionTable qualify_options() {
   OptionTable table(
       "qualify", "GENOME... [--seconds S] [--cruise-seconds C] [--min-speed-ratio R] [--json]",
       "Whether each creature meets the rule for shipping it: flown at its sub-steps and at twice "
-      "and four times them (as flyer converge), its --seconds evaluation converges; its "
+      "them (flyer converge's verdict, without its third flight), its --seconds evaluation "
+      "converges; its "
       "--cruise-seconds flight converges and completes without crashing, at a mean speed of at "
       "least --min-speed-ratio times V_mp; and its wing loading and aspect ratio are inside the "
       "species' ranges. Exit 0 when every creature qualifies, 3 when one does not.");

@@ -86,17 +86,19 @@ ConvergenceCheck check_convergence(const Genome& genome, const Species& species,
 
 std::vector<ConvergenceCheck> check_convergence(const std::vector<Genome>& genomes,
                                                 const std::vector<Species>& species, double seconds,
-                                                int substeps, int threads, const EvalOptions& how) {
+                                                int substeps, int threads, const EvalOptions& how,
+                                                int flights) {
+  const int levels = std::clamp(flights, 2, 3);
   std::vector<ConvergenceCheck> out(genomes.size());
   std::vector<int> base(genomes.size());
   for (std::size_t g = 0; g < genomes.size(); ++g) {
-    out[g].flights.resize(3);
+    out[g].flights.resize(levels);
     base[g] =
         substeps > 0 ? substeps : resolve_substeps(develop(genomes[g], species[g]), SimOptions{});
   }
   // Tasks in decreasing cost (4n first), so the slowest flights do not start last.
   std::vector<std::pair<std::size_t, int>> tasks;
-  for (int k = 2; k >= 0; --k) {
+  for (int k = levels - 1; k >= 0; --k) {
     for (std::size_t g = 0; g < genomes.size(); ++g) tasks.push_back({g, k});
   }
   std::atomic<std::size_t> next{0};
@@ -120,7 +122,7 @@ std::vector<ConvergenceCheck> check_convergence(const std::vector<Genome>& genom
   }
   for (ConvergenceCheck& c : out) {
     c.differences = convergence_differences(c.flights[0], c.flights[1]);
-    c.fine_differences = convergence_differences(c.flights[1], c.flights[2]);
+    if (levels == 3) c.fine_differences = convergence_differences(c.flights[1], c.flights[2]);
   }
   return out;
 }

@@ -43,7 +43,7 @@ std::vector<std::string> convergence_differences(const ConvergenceFlight& coarse
 /// them. Converged when the first two agree (SPEC section 7); `fine_differences` says whether
 /// the second and third agree too.
 struct ConvergenceCheck {
-  std::vector<ConvergenceFlight> flights;     ///< n, 2n, 4n.
+  std::vector<ConvergenceFlight> flights;     ///< n, 2n, 4n (n and 2n when asked for two).
   std::vector<std::string> differences;       ///< n against 2n; empty: converged.
   std::vector<std::string> fine_differences;  ///< 2n against 4n.
   bool converged() const { return differences.empty(); }
@@ -53,10 +53,11 @@ ConvergenceCheck check_convergence(const Genome& genome, const Species& species,
                                    int substeps, const EvalOptions& how = {});
 
 /// check_convergence for several genomes, their 3 flights each spread over `threads` threads
-/// (the results do not depend on the count).
+/// (the results do not depend on the count). `flights` 2 flies n and 2n only (the verdict;
+/// fine_differences stays empty), for a little under half the cost.
 std::vector<ConvergenceCheck> check_convergence(const std::vector<Genome>& genomes,
                                                 const std::vector<Species>& species, double seconds,
                                                 int substeps, int threads,
-                                                const EvalOptions& how = {});
+                                                const EvalOptions& how = {}, int flights = 3);
 
 }  // namespace flyer

@@ -55,10 +55,11 @@ std::vector<Qualification> qualify(const std::vector<Genome>& genomes,
                                    const std::vector<Species>& species,
                                    const QualificationRule& rule, int substeps, int threads,
                                    const EvalOptions& how) {
+  // The verdict needs n and 2n only (SPEC section 7); 4n would more than double the cost.
   const std::vector<ConvergenceCheck> evaluation =
-      check_convergence(genomes, species, rule.seconds, substeps, threads, how);
+      check_convergence(genomes, species, rule.seconds, substeps, threads, how, 2);
   const std::vector<ConvergenceCheck> cruise =
-      check_convergence(genomes, species, rule.cruise_seconds, substeps, threads, how);
+      check_convergence(genomes, species, rule.cruise_seconds, substeps, threads, how, 2);
   std::vector<Qualification> out(genomes.size());
   for (std::size_t g = 0; g < genomes.size(); ++g) {
     Qualification& q = out[g];

@@ -8,7 +8,7 @@ expect_status 3 "$FLYER" qualify "$M1" --threads 2
 contains out.txt "M1 (medium): does NOT qualify (120 s flight ends crashed at 49.9 s)"
 expect_status 0 "$FLYER" qualify "$M1" --seconds 5 --cruise-seconds 10 --threads 2 --json
 [ "$(json_get out.txt 'j[0]["qualifies"]')" = True ] || fail "M1 over 10 s: $(cat out.txt)"
-[ "$(json_get out.txt 'len(j[0]["cruise"]["flights"])')" = 3 ] || fail "expected 3 flights"
+[ "$(json_get out.txt 'len(j[0]["cruise"]["flights"])')" = 2 ] || fail "expected 2 flights (n, 2n)"
 ratio=$(json_get out.txt 'j[0]["speed_ratio"]')
 $PY -c "import sys; r=float(sys.argv[1]); sys.exit(0 if 0.8 <= r <= 1.2 else 1)" "$ratio" ||
   fail "speed ratio $ratio"
