@@ -219,19 +219,20 @@ TEST_P(ShippedCreatures, FlapperStaysAloftTenSeconds) {
 INSTANTIATE_TEST_SUITE_P(AllSpecies, ShippedCreatures,
                          ::testing::Values("small", "medium", "heavy"));
 
-// The evolved creatures shipped in assets/creatures (docs/RESULTS.md) were bred at the bare
-// species step with the Euler servo: there each flies the whole 45 s evaluation at 0.8 V_mp or
-// more, with its wing loading and aspect ratio in range.
-class EvolvedCreatures : public ::testing::TestWithParam<std::string> {
+// The first runs' evolved creatures still shipped in assets/creatures (S1-S4 and H1-H4;
+// docs/RESULTS.md) were bred at the bare species step with the Euler servo: there each flies
+// the whole 45 s evaluation at 0.8 V_mp or more, with its wing loading and aspect ratio in
+// range. (M1-M4 come from the article runs: cli.test_shipped_qualify holds them to the
+// shipping rule.)
+class FirstRunsCreatures : public ::testing::TestWithParam<std::string> {
  protected:
   CreatureModel creature() const {
     const std::string name = GetParam();
-    const std::string species = name[0] == 'S' ? "small" : name[0] == 'M' ? "medium" : "heavy";
-    return shipped_creature(species, name);
+    return shipped_creature(name[0] == 'S' ? "small" : "heavy", name);
   }
 };
 
-TEST_P(EvolvedCreatures, FliesTheFullEvaluationNearVmpAtTheCoarseStep) {
+TEST_P(FirstRunsCreatures, FliesTheFullEvaluationNearVmpAtTheCoarseStep) {
   const CreatureModel m = creature();
   ASSERT_TRUE(m.viable);
   SimOptions o;
@@ -245,23 +246,18 @@ TEST_P(EvolvedCreatures, FliesTheFullEvaluationNearVmpAtTheCoarseStep) {
   EXPECT_TRUE(m.species.aspect_ratio.contains(m.morphometrics.aspect_ratio));
 }
 
-// With converged physics (the default sub-steps and servo) only M1 and M2 still fly 45 s; the
-// other ten crash (docs/RESULTS.md marks them), until the reproduction issue replaces them.
-TEST_P(EvolvedCreatures, ConvergedFlightIsWhatDocsResultsSays) {
+// With converged physics (the default sub-steps and servo) they crash (docs/RESULTS.md marks
+// them), until the article runs of the small and heavy species replace them.
+TEST_P(FirstRunsCreatures, CrashesUnderConvergedPhysicsAsDocsResultsSays) {
   const CreatureModel m = creature();
   SimOptions o;
   o.seconds = 45.0;
   const FlightSummary s = simulate_flight(m, o);
-  const bool flies = GetParam() == "M1" || GetParam() == "M2";
-  EXPECT_EQ(s.end_reason, flies ? EndReason::kCompleted : EndReason::kCrashed) << s.detail;
-  if (flies) {
-    EXPECT_GE(s.mean_speed_m_s, 0.8 * m.morphometrics.v_mp_m_s);
-  }
+  EXPECT_EQ(s.end_reason, EndReason::kCrashed) << s.detail;
 }
 
-INSTANTIATE_TEST_SUITE_P(Shipped, EvolvedCreatures,
-                         ::testing::Values("S1", "S2", "S3", "S4", "M1", "M2", "M3", "M4", "H1",
-                                           "H2", "H3", "H4"));
+INSTANTIATE_TEST_SUITE_P(Shipped, FirstRunsCreatures,
+                         ::testing::Values("S1", "S2", "S3", "S4", "H1", "H2", "H3", "H4"));
 
 std::string flight_bytes(const CreatureModel& m, double seconds) {
   SimOptions o;

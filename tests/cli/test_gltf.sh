@@ -5,7 +5,7 @@ NUMPY_PY=/usr/bin/python3
 validator="$ROOT/tools/npm/validate.js"
 [ -d "$ROOT/tools/npm/node_modules/gltf-validator" ] || fail "no glTF validator: run tools/bootstrap.sh"
 command -v blender >/dev/null || fail "no blender: run tools/bootstrap.sh"
-expect_status 0 "$FLYER" simulate "$CREATURES/medium/M1.json" --seconds 2 --out m1.rec
+expect_status 0 "$FLYER" simulate "$GENOMES/first_runs_M1.json" --seconds 2 --out m1.rec
 expect_status 0 "$FLYER" export m1.rec --gltf m1.glb
 contains out.txt "m1.glb: 11 bodies, 201 keyframes"
 node "$validator" m1.glb >val.txt 2>&1 || fail "validator: $(cat val.txt)"
