@@ -84,7 +84,7 @@ std::vector<QualifiedCandidate> best_qualified(const EvolutionState& state, int 
   const EvalOptions& how = state.config.eval;
   std::vector<QualifiedCandidate> out;
   int passed = 0;
-  // A batch of one creature per thread keeps the threads busy (three flights each) without
+  // A batch of one creature per thread keeps the threads busy (four flights each) without
   // flying many beyond the n-th that qualifies.
   const std::size_t batch = static_cast<std::size_t>(std::max(1, threads));
   for (std::size_t start = 0; start < pool.size() && passed < n; start += batch) {
