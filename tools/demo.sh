@@ -2,7 +2,8 @@
 # Installs what is missing, builds flyer, then runs the main job end to end on a small default
 # (about two minutes on two cores): the shipped creatures simulated, a small medium-species
 # population evolved, its best creature's flight rendered to an MP4, a still and a film strip,
-# and its table row written. Everything goes to out/demo/.
+# its table row written, and the shipping rule tried on it and on the shipped M1. Everything
+# goes to out/demo/.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -42,9 +43,9 @@ done
 echo "(gliders glide down from the eq. (14) launch height and reach the ground: end \"crashed\")"
 
 echo
-echo "== evolving 36 medium creatures for ${FLYER_DEMO_GENERATIONS:-60} generations (20 s evaluations)"
+echo "== evolving 36 medium creatures for ${FLYER_DEMO_GENERATIONS:-50} generations (20 s evaluations)"
 rm -rf "$out/run"
-"$flyer" evolve --species medium --grid 6x6 --generations "${FLYER_DEMO_GENERATIONS:-60}" \
+"$flyer" evolve --species medium --grid 6x6 --generations "${FLYER_DEMO_GENERATIONS:-50}" \
   --eval-seconds 20 --seed 7 --out "$out/run" 2>"$out/evolve.log"
 "$flyer" best "$out/run" --top 1 --out "$out" --prefix best | tail -n 2
 
@@ -60,6 +61,13 @@ flown=$(python3 -c "import json; print(json.load(open('$out/best.json'))['steps'
   --count 8 --out "$out/best_strip.png" | tail -n 1
 "$flyer" table "$out/run" --top 1 --markdown "$out/table.md" --csv "$out/table.csv"
 cat "$out/table.md"
+
+echo
+echo "== the shipping rule (flyer qualify): 45 s and 120 s flights, each at its sub-steps and twice them"
+echo "-- M1, from the article-setting medium run (docs/RESULTS.md):"
+"$flyer" qualify assets/creatures/medium/M1.json
+echo "-- the demo's best, bred in seconds:"
+"$flyer" qualify "$out/best1.json" || [ $? -eq 3 ]  # 3: it does not qualify, as expected
 
 echo
 echo "outputs in $out/:"

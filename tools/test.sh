@@ -76,8 +76,8 @@ cmake --build "$build" -j "$jobs"
 stage "running every test"
 ctest --test-dir "$build" --output-on-failure -j "$jobs" "$@"
 
-# The demo end to end with a 10-generation evolution instead of its 60 (34 s against about
-# 3 min here): every stage and output is checked; only the run is shorter. FLYER_DEMO_GENERATIONS
+# The demo end to end with a 10-generation evolution instead of its 50 (39 s against 2 min 24 s
+# here, alone, 2026-12-17): every stage and output is checked; only the run is shorter. FLYER_DEMO_GENERATIONS
 # set by the caller wins.
 stage "running tools/demo.sh (${FLYER_DEMO_GENERATIONS:-10} generations; log: $build/demo.log)"
 FLYER_DEMO_GENERATIONS="${FLYER_DEMO_GENERATIONS:-10}" FLYER_BUILD_DIR="$build" tools/demo.sh \
