@@ -73,7 +73,7 @@ for label, a, b in (("Release, everything (tools/test.sh)", "release-files", "re
 print()
 print("Unity batches compile each target's sources a few at a time, so the headers (ODE, Eigen,")
 print("nlohmann/json, GoogleTest) are parsed once a batch instead of once a file; Ninja keeps both")
-print("cores busy while libraries link. The same bits: M1 flown 10 s by both Release builds gives")
+print("cores busy while libraries link. The same bits: the first runs' M1 (tests/data) flown 10 s by both Release builds gives")
 print(f"{'the same' if same == 'yes' else '**different**'} recording (md5 {md5}…).")
 print("Both are the defaults (CMakeLists.txt, `CMAKE_GENERATOR` in tools/test.sh); a folder made")
 print("before keeps its generator, and `-DCMAKE_UNITY_BUILD=OFF` builds file by file, which is")
