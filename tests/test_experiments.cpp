@@ -3,6 +3,7 @@
 #include <cmath>
 #include <functional>
 
+#include "core/atomic_file.h"
 #include "core/csv.h"
 #include "core/error.h"
 #include "core/hash.h"
@@ -10,6 +11,7 @@
 #include "experiments/disturbance.h"
 #include "experiments/strouhal.h"
 #include "model/development.h"
+#include "model/species.h"
 #include "recording/recording_start.h"
 #include "sim/flight.h"
 #include "test_helpers.h"
@@ -48,6 +50,85 @@ TEST(CreatureTable, ANameWithACommaAndQuotesStaysOneField) {
   ASSERT_EQ(back[1].fields.size(), back[0].fields.size());
   EXPECT_EQ(back[1].fields[0], row.name);
   EXPECT_EQ(back[1].fields[1], "medium");
+}
+
+TEST(CreatureTable, TheArticlesTablesReadWithTheirOwnLoadingAndSt) {
+  const std::vector<CreatureRow> rows =
+      read_article_creatures(asset_dir() / "data" / "article_creatures.csv");
+  ASSERT_EQ(rows.size(), 12u);
+  int per_species[3] = {0, 0, 0};
+  for (const CreatureRow& r : rows) {
+    EXPECT_TRUE(r.article) << r.name;
+    EXPECT_EQ(r.source, "article");
+    per_species[0] += r.species == "small";
+    per_species[1] += r.species == "medium";
+    per_species[2] += r.species == "heavy";
+    ASSERT_TRUE(r.strouhal.has_value());
+    // The article's loading is its mass over its area, to its three decimals.
+    EXPECT_NEAR(r.morphometrics.wing_loading_g_cm2(),
+                r.morphometrics.mass_kg / r.morphometrics.wing_area_m2 / 10.0, 0.0025)
+        << r.name;
+  }
+  EXPECT_EQ(per_species[0], 4);
+  EXPECT_EQ(per_species[1], 4);
+  EXPECT_EQ(per_species[2], 4);
+  // H1: 15.268 kg, 0.515 g/cm^2, 1.136 Hz, St 0.184 at 15 m/s.
+  EXPECT_EQ(rows[0].name, "H1");
+  EXPECT_DOUBLE_EQ(rows[0].morphometrics.mass_kg, 15.268);
+  EXPECT_DOUBLE_EQ(rows[0].morphometrics.wing_loading_g_cm2(), 0.515);
+  EXPECT_DOUBLE_EQ(rows[0].strouhal->frequency_hz, 1.136);
+  EXPECT_DOUBLE_EQ(rows[0].strouhal->speed_m_s, 15.0);
+  EXPECT_DOUBLE_EQ(rows[0].strouhal->st, 0.184);
+  // In the CSV, the article's rows carry no flight.
+  const std::vector<CsvRecord> back = parse_csv(creature_table_csv({rows[0]}), "table.csv");
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[1].fields.back(), "article");
+  EXPECT_EQ(back[1].fields[back[1].fields.size() - 2], "");  // fitness
+  EXPECT_EQ(back[1].fields[back[1].fields.size() - 3], "");  // end_reason
+}
+
+TEST(CreatureTable, ABrokenArticleTableNamesItsLineAndField) {
+  const std::filesystem::path dir = test::temp_dir("article_table");
+  const std::string header =
+      "name,species,mass_kg,wing_area_m2,half_span_m,wing_loading_g_cm2,aspect_ratio,"
+      "frequency_hz,average_speed_m_s,v_mp_m_s,strouhal_amplitude_m,strouhal_number\n";
+  auto message = [&](const std::string& text) -> std::string {
+    write_file_atomically(dir / "a.csv", text);
+    try {
+      read_article_creatures(dir / "a.csv");
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_NE(message(header + "H1,heavy,15,3,2.4,0.5,8,1.1,15,14,2.4,0.18\n"
+                             "H2,heavy,16,3,2.8,0.5,10,fast,14,13.5,2.8,0.16\n")
+                .find("a.csv: line 3: field frequency_hz: \"fast\" is not a positive number"),
+            std::string::npos);
+  EXPECT_NE(message(header + "H1,heavy,15,3\n").find("line 2: 4 fields, expected 12"),
+            std::string::npos);
+  EXPECT_NE(message("name,species,mass\n").find("line 1: expected the header name,species,"),
+            std::string::npos);
+}
+
+TEST(CreatureTable, TheArticlesRowsFollowTheLastRowOfTheirSpecies) {
+  auto row = [](const std::string& name, const std::string& species, bool article) {
+    CreatureRow r;
+    r.name = name;
+    r.species = species;
+    r.article = article;
+    return r;
+  };
+  const std::vector<CreatureRow> ours = {row("M1", "medium", false), row("M2", "medium", false),
+                                         row("H1", "heavy", false), row("M9", "medium", false)};
+  const std::vector<CreatureRow> article = {row("H1", "heavy", true), row("M1", "medium", true),
+                                            row("S1", "small", true), row("M2", "medium", true)};
+  std::string order;
+  for (const CreatureRow& r : beside_article(ours, article))
+    order += (r.article ? "a" : "") + r.name + " ";
+  EXPECT_EQ(order, "M1 M2 H1 aH1 M9 aM1 aM2 ");
+  const std::string md = creature_table_markdown(beside_article(ours, article));
+  EXPECT_NE(md.find("| article M2 |"), std::string::npos);
 }
 
 TEST(Strouhal, SyntheticFlightGivesItsNumber) {

@@ -127,6 +127,39 @@ QualificationRule qualification_rule_from(const Args& args) {
   return rule;
 }
 
+std::vector<Opt> creature_pick_options(int max_top, bool rule_seconds) {
+  std::vector<Opt> out = {
+      int_opt("top", "4", 1, max_top, "Creatures per run"),
+      flag_opt("qualified", "Only creatures that meet the rule of flyer qualify")};
+  std::vector<Opt> rule = {
+      int_opt("candidates", "40", 1, 1000, "How many of the best distinct to look at"),
+      int_opt("threads", nullptr, 1, 4096, "Flights at once (default: all cores)")};
+  for (Opt& o : qualification_rule_options()) {
+    if (rule_seconds || std::string(o.name) != "seconds") rule.push_back(o);
+  }
+  for (Opt& o : rule) o.group = "With --qualified";
+  out.insert(out.end(), rule.begin(), rule.end());
+  return out;
+}
+
+CreaturePick creature_pick_from(const Args& args) {
+  CreaturePick pick;
+  pick.top = static_cast<int>(args.integer("top"));
+  pick.qualified = args.flag("qualified");
+  pick.candidates = static_cast<int>(args.integer("candidates"));
+  pick.rule = qualification_rule_from(args);
+  pick.threads = convergence_threads_from(args);
+  return pick;
+}
+
+void report_skipped(const char* command, const QualifiedCandidate& c) {
+  std::string why;
+  for (const std::string& f : c.qualification.failures) why += (why.empty() ? "" : "; ") + f;
+  std::fprintf(stderr, "flyer %s: skipped id %llu (fitness %.4f): %s\n", command,
+               static_cast<unsigned long long>(c.individual.id), c.individual.result.fitness,
+               why.c_str());
+}
+
 GenomeFiles genome_files_from(const Args& args) {
   GenomeFiles out;
   out.paths = args.positionals(1, 100000, "GENOME... (genome files)");

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "evolve/best_creatures.h"
 #include "evolve/convergence.h"
 #include "evolve/qualification.h"
 #include "model/creature_model.h"
@@ -75,6 +76,15 @@ int convergence_threads_from(const Args& args);
 /// --min-speed-ratio, and the rule they give.
 std::vector<Opt> qualification_rule_options();
 QualificationRule qualification_rule_from(const Args& args);
+
+/// How best, table and figures pick a run's creatures: --top, --qualified, --candidates,
+/// --threads and the rule's options, in the --help section "With --qualified". A command
+/// whose own --seconds is the evaluation's length (table) passes `rule_seconds` false, and
+/// its --seconds is the rule's.
+std::vector<Opt> creature_pick_options(int max_top, bool rule_seconds = true);
+CreaturePick creature_pick_from(const Args& args);
+/// Prints "flyer COMMAND: skipped id N (fitness F): why; why" on stderr.
+void report_skipped(const char* command, const QualifiedCandidate& c);
 
 /// The genome files given as positionals (1 or more) with their species.
 struct GenomeFiles {

@@ -23,20 +23,12 @@ OptionTable best_options() {
       "saying why each one it skips fails. --out writes them as genome files P1.json ... "
       "PN.json.");
   table.add({text_opt("runs", nullptr, "The run directory (or give it as RUN_DIR)"),
-             int_opt("top", "4", 1, 1000, "How many"),
-             flag_opt("qualified", "Only creatures that meet the rule of flyer qualify"),
-             int_opt("candidates", "40", 1, 1000,
-                     "With --qualified: how many of the best distinct to look at"),
-             int_opt("threads", nullptr, 1, 4096,
-                     "With --qualified: flights at once (default: all cores)"),
              text_opt("out", nullptr, "Folder for the genome files"),
              text_opt("prefix", nullptr,
                       "File and creature name prefix (default: S, M or H by "
                       "species)"),
              flag_opt("json", "Print a JSON array")});
-  std::vector<Opt> rule = qualification_rule_options();
-  for (Opt& o : rule) o.group = "With --qualified";
-  table.add(rule);
+  table.add(creature_pick_options(1000));
   return table;
 }
 
@@ -49,7 +41,6 @@ int run_best(int argc, char** argv) {
     args.push_back(r.text("runs"));
   }
   if (args.empty()) throw InputError("missing RUN_DIR (a flyer evolve run directory)");
-  const int top = static_cast<int>(r.integer("top"));
   const EvolutionState state = read_checkpoint(args[0]);
   const std::string prefix =
       r.given("prefix") ? r.text("prefix") : species_prefix(state.config.species.name);
@@ -62,25 +53,8 @@ int run_best(int argc, char** argv) {
       throw InputError("--out: cannot create the folder " + out.string());
     }
   }
-  std::vector<Individual> best;
-  if (r.flag("qualified")) {
-    const int candidates = static_cast<int>(r.integer("candidates"));
-    for (const QualifiedCandidate& c :
-         best_qualified(state, top, std::max(top, candidates), qualification_rule_from(r),
-                        convergence_threads_from(r))) {
-      if (c.qualification.qualifies()) {
-        best.push_back(c.individual);
-        continue;
-      }
-      std::string why;
-      for (const std::string& f : c.qualification.failures) why += (why.empty() ? "" : "; ") + f;
-      std::fprintf(stderr, "flyer best: skipped id %llu (fitness %.4f): %s\n",
-                   static_cast<unsigned long long>(c.individual.id), c.individual.result.fitness,
-                   why.c_str());
-    }
-  } else {
-    best = best_distinct(state, top);
-  }
+  const std::vector<Individual> best = pick_creatures(
+      state, creature_pick_from(r), [](const QualifiedCandidate& c) { report_skipped("best", c); });
   Json list = Json::array();
   if (!r.flag("json")) {
     std::printf("%s: generation %d, %zu distinct creatures%s\n", args[0].c_str(), state.generation,

@@ -7,20 +7,23 @@
 namespace flyer::cli {
 
 OptionTable figures_options() {
-  OptionTable table("figures", "--runs RUN_DIR... --out FIG_DIR [--creatures GENOME...]",
-                    "Every figure of SPEC section 11 as PNG and PDF: charts drawn by matplotlib "
-                    "(tools/figures.py) from CSV files written beside them in FIG_DIR/data, "
-                    "images from the renderer.");
+  OptionTable table(
+      "figures", "--runs RUN_DIR... --out FIG_DIR [--creatures GENOME...] [--top 4] [--qualified]",
+      "Every figure of SPEC section 11 as PNG and PDF: charts drawn by matplotlib "
+      "(tools/figures.py) from CSV files written beside them in FIG_DIR/data, "
+      "images from the renderer.");
   table.add(
       {required(list_opt("runs",
                          "Run directories of flyer evolve (or give them as "
                          "RUN_DIR...)"),
                 "one or more flyer evolve run directories"),
        list_opt("creatures",
-                "Genomes for the disturbance and sequence figures (default: the runs' best)"),
+                "Genomes standing in for the runs' creatures of their species in every figure "
+                "(the first is the disturbances' subject; default: the runs' best); repeat it for "
+                "more"),
        required(text_opt("out", nullptr, "Folder for the figures"), "a folder for the figures"),
-       int_opt("top", "4", 1, 20, "Creatures per run in tables and line-ups"), substeps_option(),
-       quiet_option()});
+       substeps_option(), quiet_option()});
+  table.add(creature_pick_options(20));
   return table;
 }
 
@@ -32,10 +35,13 @@ int run_figures(int argc, char** argv) {
   r.require("out");
   for (const auto& c : r.list("creatures")) req.creatures.push_back(c);
   req.out = r.text("out");
-  req.top = static_cast<int>(r.integer("top"));
+  req.pick = creature_pick_from(r);
   req.substeps = substeps_from(r);
   Progress progress(r.flag("quiet"));
   req.progress = [&](const std::string& line) { progress.log("figures: " + line); };
+  req.skipped = [](const std::filesystem::path&, const QualifiedCandidate& c) {
+    report_skipped("figures", c);
+  };
   const FiguresResult res = make_figures(req);
   std::printf("figures in %s (data in %s)\n", res.out.c_str(), res.data.c_str());
   return 0;

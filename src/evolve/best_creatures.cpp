@@ -102,4 +102,20 @@ std::vector<QualifiedCandidate> best_qualified(const EvolutionState& state, int 
   return out;
 }
 
+std::vector<Individual> pick_creatures(
+    const EvolutionState& state, const CreaturePick& pick,
+    const std::function<void(const QualifiedCandidate&)>& skipped) {
+  if (!pick.qualified) return best_distinct(state, pick.top);
+  std::vector<Individual> out;
+  for (const QualifiedCandidate& c : best_qualified(
+           state, pick.top, std::max(pick.top, pick.candidates), pick.rule, pick.threads)) {
+    if (c.qualification.qualifies()) {
+      out.push_back(c.individual);
+    } else if (skipped) {
+      skipped(c);
+    }
+  }
+  return out;
+}
+
 }  // namespace flyer

@@ -2,6 +2,7 @@
 // population that differ visibly from one another.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "evolve/evolution.h"
@@ -31,5 +32,21 @@ struct QualifiedCandidate {
 /// flew, in order; those that qualify are the pick.
 std::vector<QualifiedCandidate> best_qualified(const EvolutionState& state, int n, int candidates,
                                                const QualificationRule& rule, int threads);
+
+/// How a command picks a run's creatures (flyer best, table, figures).
+struct CreaturePick {
+  int top = 4;             ///< How many.
+  bool qualified = false;  ///< Only creatures that meet `rule` (best_qualified).
+  int candidates = 40;     ///< With `qualified`: how many of the best distinct to look at.
+  QualificationRule rule;  ///< With `qualified`.
+  int threads = 1;         ///< With `qualified`: flights at once.
+};
+
+/// The run's creatures as `pick` asks: best_distinct's first `top`, or with `qualified`
+/// best_qualified's picks; fittest first. Each candidate that failed the rule is passed to
+/// `skipped` (when given) in the order it was flown.
+std::vector<Individual> pick_creatures(
+    const EvolutionState& state, const CreaturePick& pick,
+    const std::function<void(const QualifiedCandidate&)>& skipped = {});
 
 }  // namespace flyer

@@ -124,47 +124,50 @@ FiguresResult make_figures(const FiguresRequest& req) {
   std::vector<EvolutionState> states;
   for (const auto& dir : req.runs) states.push_back(read_checkpoint(dir));
   const std::filesystem::path& out = req.out;
-  const int top = req.top;
   const int substeps = req.substeps;
   const auto data = out / "data";
   std::error_code ec;
   std::filesystem::create_directories(data, ec);
   if (ec) throw InputError("--out: cannot create " + out.string() + ": " + ec.message());
 
-  // The creatures: each run's best distinct, named like the article.
-  std::vector<Creature> best;
-  for (const auto& s : states) {
-    int k = 0;
-    for (const Individual& i : best_distinct(s, top)) {
-      Genome g = i.genome;
-      g.name = species_prefix(s.config.species.name) + std::to_string(++k);
-      best.push_back({g.name, g, s.config.species});
-    }
-  }
-  auto pick = [&](const std::string& species) -> Creature {
-    for (const auto& c : best) {
-      if (c.species.name == species) return c;
-    }
-    // No run of this species: the shipped creature stands in.
-    const std::string prefix = species_prefix(species);
-    const Genome g = read_genome_file(asset_dir() / "creatures" / species / (prefix + "1.json"));
-    return {g.name, g, load_species(g.species)};
-  };
+  // The creatures: each run's pick, named like the article; given genomes replace those of
+  // their species.
   std::vector<Creature> subjects;
   for (const auto& path : req.creatures) {
     const Genome g = read_genome_file(path);
     subjects.push_back(
         {g.name.empty() ? path.stem().string() : g.name, g, load_species(g.species)});
   }
-  // Given creatures stand in for the runs' best, species by species.
-  auto subject = [&](const std::string& species) -> Creature {
+  auto given = [&](const std::string& species) {
     for (const auto& c : subjects) {
+      if (c.species.name == species) return true;
+    }
+    return false;
+  };
+  std::vector<Creature> best;
+  for (std::size_t r = 0; r < states.size(); ++r) {
+    const EvolutionState& s = states[r];
+    if (given(s.config.species.name)) continue;
+    int k = 0;
+    for (const Individual& i : pick_creatures(s, req.pick, [&](const QualifiedCandidate& c) {
+           if (req.skipped) req.skipped(req.runs[r], c);
+         })) {
+      Genome g = i.genome;
+      g.name = species_prefix(s.config.species.name) + std::to_string(++k);
+      best.push_back({g.name, g, s.config.species});
+    }
+  }
+  best.insert(best.end(), subjects.begin(), subjects.end());
+  // A species with neither a run nor a given genome: its shipped first creature stands in.
+  auto subject = [&](const std::string& species) -> Creature {
+    for (const auto& c : best) {
       if (c.species.name == species) return c;
     }
-    return pick(species);
+    const std::string prefix = species_prefix(species);
+    const Genome g = read_genome_file(asset_dir() / "creatures" / species / (prefix + "1.json"));
+    return {g.name, g, load_species(g.species)};
   };
-  const Creature medium =
-      subjects.empty() ? pick("medium") : subject(subjects.front().species.name);
+  const Creature medium = subjects.empty() ? subject("medium") : subjects.front();
 
   // Fig. 8: lift and drag coefficients.
   {

@@ -7,16 +7,22 @@
 #include <string>
 #include <vector>
 
+#include "evolve/best_creatures.h"
+
 namespace flyer {
 
 struct FiguresRequest {
-  std::vector<std::filesystem::path> runs;       ///< flyer evolve run directories
-  std::vector<std::filesystem::path> creatures;  ///< Genomes standing in for the runs' best
+  std::vector<std::filesystem::path> runs;  ///< flyer evolve run directories
+  /// Genomes standing in for the runs' creatures of their species in every figure (the first
+  /// is the disturbances' subject).
+  std::vector<std::filesystem::path> creatures;
   std::filesystem::path out;
-  int top = 4;       ///< Creatures per run in tables and line-ups.
-  int substeps = 0;  ///< Physics sub-steps of every flight (0: automatic).
+  CreaturePick pick;  ///< Each run's creatures in tables and line-ups.
+  int substeps = 0;   ///< Physics sub-steps of every flight (0: automatic).
   /// Called with a line as each piece is done (a flight, an experiment, the plots); may be empty.
   std::function<void(const std::string&)> progress;
+  /// Called with the run and each candidate pick.qualified skipped; may be empty.
+  std::function<void(const std::filesystem::path&, const QualifiedCandidate&)> skipped;
 };
 
 struct FiguresResult {

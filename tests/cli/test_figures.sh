@@ -47,6 +47,29 @@ PY
 [ -s figs/data/creatures.csv ] || fail "no data CSVs beside the figures"
 ls -a figs | grep -q '\.tmp\.' && fail "temporary files left in figs"
 
+# A given genome stands in for its species in every figure (and is the disturbances' subject);
+# the run's medium creatures are picked by the shipping rule (here over 1 s and 2 s flights).
+cp "$CREATURES/heavy/H2.json" given.json
+expect_status 0 "$FLYER" figures --runs run --out figs2 --creatures given.json --top 2 \
+  --qualified --candidates 8 --seconds 1 --cruise-seconds 2 --threads 2
+$PY - <<'PY' || fail "figures with --creatures and --qualified: $(cat figs2/data/creatures.csv)"
+import csv, json
+rows = list(csv.DictReader(open("figs2/data/creatures.csv")))
+names = [(r["name"], r["species"]) for r in rows]
+assert names[-1] == ("H2", "heavy") and all(s == "medium" for n, s in names[:-1]), names
+assert 1 <= len(names) - 1 <= 2, names
+assert json.load(open("figs2/data/figures.json"))["subject"] == "H2"
+PY
+/usr/bin/env python3 -c "
+import struct; b = open('figs2/fig16_lineup.png', 'rb').read(); w, h = struct.unpack('>II', b[16:24])
+assert w == 1600 and 800 < h < 1200, (w, h)  # two rows of 400 and a gap" ||
+  fail "the line-up does not hold a heavy and a medium row"
+# Each medium creature of figs2 qualifies on its own under the same rule.
+expect_status 0 "$FLYER" best run --top 2 --qualified --candidates 8 --seconds 1 \
+  --cruise-seconds 2 --threads 2 --json
+[ "$(json_get out.txt 'len(j)')" = "$(($(wc -l <figs2/data/creatures.csv) - 2))" ] ||
+  fail "figures picked other creatures than best --qualified"
+
 # Bad input: not a run directory, no matplotlib.
 mkdir notarun
 expect_one_line_error "$FLYER" figures --runs notarun --out figs2
