@@ -7,6 +7,7 @@
 #include "evolve/checkpoint.h"
 #include "evolve/evolution.h"
 #include "evolve/thread_pool_evaluator.h"
+#include "model/species.h"
 #include "test_helpers.h"
 
 namespace flyer {
@@ -164,6 +165,38 @@ TEST(BestCreatures, FittestFirstAndDistinctDesigns) {
       EXPECT_FALSE(a == b) << many[i].id << " and " << many[j].id;
     }
   }
+}
+
+TEST(BestCreatures, QualifiedPicksTakeOneOfEachDesignBeforeTwins) {
+  const Species species = load_species("medium");
+  // Fitness order: A, a twin of A (0.5% in frequency: the same design), B (20%: another), a
+  // failing C of a third design.
+  auto candidate = [&](std::uint64_t id, double period_scale, bool qualifies) {
+    QualifiedCandidate c;
+    c.individual.id = id;
+    c.individual.genome = test::sample_genome();
+    c.individual.genome.cycle_period *= period_scale;
+    if (!qualifies) c.qualification.failures.push_back("120 s flight ends crashed at 50 s");
+    return c;
+  };
+  std::vector<QualifiedCandidate> flown = {candidate(1, 1.0, true), candidate(2, 1.005, true),
+                                           candidate(3, 1.2, true), candidate(4, 1.5, false)};
+  auto picks = [&] {
+    std::string ids;
+    for (const QualifiedCandidate& c : flown) {
+      if (c.picked) ids += std::to_string(c.individual.id) + " ";
+    }
+    return ids;
+  };
+  EXPECT_EQ(choose_qualified(flown, species, 2), 2);
+  EXPECT_EQ(picks(), "1 3 ");
+  EXPECT_EQ(flown[1].same_design_as, 1u);
+  EXPECT_EQ(flown[3].same_design_as, 0u);
+  // Only two designs qualify: the twin fills the third place.
+  EXPECT_EQ(choose_qualified(flown, species, 3), 2);
+  EXPECT_EQ(picks(), "1 2 3 ");
+  EXPECT_EQ(choose_qualified(flown, species, 1), 1);
+  EXPECT_EQ(picks(), "1 ");
 }
 
 TEST(Evolution, AShortRealRunImproves) {

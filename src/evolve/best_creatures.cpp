@@ -9,6 +9,32 @@
 
 namespace flyer {
 
+namespace {
+
+// What tells two creatures apart at a glance: mass, half span, wing area, frequency and
+// segment count.
+struct Design {
+  std::array<double, 4> numbers;
+  std::size_t segments;
+};
+
+std::optional<Design> design_of_genome(const Genome& g, const Species& species) {
+  const CreatureModel m = develop(g, species);
+  if (!m.viable) return std::nullopt;
+  const Morphometrics& mm = m.morphometrics;
+  return Design{{mm.mass_kg, mm.half_span_m, mm.wing_area_m2, mm.frequency_hz}, g.segments.size()};
+}
+
+bool same_design_within(const Design& d, const Design& e, double min_difference) {
+  double largest = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    largest = std::max(largest, std::abs(d.numbers[k] - e.numbers[k]) / std::abs(e.numbers[k]));
+  }
+  return largest < min_difference && d.segments == e.segments;
+}
+
+}  // namespace
+
 std::vector<Individual> best_distinct(const EvolutionState& state, int n, double min_difference) {
   std::vector<Individual> candidates = state.hall_of_fame;
   candidates.insert(candidates.end(), state.cells.begin(), state.cells.end());
@@ -18,24 +44,12 @@ std::vector<Individual> best_distinct(const EvolutionState& state, int n, double
                        return a.result.fitness > b.result.fitness;
                      return a.id < b.id;
                    });
-  struct Design {
-    std::array<double, 4> numbers;
-    std::size_t segments;
-  };
   auto design_of = [&](const Individual& c) -> std::optional<Design> {
     if (!c.result.viable) return std::nullopt;
-    const CreatureModel m = develop(c.genome, state.config.species);
-    if (!m.viable) return std::nullopt;
-    const Morphometrics& mm = m.morphometrics;
-    return Design{{mm.mass_kg, mm.half_span_m, mm.wing_area_m2, mm.frequency_hz},
-                  c.genome.segments.size()};
+    return design_of_genome(c.genome, state.config.species);
   };
   auto same_design = [&](const Design& d, const Design& e) {
-    double largest = 0.0;
-    for (int k = 0; k < 4; ++k) {
-      largest = std::max(largest, std::abs(d.numbers[k] - e.numbers[k]) / std::abs(e.numbers[k]));
-    }
-    return largest < min_difference && d.segments == e.segments;
+    return same_design_within(d, e, min_difference);
   };
   auto same_genome = [](const Genome& a, const Genome& b) {
     Genome x = a, y = b;
@@ -77,28 +91,65 @@ std::vector<Individual> best_distinct(const EvolutionState& state, int n, double
   return chosen;
 }
 
+int choose_qualified(std::vector<QualifiedCandidate>& flown, const Species& species, int n) {
+  std::vector<std::optional<Design>> designs;
+  for (const QualifiedCandidate& c : flown)
+    designs.push_back(design_of_genome(c.individual.genome, species));
+  int picked = 0;
+  for (QualifiedCandidate& c : flown) {
+    c.picked = false;
+    c.same_design_as = 0;
+  }
+  // First one creature of each design, fittest first.
+  for (std::size_t k = 0; k < flown.size() && picked < n; ++k) {
+    if (!flown[k].qualification.qualifies() || !designs[k]) continue;
+    for (std::size_t j = 0; j < k && flown[k].same_design_as == 0; ++j) {
+      if (flown[j].picked && designs[j] &&
+          same_design_within(*designs[k], *designs[j], kDistinctDifference)) {
+        flown[k].same_design_as = flown[j].individual.id;
+      }
+    }
+    if (flown[k].same_design_as == 0) {
+      flown[k].picked = true;
+      ++picked;
+    }
+  }
+  const int distinct = picked;
+  // Then, when the run holds fewer designs that qualify, the fittest of the others.
+  for (QualifiedCandidate& c : flown) {
+    if (picked >= n) break;
+    if (c.qualification.qualifies() && !c.picked) {
+      c.picked = true;
+      ++picked;
+    }
+  }
+  return distinct;
+}
+
 std::vector<QualifiedCandidate> best_qualified(const EvolutionState& state, int n, int candidates,
                                                const QualificationRule& rule, int threads) {
   const std::vector<Individual> pool = best_distinct(state, candidates);
   const Species& species = state.config.species;
   const EvalOptions& how = state.config.eval;
   std::vector<QualifiedCandidate> out;
-  int passed = 0;
   // A batch of one creature per thread keeps the threads busy (four flights each) without
-  // flying many beyond the n-th that qualifies.
+  // flying many beyond the n-th design that qualifies.
   const std::size_t batch = static_cast<std::size_t>(std::max(1, threads));
-  for (std::size_t start = 0; start < pool.size() && passed < n; start += batch) {
+  for (std::size_t start = 0; start < pool.size() && choose_qualified(out, species, n) < n;
+       start += batch) {
     std::vector<Genome> genomes;
     for (std::size_t k = start; k < std::min(pool.size(), start + batch); ++k) {
       genomes.push_back(pool[k].genome);
     }
     const std::vector<Qualification> verdicts = qualify(
         genomes, std::vector<Species>(genomes.size(), species), rule, how.substeps, threads, how);
-    for (std::size_t k = 0; k < verdicts.size() && passed < n; ++k) {
-      out.push_back({pool[start + k], verdicts[k]});
-      passed += verdicts[k].qualifies() ? 1 : 0;
-    }
+    for (std::size_t k = 0; k < verdicts.size(); ++k) out.push_back({pool[start + k], verdicts[k]});
   }
+  choose_qualified(out, species, n);
+  // Qualifiers flown in the last batch beyond the n-th pick were not needed.
+  std::erase_if(out, [](const QualifiedCandidate& c) {
+    return c.qualification.qualifies() && !c.picked && c.same_design_as == 0;
+  });
   return out;
 }
 
@@ -109,7 +160,7 @@ std::vector<Individual> pick_creatures(
   std::vector<Individual> out;
   for (const QualifiedCandidate& c : best_qualified(
            state, pick.top, std::max(pick.top, pick.candidates), pick.rule, pick.threads)) {
-    if (c.qualification.qualifies()) {
+    if (c.picked) {
       out.push_back(c.individual);
     } else if (skipped) {
       skipped(c);

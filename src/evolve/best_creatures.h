@@ -2,6 +2,7 @@
 // population that differ visibly from one another.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <vector>
 
@@ -24,12 +25,21 @@ std::vector<Individual> best_distinct(const EvolutionState& state, int n,
 struct QualifiedCandidate {
   Individual individual;
   Qualification qualification;
+  bool picked = false;
+  /// A qualifier left out for a fitter pick of the same design (its id); 0 otherwise.
+  std::uint64_t same_design_as = 0;
 };
 
-/// The fittest `n` distinct creatures of the run that meet `rule`, flown as the run evaluated
-/// them (its sub-steps, servo and launch): best_distinct's first `candidates`, qualified in that
-/// order, a few at a time on `threads` threads, until `n` pass. Returns every candidate it
-/// flew, in order; those that qualify are the pick.
+/// Marks which of `flown` (in fitness order, verdicts filled) to pick: up to `n` that qualify,
+/// first one of each design (the fittest; best_distinct's 2% test), then, when fewer designs
+/// than `n` qualify, the fittest other qualifiers. Returns how many designs it picked.
+int choose_qualified(std::vector<QualifiedCandidate>& flown, const Species& species, int n);
+
+/// The fittest `n` creatures of the run that meet `rule`, of distinct designs where the run
+/// holds them, flown as the run evaluated them (its sub-steps, servo and launch):
+/// best_distinct's first `candidates`, qualified in that order, a few at a time on `threads`
+/// threads, until `n` designs pass (choose_qualified). Returns the candidates it flew, in order,
+/// each marked, less qualifiers of other designs flown beyond the n-th pick.
 std::vector<QualifiedCandidate> best_qualified(const EvolutionState& state, int n, int candidates,
                                                const QualificationRule& rule, int threads);
 
