@@ -152,16 +152,16 @@ CreaturePick creature_pick_from(const Args& args) {
   return pick;
 }
 
-void report_skipped(const char* command, const QualifiedCandidate& c) {
+void report_skipped(const char* command, const QualifiedCandidate& c, const std::string& run) {
   std::string why;
   for (const std::string& f : c.qualification.failures) why += (why.empty() ? "" : "; ") + f;
   if (why.empty() && c.same_design_as != 0) {
     why = "qualifies, but has the design of id " + std::to_string(c.same_design_as) +
           ", picked before it";
   }
-  std::fprintf(stderr, "flyer %s: skipped id %llu (fitness %.4f): %s\n", command,
+  std::fprintf(stderr, "flyer %s: skipped id %llu (fitness %.4f)%s: %s\n", command,
                static_cast<unsigned long long>(c.individual.id), c.individual.result.fitness,
-               why.c_str());
+               run.empty() ? "" : (" of " + run).c_str(), why.c_str());
 }
 
 GenomeFiles genome_files_from(const Args& args) {

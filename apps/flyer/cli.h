@@ -83,8 +83,9 @@ QualificationRule qualification_rule_from(const Args& args);
 /// its --seconds is the rule's.
 std::vector<Opt> creature_pick_options(int max_top, bool rule_seconds = true);
 CreaturePick creature_pick_from(const Args& args);
-/// Prints "flyer COMMAND: skipped id N (fitness F): why; why" on stderr.
-void report_skipped(const char* command, const QualifiedCandidate& c);
+/// Prints "flyer COMMAND: skipped id N (fitness F): why; why" on stderr, with " of RUN" after
+/// the fitness when `run` is given (commands that take several runs).
+void report_skipped(const char* command, const QualifiedCandidate& c, const std::string& run = "");
 
 /// The genome files given as positionals (1 or more) with their species.
 struct GenomeFiles {

@@ -39,8 +39,8 @@ int run_figures(int argc, char** argv) {
   req.substeps = substeps_from(r);
   Progress progress(r.flag("quiet"));
   req.progress = [&](const std::string& line) { progress.log("figures: " + line); };
-  req.skipped = [](const std::filesystem::path&, const QualifiedCandidate& c) {
-    report_skipped("figures", c);
+  req.skipped = [](const std::filesystem::path& run, const QualifiedCandidate& c) {
+    report_skipped("figures", c, run.string());
   };
   const FiguresResult res = make_figures(req);
   std::printf("figures in %s (data in %s)\n", res.out.c_str(), res.data.c_str());

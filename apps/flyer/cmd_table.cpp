@@ -59,8 +59,8 @@ int run_table(int argc, char** argv) {
   req.article = r.flag("article");
   Progress progress(r.flag("quiet"));
   req.progress = [&](const std::string& line) { progress.log("table: " + line); };
-  req.skipped = [](const std::filesystem::path&, const QualifiedCandidate& c) {
-    report_skipped("table", c);
+  req.skipped = [](const std::filesystem::path& run, const QualifiedCandidate& c) {
+    report_skipped("table", c, run.string());
   };
   const std::vector<CreatureRow> rows = creature_table_rows(req);
   if (r.given("csv")) write_output(r.text("csv"), creature_table_csv(rows));

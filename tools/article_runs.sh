@@ -1,0 +1,96 @@
+#!/usr/bin/env bash
+# The article-setting runs of docs/RESULTS.md, one after another across sessions:
+#   tools/article_runs.sh resume   restore each run from docs/results/article/ when runs/ lacks
+#                                  it, then run the unfinished ones in order (medium, heavy,
+#                                  small), niced, on 2 threads; start it with nohup ... &
+#   tools/article_runs.sh save     keep each run's config, stats and latest checkpoint (xz) in
+#                                  docs/results/article/RUN/ for the next session
+#   tools/article_runs.sh status   the generation each run stands at
+# FLYER names the program (default build/apps/flyer/flyer).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+FLYER="${FLYER:-build/apps/flyer/flyer}"
+RUNS=(article-medium-s1:medium article-heavy-s1:heavy article-small-s1:small)
+GENERATIONS=200
+
+# generation RUN: the generation of runs/RUN's checkpoint (-1 when there is none).
+generation() {
+  local f="runs/$1/checkpoint.json"
+  [ -f "$f" ] || { echo -1; return; }
+  /usr/bin/python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["generation"])' "$f"
+}
+
+restore() {
+  local run="$1" kept="docs/results/article/$1"
+  [ -f "runs/$run/checkpoint.json" ] && return 0
+  [ -f "$kept/checkpoint.json.xz" ] || return 0
+  echo "article_runs: restoring runs/$run from $kept"
+  mkdir -p "runs/$run"
+  cp "$kept/config.json" "$kept/stats.csv" "runs/$run/"
+  xz -dc "$kept/checkpoint.json.xz" >"runs/$run/checkpoint.json.tmp"
+  mv "runs/$run/checkpoint.json.tmp" "runs/$run/checkpoint.json"
+}
+
+mkdir -p runs
+case "${1:-status}" in
+resume)
+  for entry in "${RUNS[@]}"; do
+    run="${entry%%:*}" species="${entry##*:}"
+    restore "$run"
+    g=$(generation "$run")
+    if [ "$g" -ge "$GENERATIONS" ]; then
+      echo "article_runs: $run finished (generation $g)"
+      continue
+    fi
+    if [ "$g" -ge 0 ]; then
+      echo "article_runs: resuming $run at generation $g ($(date -u +%FT%TZ))"
+      nice -n 15 "$FLYER" evolve --resume "runs/$run" --threads 2 >>"runs/$run.log" 2>&1
+    else
+      echo "article_runs: starting $run ($(date -u +%FT%TZ))"
+      nice -n 15 "$FLYER" evolve --species "$species" --population 400 \
+        --generations "$GENERATIONS" --eval-seconds 45 --seed 1 --threads 2 \
+        --out "runs/$run" >>"runs/$run.log" 2>&1
+    fi
+    g=$(generation "$run")
+    echo "article_runs: $run at generation $g ($(date -u +%FT%TZ))"
+    if [ "$g" -lt "$GENERATIONS" ]; then
+      echo "article_runs: $run stopped before generation $GENERATIONS (see runs/$run.log)" >&2
+      exit 1
+    fi
+  done
+  ;;
+save)
+  for entry in "${RUNS[@]}"; do
+    run="${entry%%:*}"
+    [ -f "runs/$run/checkpoint.json" ] && [ -f "runs/$run/stats.csv" ] || continue
+    kept="docs/results/article/$run"
+    mkdir -p "$kept"
+    # The run writes stats.csv, then renames the checkpoint into place: copy both from the same
+    # generation (stats.csv has a header and a row per generation from 0).
+    for _ in 1 2 3 4 5 6 7 8 9 10; do
+      g=$(generation "$run")
+      cp "runs/$run/checkpoint.json" "$kept/checkpoint.json.tmp"
+      cp "runs/$run/stats.csv" "$kept/stats.csv.tmp"
+      [ "$(($(wc -l <"$kept/stats.csv.tmp") - 2))" = "$g" ] && [ "$(generation "$run")" = "$g" ] &&
+        break
+      sleep 5
+    done
+    cp "runs/$run/config.json" "$kept/"
+    mv "$kept/stats.csv.tmp" "$kept/stats.csv"
+    xz -9c "$kept/checkpoint.json.tmp" >"$kept/checkpoint.json.xz.tmp"
+    rm "$kept/checkpoint.json.tmp"
+    mv "$kept/checkpoint.json.xz.tmp" "$kept/checkpoint.json.xz"
+    echo "article_runs: kept $run at generation $(generation "$run") in $kept"
+  done
+  ;;
+status)
+  for entry in "${RUNS[@]}"; do
+    run="${entry%%:*}"
+    echo "$run: generation $(generation "$run") of $GENERATIONS"
+  done
+  ;;
+*)
+  echo "usage: tools/article_runs.sh resume|save|status" >&2
+  exit 2
+  ;;
+esac
