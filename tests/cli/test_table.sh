@@ -33,7 +33,7 @@ contains out.txt "| M1 | "
 # --qualified: the skipped ones named, at most --top picked, each of them qualifying alone.
 expect_status 0 "$FLYER" table run --top 2 --qualified --candidates 12 --seconds 1 \
   --cruise-seconds 2 --threads 2 --csv q.csv --quiet
-grep -q "^flyer table: skipped id [0-9]* (fitness [-0-9.]*): 2 s flight" err.txt ||
+grep -q "^flyer table: skipped id [0-9]* (fitness [-0-9.]*) of run: 2 s flight" err.txt ||
   fail "no skipped candidate named: $(cat err.txt)"
 picked=$($PY -c "import csv; print(len(list(csv.DictReader(open('q.csv')))))")
 [ "$picked" -ge 1 ] && [ "$picked" -le 2 ] || fail "picked $picked: $(cat q.csv)"
