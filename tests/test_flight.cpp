@@ -162,6 +162,26 @@ TEST(Flight, OdeSolverFailureEndsNonviableInEveryThread) {
   for (int s : steps) EXPECT_EQ(s, 101);
 }
 
+TEST(Flight, AFailedConstraintSolveEndsTheFlightNonviable) {
+  // A young creature of the article-setting small run (generation 13, id 2933): at step 158
+  // ODE's LCP solver meets s <= 0 and would go on with the step's remaining constraint forces
+  // set to zero; the flight ends there instead.
+  const Genome g = read_genome_file(test::data_path("genomes/ode_lcp_error.json"));
+  const CreatureModel m = develop(g, load_species(g.species));
+  ASSERT_TRUE(m.viable);
+  SimOptions o;
+  o.seconds = 2.0;
+  const FlightSummary s = simulate_flight(m, o);
+  EXPECT_EQ(s.end_reason, EndReason::kNonviable);
+  EXPECT_NE(s.detail.find("LCP internal error"), std::string::npos) << s.detail;
+  EXPECT_EQ(s.steps, 157);
+  // The same in another thread (the handler is process-wide).
+  FlightSummary other;
+  std::thread([&] { other = simulate_flight(develop(g, m.species), o); }).join();
+  EXPECT_EQ(other.steps, 157);
+  EXPECT_EQ(other.detail, s.detail);
+}
+
 struct Attitudes {
   double max_roll = 0, max_pitch = 0;
 };

@@ -6,7 +6,9 @@
 #   tools/article_runs.sh save     keep each run's config, stats and latest checkpoint (xz) in
 #                                  docs/results/article/RUN/ for the next session
 #   tools/article_runs.sh status   the generation each run stands at
-# FLYER names the program (default build/apps/flyer/flyer).
+# FLYER names the program (default build/apps/flyer/flyer). A run keeps one build: when
+# docs/results/article/RUN/BUILD names a commit, runs/bin/RUN is that commit's flyer (build it
+# with `git worktree add /tmp/flyer-C C` if this machine lacks it) and resumes the run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 FLYER="${FLYER:-build/apps/flyer/flyer}"
@@ -42,12 +44,20 @@ resume)
       echo "article_runs: $run finished (generation $g)"
       continue
     fi
+    program="$FLYER"
+    if [ -f "docs/results/article/$run/BUILD" ]; then
+      program="runs/bin/$run"
+      [ -x "$program" ] || {
+        echo "article_runs: $run needs $program, flyer built at commit $(cat "docs/results/article/$run/BUILD")" >&2
+        exit 1
+      }
+    fi
     if [ "$g" -ge 0 ]; then
-      echo "article_runs: resuming $run at generation $g ($(date -u +%FT%TZ))"
-      nice -n 15 "$FLYER" evolve --resume "runs/$run" --threads 2 >>"runs/$run.log" 2>&1
+      echo "article_runs: resuming $run at generation $g with $program ($(date -u +%FT%TZ))"
+      nice -n 15 "$program" evolve --resume "runs/$run" --threads 2 >>"runs/$run.log" 2>&1
     else
       echo "article_runs: starting $run ($(date -u +%FT%TZ))"
-      nice -n 15 "$FLYER" evolve --species "$species" --population 400 \
+      nice -n 15 "$program" evolve --species "$species" --population 400 \
         --generations "$GENERATIONS" --eval-seconds 45 --seed 1 --threads 2 \
         --out "runs/$run" >>"runs/$run.log" 2>&1
     fi

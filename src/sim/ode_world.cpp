@@ -20,12 +20,24 @@ Vec3 to_vec(const dReal* v) {
   throw OdeFailure("ODE error " + std::to_string(number) + ": " + text);
 }
 
+// ODE reports a failed constraint solve (its LCP, d_ERR_LCP) as a message and goes on with the
+// remaining constraint forces of that step set to zero: joints come apart for a step, an
+// artefact a flight must not keep (evolution would find it). It ends the flight as the errors
+// above do. Other messages are printed as ODE prints them.
+void on_ode_message(int number, const char* message, va_list args) {
+  char text[512];
+  std::vsnprintf(text, sizeof text, message, args);
+  if (number == d_ERR_LCP) throw OdeFailure("ODE message " + std::to_string(number) + ": " + text);
+  std::fprintf(stderr, "ODE Message %d: %s\n", number, text);
+}
+
 void ensure_ode_ready() {
   static std::once_flag once;
   std::call_once(once, [] {
     dInitODE2(0);
     dSetErrorHandler(throw_ode_failure);
     dSetDebugHandler(throw_ode_failure);
+    dSetMessageHandler(on_ode_message);
   });
   thread_local bool thread_ready = false;
   if (!thread_ready) {
