@@ -105,6 +105,9 @@ TEST(CreatureTable, ABrokenArticleTableNamesItsLineAndField) {
                              "H2,heavy,16,3,2.8,0.5,10,fast,14,13.5,2.8,0.16\n")
                 .find("a.csv: line 3: field frequency_hz: \"fast\" is not a positive number"),
             std::string::npos);
+  EXPECT_NE(message(header + "H1,heavy,0,3,2.4,0.5,8,1.1,15,14,2.4,0.18\n")
+                .find("line 2: field mass_kg: \"0\" is not a positive number"),
+            std::string::npos);
   EXPECT_NE(message(header + "H1,heavy,15,3\n").find("line 2: 4 fields, expected 12"),
             std::string::npos);
   EXPECT_NE(message("name,species,mass\n").find("line 1: expected the header name,species,"),

@@ -166,8 +166,7 @@ TEST(Flight, AFailedConstraintSolveEndsTheFlightNonviable) {
   // A young creature of the article-setting small run (generation 13, id 2933): at step 158
   // ODE's LCP solver meets s <= 0 and would go on with the step's remaining constraint forces
   // set to zero; the flight ends there instead.
-  const Genome g = read_genome_file(test::data_path("genomes/ode_lcp_error.json"));
-  const CreatureModel m = develop(g, load_species(g.species));
+  const CreatureModel m = test::data_creature("ode_lcp_error.json");
   ASSERT_TRUE(m.viable);
   SimOptions o;
   o.seconds = 2.0;
@@ -177,7 +176,7 @@ TEST(Flight, AFailedConstraintSolveEndsTheFlightNonviable) {
   EXPECT_EQ(s.steps, 157);
   // The same in another thread (the handler is process-wide).
   FlightSummary other;
-  std::thread([&] { other = simulate_flight(develop(g, m.species), o); }).join();
+  std::thread([&] { other = simulate_flight(develop(m.genome, m.species), o); }).join();
   EXPECT_EQ(other.steps, 157);
   EXPECT_EQ(other.detail, s.detail);
 }
