@@ -183,6 +183,7 @@ Json convergence_check_json(const ConvergenceCheck& check) {
     Json flight = flight_summary_to_json(f.flight);
     flight["substeps"] = f.substeps;
     flight["fitness"] = f.eval.fitness;
+    flight["evaluation"] = eval_result_to_json(f.eval);  // eq. (13)'s terms, for studies
     j["flights"].push_back(flight);
   }
   return j;

@@ -18,6 +18,12 @@ n = c["substeps"]
 assert [f["substeps"] for f in c["flights"]] == [n, 2 * n, 4 * n], c["flights"]
 assert n > 1, n
 assert all(f["end_reason"] == "crashed" for f in c["flights"]), c["flights"]
+# Each flight carries its evaluation: the fitness and eq. (13)'s terms.
+for f in c["flights"]:
+    e = f["evaluation"]
+    assert e["fitness"] == f["fitness"] and e["flight_time_s"] == f["flight_time_s"], f
+    assert all(0 < e[t] <= 1 for t in ("speed_term", "equilibrium_term", "moment_term",
+                                        "torque_term")), e
 PY
 
 # simulate --json says how many sub-steps the flight took; a recording keeps one frame per
