@@ -1,0 +1,31 @@
+# tools/frequency_sweep.py: a genome flown with only its cycle period changed, across its
+# species' frequency range, each flight checked by flyer converge, with --torque-mgb through a
+# copy of the species file.
+source "$(dirname "$0")/lib.sh"
+SWEEP="$ROOT/tools/frequency_sweep.py"
+M1="$CREATURES/medium/M1.json"
+expect_status 0 /usr/bin/python3 "$SWEEP" "$M1" --points 2 --seconds 2 --flyer "$FLYER" --csv a.csv
+expect_status 0 /usr/bin/python3 "$SWEEP" "$M1" --points 2 --seconds 2 --flyer "$FLYER" \
+  --torque-mgb 0.5 --csv b.csv
+$PY - "$M1" <<'PY' || fail "frequency sweep: $(cat a.csv b.csv)"
+import csv, json, sys
+own = 1 / json.load(open(sys.argv[1]))["cycle_period"]
+a = list(csv.DictReader(open("a.csv")))
+b = list(csv.DictReader(open("b.csv")))
+# The medium range's ends (1 and 8 Hz) and the creature's own frequency, in order.
+assert [float(r["frequency_hz"]) for r in a] == [1.0, round(own, 6), 8.0], a
+assert [r["own"] for r in a] == ["False", "True", "False"], a
+for r in a + b:
+    assert r["converged"] in ("True", "False") and r["end"] == "completed", r
+    assert all(0 < float(r[t]) <= 1 for t in ("speed_term", "equilibrium_term", "moment_term",
+                                              "torque_term")), r
+# A faster beat costs more torque (eq. 13's fourth term falls).
+assert float(a[0]["torque_term"]) > float(a[1]["torque_term"]) > float(a[2]["torque_term"]), a
+# A tenth of the torque limit binds: the same creature flies otherwise.
+assert a[1]["altitude_end_m"] != b[1]["altitude_end_m"], (a[1], b[1])
+PY
+expect_status 2 /usr/bin/python3 "$SWEEP" "$M1" --points 1 --flyer "$FLYER" --csv c.csv
+expect_status 2 /usr/bin/python3 "$SWEEP" missing.json --flyer "$FLYER" --csv c.csv
+grep -q "missing.json" err.txt || fail "no file named: $(cat err.txt)"
+[ -e c.csv ] && fail "a refused sweep wrote its CSV"
+echo "frequency sweep: ok"

@@ -1,0 +1,96 @@
+#!/usr/bin/python3
+"""What a creature's wingbeat frequency buys under the fitness of SPEC section 9.
+
+Flies each genome with only its cycle period changed, over frequencies spread across its
+species' range, each flight checked with `flyer converge` (n, 2n and 4n sub-steps), and
+writes one CSV row per genome and frequency: the verdict, how the flight ended, the fitness
+and the mean of each term of eq. (13). With --torque-mgb X the species' largest motor torque
+(motor_max_torque_mgb, ours) is X instead, through a copy of the species file.
+
+  tools/frequency_sweep.py GENOME... [--points 8] [--torque-mgb X] [--seconds 45]
+                           [--flyer build/apps/flyer/flyer] --csv OUT.csv
+"""
+import argparse
+import csv
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+TERMS = ("speed_term", "equilibrium_term", "moment_term", "torque_term")
+
+
+def species_file(name):
+    """The species file a genome names: a path, or a name in assets/species/."""
+    if name.endswith(".json") or os.sep in name:
+        return name
+    return os.path.join(ROOT, "assets", "species", name + ".json")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("genomes", nargs="+")
+    ap.add_argument("--points", type=int, default=8, help="frequencies across the range")
+    ap.add_argument("--torque-mgb", type=float, help="motor_max_torque_mgb for the flights")
+    ap.add_argument("--seconds", type=float, default=45.0)
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--flyer", default=os.path.join(ROOT, "build", "apps", "flyer", "flyer"))
+    ap.add_argument("--csv", required=True)
+    a = ap.parse_args()
+    if a.points < 2:
+        ap.error("--points: expected 2 or more")  # exit 2, as flyer's bad input
+
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for path in a.genomes:
+            try:
+                genome = json.load(open(path))
+                species = json.load(open(species_file(genome["species"])))
+            except (OSError, ValueError, KeyError, TypeError) as e:
+                print(f"frequency_sweep.py: {path}: {e}", file=sys.stderr)
+                sys.exit(2)
+            if a.torque_mgb is not None:
+                species["motor_max_torque_mgb"] = a.torque_mgb
+                species_path = os.path.join(tmp, "species.json")
+                json.dump(species, open(species_path, "w"))
+                genome["species"] = species_path
+            lo, hi = species["frequency_hz"]
+            own = 1.0 / genome["cycle_period"]
+            freqs = sorted({round(lo + (hi - lo) * k / (a.points - 1), 6) for k in range(a.points)}
+                           | {round(own, 6)})
+            files = []
+            for k, f in enumerate(freqs):
+                g = dict(genome, cycle_period=1.0 / f)
+                files.append(os.path.join(tmp, f"g{k}.json"))
+                json.dump(g, open(files[-1], "w"))
+            out = subprocess.run([a.flyer, "converge", *files, "--seconds", str(a.seconds),
+                                  "--threads", str(a.threads), "--json"],
+                                 capture_output=True, text=True)
+            if out.returncode not in (0, 3):  # 3: a flight not converged, a result here
+                print(f"frequency_sweep.py: {path}: {out.stderr.strip()}", file=sys.stderr)
+                sys.exit(out.returncode)
+            for f, check in zip(freqs, json.loads(out.stdout)):
+                fl = check["flights"][0]
+                e = fl["evaluation"]
+                rows.append({"genome": genome.get("name") or path, "frequency_hz": f,
+                             "own": f == round(own, 6), "converged": check["converged"],
+                             "substeps": fl["substeps"], "end": fl["end_reason"],
+                             "flight_time_s": fl["flight_time_s"],
+                             "altitude_start_m": round(fl["altitude_start_m"], 3),
+                             "altitude_end_m": round(fl["altitude_end_m"], 3),
+                             "speed_ratio": round(e["speed_ratio"], 4),
+                             "fitness": round(e["fitness"], 4),
+                             **{t: round(e[t], 4) for t in TERMS}})
+                print(",".join(str(v) for v in rows[-1].values()), file=sys.stderr)
+    tmp_csv = a.csv + ".tmp"
+    with open(tmp_csv, "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+    os.replace(tmp_csv, a.csv)
+
+
+if __name__ == "__main__":
+    main()
