@@ -13,6 +13,7 @@
 namespace flyer {
 namespace {
 
+using test::data_creature;
 using test::sample_genome;
 using test::shipped_creature;
 
@@ -238,16 +239,17 @@ TEST_P(ShippedCreatures, FlapperStaysAloftTenSeconds) {
 INSTANTIATE_TEST_SUITE_P(AllSpecies, ShippedCreatures,
                          ::testing::Values("small", "medium", "heavy"));
 
-// The first runs' evolved creatures still shipped in assets/creatures (S1-S4 and H1-H4;
-// docs/RESULTS.md) were bred at the bare species step with the Euler servo: there each flies
-// the whole 45 s evaluation at 0.8 V_mp or more, with its wing loading and aspect ratio in
-// range. (M1-M4 come from the article runs: cli.test_shipped_qualify holds them to the
-// shipping rule.)
+// The first runs' evolved creatures (S1-S4, still shipped in assets/creatures; H1-H4, kept in
+// tests/data/genomes since the heavy article run replaced them; docs/RESULTS.md) were bred at
+// the bare species step with the Euler servo: there each flies the whole 45 s evaluation at
+// 0.8 V_mp or more, with its wing loading and aspect ratio in range. (The article runs'
+// creatures: cli.test_shipped_qualify holds them to the shipping rule.)
 class FirstRunsCreatures : public ::testing::TestWithParam<std::string> {
  protected:
+  /// The parameter: a shipped small creature's name, or a genome file of tests/data/genomes.
   CreatureModel creature() const {
-    const std::string name = GetParam();
-    return shipped_creature(name[0] == 'S' ? "small" : "heavy", name);
+    const std::string p = GetParam();
+    return p.ends_with(".json") ? data_creature(p) : shipped_creature("small", p);
   }
 };
 
@@ -265,8 +267,8 @@ TEST_P(FirstRunsCreatures, FliesTheFullEvaluationNearVmpAtTheCoarseStep) {
   EXPECT_TRUE(m.species.aspect_ratio.contains(m.morphometrics.aspect_ratio));
 }
 
-// With converged physics (the default sub-steps and servo) they crash (docs/RESULTS.md marks
-// them), until the article runs of the small and heavy species replace them.
+// With converged physics (the default sub-steps and servo) they crash (docs/RESULTS.md): why
+// the article runs replace them.
 TEST_P(FirstRunsCreatures, CrashesUnderConvergedPhysicsAsDocsResultsSays) {
   const CreatureModel m = creature();
   SimOptions o;
@@ -276,7 +278,9 @@ TEST_P(FirstRunsCreatures, CrashesUnderConvergedPhysicsAsDocsResultsSays) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, FirstRunsCreatures,
-                         ::testing::Values("S1", "S2", "S3", "S4", "H1", "H2", "H3", "H4"));
+                         ::testing::Values("S1", "S2", "S3", "S4", "coarse_step_H1.json",
+                                           "first_runs_H2.json", "first_runs_H3.json",
+                                           "first_runs_H4.json"));
 
 std::string flight_bytes(const CreatureModel& m, double seconds) {
   SimOptions o;

@@ -1,8 +1,10 @@
 # The shipped creatures of the article runs meet the shipping rule (the article-runs issue):
 # each passes flyer converge over its 45 s evaluation, flies 120 s converged without crashing
 # at 0.8 V_mp or more, and has its wing loading and aspect ratio in range. M1-M4 come from
-# runs/article-medium-s1 (docs/RESULTS.md); S1-S4 and H1-H4 join when their runs ship them.
+# runs/article-medium-s1, H1-H4 from runs/article-heavy-s1 (docs/RESULTS.md); S1-S4 join when
+# the small run ships them.
 source "$(dirname "$0")/lib.sh"
-expect_status 0 "$FLYER" qualify "$CREATURES"/medium/M{1,2,3,4}.json --threads 2
-[ "$(grep -c ': qualifies$' out.txt)" -eq 4 ] || fail "expected 4 that qualify: $(cat out.txt)"
+expect_status 0 "$FLYER" qualify "$CREATURES"/medium/M{1,2,3,4}.json "$CREATURES"/heavy/H{1,2,3,4}.json \
+  --threads 2
+[ "$(grep -c ': qualifies$' out.txt)" -eq 8 ] || fail "expected 8 that qualify: $(cat out.txt)"
 echo "shipped creatures qualify: ok"
