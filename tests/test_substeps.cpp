@@ -267,6 +267,12 @@ TEST(Qualification, NamesEachBrokenConditionOfTheShippingRule) {
   EXPECT_EQ(only(slow), "120 s flight at 0.790 V_mp (< 0.8)");
   slow.speed_ratio = 0.8;
   EXPECT_TRUE(qualification_failures(slow, medium, rule).empty());
+  // A body that tilts past 90 degrees from upright tumbles: it does not cruise.
+  Qualification tumbling = q;
+  tumbling.max_tilt_deg = 179.6;
+  EXPECT_EQ(only(tumbling), "120 s flight tumbles (tilted 180 deg from upright, > 90)");
+  tumbling.max_tilt_deg = 90.0;
+  EXPECT_TRUE(qualification_failures(tumbling, medium, rule).empty());
   // Wings loaded above the species' range.
   Qualification loaded = q;
   loaded.wing_loading_g_cm2 = 1.05;
@@ -275,6 +281,21 @@ TEST(Qualification, NamesEachBrokenConditionOfTheShippingRule) {
   Qualification dead = q;
   dead.viable = false;
   EXPECT_EQ(only(dead), "not viable");
+}
+
+// The tilt the rule reads is measured over the flight: a level cruiser stays near upright,
+// a creature of the heavy run that tumbles (id 19992: converged, fast and climbing 3.4 m/s,
+// its body rolling through 180 degrees) goes past 90.
+TEST(Qualification, MeasuresHowFarTheBodyTiltsFromUpright) {
+  const Species heavy = load_species("heavy");
+  const Genome cruiser = read_genome_file(test::creature_path("medium", "M1"));
+  const ConvergenceFlight level = fly_for_convergence(cruiser, load_species("medium"), 5.0, 0);
+  EXPECT_GT(level.max_tilt_deg, 1.0);
+  EXPECT_LT(level.max_tilt_deg, 20.0);
+  const Genome tumbler = read_genome_file(test::data_path("genomes/tumbling_heavy.json"));
+  const ConvergenceFlight tumbling = fly_for_convergence(tumbler, heavy, 20.0, 0);
+  EXPECT_EQ(tumbling.flight.end_reason, EndReason::kCompleted);
+  EXPECT_GT(tumbling.max_tilt_deg, 90.0);
 }
 
 }  // namespace

@@ -113,10 +113,13 @@ int convergence_threads_from(const Args& args) {
 }
 
 std::vector<Opt> qualification_rule_options() {
-  return {real_opt("seconds", "45", 0.01, 1e5, "The evaluation's length (s)"),
-          real_opt("cruise-seconds", "120", 0.01, 1e5, "The long flight's length (s)"),
-          real_opt("min-speed-ratio", "0.8", 0.0, 10.0,
-                   "Least mean speed of the long flight, in V_mp")};
+  return {
+      real_opt("seconds", "45", 0.01, 1e5, "The evaluation's length (s)"),
+      real_opt("cruise-seconds", "120", 0.01, 1e5, "The long flight's length (s)"),
+      real_opt("min-speed-ratio", "0.8", 0.0, 10.0, "Least mean speed of the long flight, in V_mp"),
+      real_opt("max-tilt", "90", 0.0, 180.0,
+               "Largest tilt of the body from upright in the long flight (deg; past 90 "
+               "it is on its back or nose past the vertical: tumbling, not cruising)")};
 }
 
 QualificationRule qualification_rule_from(const Args& args) {
@@ -124,6 +127,7 @@ QualificationRule qualification_rule_from(const Args& args) {
   rule.seconds = args.real("seconds");
   rule.cruise_seconds = args.real("cruise-seconds");
   rule.min_speed_ratio = args.real("min-speed-ratio");
+  rule.max_tilt_deg = args.real("max-tilt");
   return rule;
 }
 
@@ -184,6 +188,7 @@ Json convergence_check_json(const ConvergenceCheck& check) {
     flight["substeps"] = f.substeps;
     flight["fitness"] = f.eval.fitness;
     flight["evaluation"] = eval_result_to_json(f.eval);  // eq. (13)'s terms, for studies
+    flight["max_tilt_deg"] = f.max_tilt_deg;
     j["flights"].push_back(flight);
   }
   return j;

@@ -28,7 +28,8 @@ OptionTable qualify_options() {
       "them (flyer converge's verdict, without its third flight), its --seconds evaluation "
       "converges; its "
       "--cruise-seconds flight converges and completes without crashing, at a mean speed of at "
-      "least --min-speed-ratio times V_mp; and its wing loading and aspect ratio are inside the "
+      "least --min-speed-ratio times V_mp, its body never tilted more than --max-tilt from "
+      "upright; and its wing loading and aspect ratio are inside the "
       "species' ranges. Exit 0 when every creature qualifies, 3 when one does not.");
   table.add(convergence_test_options());
   table.add(qualification_rule_options());
@@ -61,6 +62,7 @@ int run_qualify(int argc, char** argv) {
                      {"failures", q.failures},
                      {"speed_ratio", q.speed_ratio},
                      {"morph_error", q.morph_error},
+                     {"max_tilt_deg", q.max_tilt_deg},
                      {"seconds", rule.seconds},
                      {"cruise_seconds", rule.cruise_seconds},
                      {"evaluation", convergence_check_json(q.evaluation)},
@@ -76,7 +78,8 @@ int run_qualify(int argc, char** argv) {
     std::printf("%s\n", q.failures.empty() ? "" : ")");
     print_flight(rule.seconds, q.evaluation);
     print_flight(rule.cruise_seconds, q.cruise);
-    std::printf("  cruise at %.2f V_mp, morphological error %.4g\n", q.speed_ratio, q.morph_error);
+    std::printf("  cruise at %.2f V_mp, tilted up to %.0f deg, morphological error %.4g\n",
+                q.speed_ratio, q.max_tilt_deg, q.morph_error);
   }
   if (r.flag("json")) std::cout << out.dump(2) << "\n";
   return all ? 0 : 3;

@@ -41,7 +41,11 @@ ConvergenceFlight fly_for_convergence(const Genome& genome, const Species& speci
   out.substeps = substeps > 0 ? substeps : resolve_substeps(develop(genome, species), SimOptions{});
   // Early termination never applies here (the threshold below is -infinity).
   o.substeps = out.substeps;
-  out.eval = evaluate_genome(genome, species, o, -INFINITY, &out.flight);
+  out.eval = evaluate_genome(genome, species, o, -INFINITY, &out.flight, [&](const FlightState& s) {
+    const Vec3 up = s.body_pose(0).orientation * Vec3::UnitZ();  // body 0: the central body
+    out.max_tilt_deg =
+        std::max(out.max_tilt_deg, rad_to_deg(std::acos(std::clamp(up.z(), -1.0, 1.0))));
+  });
   return out;
 }
 

@@ -26,6 +26,9 @@ struct ConvergenceFlight {
   int substeps = 1;
   FlightSummary flight;
   EvalResult eval;  ///< Fitness over the flight (T_eval = its length, no early termination).
+  /// The largest angle between the central body's up axis and the vertical over the flight
+  /// (deg): over 90, the creature turned on its back or its nose went past the vertical.
+  double max_tilt_deg = 0.0;
 };
 
 /// Flies `genome` for `seconds` with `substeps` (0: the automatic rule) and evaluates it

@@ -79,7 +79,8 @@ EvalResult eval_result_from_json(const Json& j, const std::string& source) {
 }
 
 EvalResult evaluate_genome(const Genome& genome, const Species& species, const EvalOptions& options,
-                           double early_threshold, FlightSummary* flight) {
+                           double early_threshold, FlightSummary* flight,
+                           const FlightWatcher& watch) {
   const CreatureModel model = develop(genome, species);
   EvalResult r;
   r.viable = model.viable;
@@ -106,6 +107,7 @@ EvalResult evaluate_genome(const Genome& genome, const Species& species, const E
       simulate_flight(model, sim, nullptr, [&](const FlightState& state, const StepSample& sample) {
         acc.add(sample);
         mean_speed_sum += sample.forward_speed;
+        if (watch) watch(state);
         if (state.step() == decision_step && !state.ended() &&
             stops_early(acc, state.time(), r.morph_error, early_threshold, p)) {
           r.early_terminated = true;

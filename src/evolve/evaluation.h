@@ -3,6 +3,7 @@
 // evaluation can run in another thread, process or machine with the same result.
 #pragma once
 
+#include <functional>
 #include <limits>
 #include <string>
 
@@ -58,11 +59,15 @@ struct EvalResult {
 Json eval_result_to_json(const EvalResult& r);
 EvalResult eval_result_from_json(const Json& j, const std::string& source);
 
+/// Sees the flight's state after each flown step, for what the fitness does not measure.
+using FlightWatcher = std::function<void(const FlightState&)>;
+
 /// Evaluates a genome. `early_threshold`: a creature whose interim fitness after
 /// T_eval * early_fraction is below it stops there and keeps that fitness (-infinity: never).
-/// `flight`, when not null, receives the flight's summary (end altitude, sub-steps, ...).
+/// `flight`, when not null, receives the flight's summary (end altitude, sub-steps, ...);
+/// `watch`, when set, is called after every flown step.
 EvalResult evaluate_genome(const Genome& genome, const Species& species, const EvalOptions& options,
                            double early_threshold = -std::numeric_limits<double>::infinity(),
-                           FlightSummary* flight = nullptr);
+                           FlightSummary* flight = nullptr, const FlightWatcher& watch = nullptr);
 
 }  // namespace flyer

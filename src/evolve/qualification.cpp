@@ -40,6 +40,11 @@ std::vector<std::string> qualification_failures(const Qualification& q, const Sp
                   q.speed_ratio, rule.min_speed_ratio);
     out.push_back(text);
   }
+  if (!(q.max_tilt_deg <= rule.max_tilt_deg)) {
+    std::snprintf(text, sizeof text, "%g s flight tumbles (tilted %.0f deg from upright, > %g)",
+                  rule.cruise_seconds, q.max_tilt_deg, rule.max_tilt_deg);
+    out.push_back(text);
+  }
   if (q.morph_error > 0) {
     std::snprintf(text, sizeof text,
                   "wings out of range (loading %.3f g/cm^2, range %g-%g; AR %.2f, range %g-%g)",
@@ -72,6 +77,7 @@ std::vector<Qualification> qualify(const std::vector<Genome>& genomes,
     q.aspect_ratio = m.aspect_ratio;
     q.morph_error = morphological_error(m, species[g]);
     q.speed_ratio = m.v_mp_m_s > 0 ? q.cruise.flights[0].flight.mean_speed_m_s / m.v_mp_m_s : 0.0;
+    q.max_tilt_deg = q.cruise.flights[0].max_tilt_deg;
     q.failures = qualification_failures(q, species[g], rule);
   }
   return out;

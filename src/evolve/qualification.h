@@ -15,6 +15,9 @@ struct QualificationRule {
   double seconds = 45.0;          ///< The convergence test over the evaluation (s).
   double cruise_seconds = 120.0;  ///< The long flight, converged and completed (s).
   double min_speed_ratio = 0.8;   ///< Its mean speed at least this times V_mp.
+  /// Ours: the long flight's central body never tilts further from upright (deg). A creature
+  /// that tumbles can fly converged and fast and climb, but it does not cruise.
+  double max_tilt_deg = 90.0;
 };
 
 /// One creature against the rule.
@@ -26,6 +29,7 @@ struct Qualification {
   double aspect_ratio = 0.0;
   double morph_error = 0.0;           ///< Relative deviation outside the loading and AR ranges.
   double speed_ratio = 0.0;           ///< Mean speed of the cruise at its sub-steps / V_mp.
+  double max_tilt_deg = 0.0;          ///< The cruise's largest tilt from upright (deg).
   std::vector<std::string> failures;  ///< One phrase per broken condition; empty: qualifies.
   bool qualifies() const { return failures.empty(); }
 };

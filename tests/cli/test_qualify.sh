@@ -16,6 +16,15 @@ $PY -c "import sys; r=float(sys.argv[1]); sys.exit(0 if 0.8 <= r <= 1.2 else 1)"
 expect_status 3 "$FLYER" qualify "$M1" --seconds 5 --cruise-seconds 10 --min-speed-ratio 1.5
 contains out.txt "10 s flight at"
 contains out.txt "V_mp (< 1.5))"
+# A creature whose body tumbles (tests/data: the heavy run's id 19992, which climbs converged
+# at 0.95 V_mp) fails by its tilt alone; M1 stays near upright; --max-tilt sets the bound.
+expect_status 3 "$FLYER" qualify "$GENOMES/tumbling_heavy.json" --seconds 5 --cruise-seconds 10
+contains out.txt "tumbling_heavy (heavy): does NOT qualify (10 s flight tumbles (tilted 180 deg from upright, > 90))"
+expect_status 0 "$FLYER" qualify "$M1" --seconds 5 --cruise-seconds 10 --json
+$PY -c "import json; t = json.load(open('out.txt'))[0]['max_tilt_deg']; assert 0 < t < 20, t" ||
+  fail "M1's tilt: $(cat out.txt)"
+expect_status 3 "$FLYER" qualify "$M1" --seconds 5 --cruise-seconds 10 --max-tilt 1
+contains out.txt "10 s flight tumbles (tilted"
 # Input errors are one line naming the option or file.
 expect_one_line_error "$FLYER" qualify "$M1" --cruise-seconds 0
 expect_one_line_error "$FLYER" qualify "$M1" --launch high
