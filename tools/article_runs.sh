@@ -2,17 +2,21 @@
 # The article-setting runs of docs/RESULTS.md, one after another across sessions:
 #   tools/article_runs.sh resume   restore each run from docs/results/article/ when runs/ lacks
 #                                  it, then run the unfinished ones in order (medium, heavy,
-#                                  small), niced, on 2 threads; start it with nohup ... &
+#                                  small, then the second heavy seed), niced, on 2 threads;
+#                                  start it with nohup ... &
 #   tools/article_runs.sh save     keep each run's config, stats and latest checkpoint (xz) in
 #                                  docs/results/article/RUN/ for the next session
 #   tools/article_runs.sh status   the generation each run stands at
 # FLYER names the program (default build/apps/flyer/flyer). A run keeps one build: when
 # docs/results/article/RUN/BUILD names a commit, runs/bin/RUN is that commit's flyer (build it
-# with `git worktree add /tmp/flyer-C C` if this machine lacks it) and resumes the run.
+# with `git worktree add /tmp/flyer-C C` if this machine lacks it) and resumes the run. A run
+# that starts here keeps the build it starts with: its commit goes to BUILD, the program to
+# runs/bin/RUN (commit both before the session ends; `save` does the BUILD file's folder).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 FLYER="${FLYER:-build/apps/flyer/flyer}"
-RUNS=(article-medium-s1:medium article-heavy-s1:heavy article-small-s1:small)
+RUNS=(article-medium-s1:medium:1 article-heavy-s1:heavy:1 article-small-s1:small:1
+  article-heavy-s2:heavy:2)
 GENERATIONS=200
 
 # generation RUN: the generation of runs/RUN's checkpoint (-1 when there is none).
@@ -37,7 +41,7 @@ mkdir -p runs
 case "${1:-status}" in
 resume)
   for entry in "${RUNS[@]}"; do
-    run="${entry%%:*}" species="${entry##*:}"
+    IFS=: read -r run species seed <<<"$entry"
     restore "$run"
     g=$(generation "$run")
     if [ "$g" -ge "$GENERATIONS" ]; then
@@ -56,9 +60,23 @@ resume)
       echo "article_runs: resuming $run at generation $g with $program ($(date -u +%FT%TZ))"
       nice -n 15 "$program" evolve --resume "runs/$run" --threads 2 >>"runs/$run.log" 2>&1
     else
-      echo "article_runs: starting $run ($(date -u +%FT%TZ))"
+      # A new run keeps this build: its commit in BUILD, its program in runs/bin/RUN.
+      commit="$(git describe --always --dirty --abbrev=7)"
+      case "$commit" in *-dirty)
+        echo "article_runs: $run would start from uncommitted sources ($commit): commit first" >&2
+        exit 1 ;;
+      esac
+      "$FLYER" --version | grep -q "git $commit)" || {
+        echo "article_runs: $FLYER is not the build of $commit ($("$FLYER" --version)): rebuild" >&2
+        exit 1
+      }
+      mkdir -p "docs/results/article/$run" runs/bin
+      echo "$commit" >"docs/results/article/$run/BUILD"
+      cp "$FLYER" "runs/bin/$run"
+      program="runs/bin/$run"
+      echo "article_runs: starting $run (seed $seed, build $commit, $(date -u +%FT%TZ))"
       nice -n 15 "$program" evolve --species "$species" --population 400 \
-        --generations "$GENERATIONS" --eval-seconds 45 --seed 1 --threads 2 \
+        --generations "$GENERATIONS" --eval-seconds 45 --seed "$seed" --threads 2 \
         --out "runs/$run" >>"runs/$run.log" 2>&1
     fi
     g=$(generation "$run")
