@@ -49,7 +49,9 @@ ls -a figs | grep -q '\.tmp\.' && fail "temporary files left in figs"
 
 # A given genome stands in for its species in every figure (and is the disturbances' subject);
 # the run's medium creatures are picked by the shipping rule (here over 1 s and 2 s flights).
-cp "$CREATURES/heavy/H2.json" given.json
+# The given one is the first runs' H2: it crashes within seconds, so its disturbance flights
+# are short (the shipped H2 flies them whole: 37 s more).
+cp "$GENOMES/first_runs_H2.json" given.json
 expect_status 0 "$FLYER" figures --runs run --out figs2 --creatures given.json --top 2 \
   --qualified --candidates 8 --seconds 1 --cruise-seconds 2 --threads 2
 $PY - <<'PY' || fail "figures with --creatures and --qualified: $(cat figs2/data/creatures.csv)"
