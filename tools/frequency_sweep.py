@@ -57,12 +57,13 @@ def main():
                 json.dump(species, open(species_path, "w"))
                 genome["species"] = species_path
             lo, hi = species["frequency_hz"]
-            own = 1.0 / genome["cycle_period"]
+            own = round(1.0 / genome["cycle_period"], 6)
             freqs = sorted({round(lo + (hi - lo) * k / (a.points - 1), 6) for k in range(a.points)}
-                           | {round(own, 6)})
+                           | {own})
             files = []
             for k, f in enumerate(freqs):
-                g = dict(genome, cycle_period=1.0 / f)
+                # The creature's own frequency flies its own period, bit for bit.
+                g = dict(genome, cycle_period=genome["cycle_period"] if f == own else 1.0 / f)
                 files.append(os.path.join(tmp, f"g{k}.json"))
                 json.dump(g, open(files[-1], "w"))
             out = subprocess.run([a.flyer, "converge", *files, "--seconds", str(a.seconds),
@@ -75,14 +76,13 @@ def main():
                 fl = check["flights"][0]
                 e = fl["evaluation"]
                 rows.append({"genome": genome.get("name") or path, "frequency_hz": f,
-                             "own": f == round(own, 6), "converged": check["converged"],
+                             "own": f == own, "converged": check["converged"],
                              "substeps": fl["substeps"], "end": fl["end_reason"],
                              "flight_time_s": fl["flight_time_s"],
-                             "altitude_start_m": round(fl["altitude_start_m"], 3),
-                             "altitude_end_m": round(fl["altitude_end_m"], 3),
-                             "speed_ratio": round(e["speed_ratio"], 4),
-                             "fitness": round(e["fitness"], 4),
-                             **{t: round(e[t], 4) for t in TERMS}})
+                             "altitude_start_m": fl["altitude_start_m"],
+                             "altitude_end_m": fl["altitude_end_m"],
+                             "speed_ratio": e["speed_ratio"], "fitness": e["fitness"],
+                             **{t: e[t] for t in TERMS}})  # repr: exact doubles
                 print(",".join(str(v) for v in rows[-1].values()), file=sys.stderr)
     tmp_csv = a.csv + ".tmp"
     with open(tmp_csv, "w", newline="") as fh:

@@ -24,6 +24,15 @@ assert float(a[0]["torque_term"]) > float(a[1]["torque_term"]) > float(a[2]["tor
 # A tenth of the torque limit binds: the same creature flies otherwise.
 assert a[1]["altitude_end_m"] != b[1]["altitude_end_m"], (a[1], b[1])
 PY
+# The own-frequency row is the creature's own flight, to the bit.
+expect_status 0 "$FLYER" converge "$M1" --seconds 2 --json
+$PY - <<'PY' || fail "own row against flyer converge: $(cat out.txt)"
+import csv, json
+[c] = json.load(open("out.txt"))
+own = [r for r in csv.DictReader(open("a.csv")) if r["own"] == "True"][0]
+assert float(own["fitness"]) == c["flights"][0]["fitness"], (own, c["flights"][0])
+assert float(own["altitude_end_m"]) == c["flights"][0]["altitude_end_m"], own
+PY
 expect_status 2 /usr/bin/python3 "$SWEEP" "$M1" --points 1 --flyer "$FLYER" --csv c.csv
 expect_status 2 /usr/bin/python3 "$SWEEP" missing.json --flyer "$FLYER" --csv c.csv
 grep -q "missing.json" err.txt || fail "no file named: $(cat err.txt)"
