@@ -23,10 +23,12 @@ TERMS = ("speed_term", "equilibrium_term", "moment_term", "torque_term")
 
 
 def species_file(name):
-    """The species file a genome names: a path, or a name in assets/species/."""
+    """The species file a genome names: a path, or a name in the assets' species/ (as flyer
+    finds it: $FLYER_ASSETS, else this checkout's assets/)."""
     if name.endswith(".json") or os.sep in name:
         return name
-    return os.path.join(ROOT, "assets", "species", name + ".json")
+    assets = os.environ.get("FLYER_ASSETS") or os.path.join(ROOT, "assets")
+    return os.path.join(assets, "species", name + ".json")
 
 
 def main():
