@@ -298,5 +298,44 @@ TEST(Qualification, MeasuresHowFarTheBodyTiltsFromUpright) {
   EXPECT_GT(tumbling.max_tilt_deg, 90.0);
 }
 
+void expect_same_flight(const ConvergenceFlight& a, const ConvergenceFlight& b) {
+  EXPECT_EQ(a.substeps, b.substeps);
+  EXPECT_EQ(flight_summary_to_json(a.flight), flight_summary_to_json(b.flight));
+  EXPECT_TRUE(a.eval == b.eval) << eval_result_to_json(a.eval) << "\n"
+                                << eval_result_to_json(b.eval);
+  EXPECT_EQ(a.max_tilt_deg, b.max_tilt_deg);
+}
+
+// qualify tests the 45 s evaluation on the first 45 s of the 120 s flight: that prefix must be
+// the flight of that length to the bit, whether it ends inside the prefix or goes on after it.
+TEST(Qualification, EvaluationTakenFromTheCruisesBeginningIsTheShorterFlight) {
+  const Species medium = load_species("medium");
+  const Genome m1 = read_genome_file(test::creature_path("medium", "M1"));
+  ConvergenceFlight first;
+  const ConvergenceFlight whole = fly_for_convergence(m1, medium, 6.0, 0, {}, 2.5, &first);
+  expect_same_flight(first, fly_for_convergence(m1, medium, 2.5, 0));
+  EXPECT_EQ(first.flight.steps, 250);
+  EXPECT_EQ(whole.flight.steps, 600);
+  EXPECT_NE(first.eval.fitness, whole.eval.fitness);
+  // The first runs' S1 crashes at about 9.4 s under converged physics: inside a 10 s prefix.
+  const Species small = load_species("small");
+  const Genome s1 = read_genome_file(test::creature_path("small", "S1"));
+  ConvergenceFlight crashed;
+  fly_for_convergence(s1, small, 12.0, 0, {}, 10.0, &crashed);
+  EXPECT_EQ(crashed.flight.end_reason, EndReason::kCrashed);
+  expect_same_flight(crashed, fly_for_convergence(s1, small, 10.0, 0));
+  // Through qualify, at n and 2n sub-steps.
+  QualificationRule rule;
+  rule.seconds = 2.5;
+  rule.cruise_seconds = 4.0;
+  const Qualification q = qualify({m1}, {medium}, rule, 0, 2).front();
+  ASSERT_EQ(q.evaluation.flights.size(), 2u);
+  for (int k = 0; k < 2; ++k) {
+    expect_same_flight(q.evaluation.flights[k],
+                       fly_for_convergence(m1, medium, 2.5, first.substeps << k));
+  }
+  EXPECT_EQ(q.cruise.flights[0].flight.steps, 400);
+}
+
 }  // namespace
 }  // namespace flyer

@@ -34,18 +34,29 @@ bool within(double a, double b, double relative) {
 }  // namespace
 
 ConvergenceFlight fly_for_convergence(const Genome& genome, const Species& species, double seconds,
-                                      int substeps, const EvalOptions& how) {
+                                      int substeps, const EvalOptions& how, double prefix_seconds,
+                                      ConvergenceFlight* prefix) {
   EvalOptions o = how;
   o.fitness.eval_seconds = seconds;
   ConvergenceFlight out;
   out.substeps = substeps > 0 ? substeps : resolve_substeps(develop(genome, species), SimOptions{});
   // Early termination never applies here (the threshold below is -infinity).
   o.substeps = out.substeps;
-  out.eval = evaluate_genome(genome, species, o, -INFINITY, &out.flight, [&](const FlightState& s) {
-    const Vec3 up = s.body_pose(0).orientation * Vec3::UnitZ();  // body 0: the central body
-    out.max_tilt_deg =
-        std::max(out.max_tilt_deg, rad_to_deg(std::acos(std::clamp(up.z(), -1.0, 1.0))));
-  });
+  EvalPrefix first{prefix_seconds, {}, {}};
+  SimOptions first_sim;
+  first_sim.seconds = prefix_seconds;
+  const int first_steps = prefix != nullptr ? first_sim.step_count(species.time_step_s) : -1;
+  double first_tilt = 0.0;
+  out.eval = evaluate_genome(
+      genome, species, o, -INFINITY, &out.flight,
+      [&](const FlightState& s) {
+        const Vec3 up = s.body_pose(0).orientation * Vec3::UnitZ();  // body 0: the central body
+        out.max_tilt_deg =
+            std::max(out.max_tilt_deg, rad_to_deg(std::acos(std::clamp(up.z(), -1.0, 1.0))));
+        if (s.step() <= first_steps) first_tilt = out.max_tilt_deg;
+      },
+      prefix != nullptr ? &first : nullptr);
+  if (prefix != nullptr) *prefix = {out.substeps, first.flight, first.eval, first_tilt};
   return out;
 }
 
@@ -91,12 +102,15 @@ ConvergenceCheck check_convergence(const Genome& genome, const Species& species,
 std::vector<ConvergenceCheck> check_convergence(const std::vector<Genome>& genomes,
                                                 const std::vector<Species>& species, double seconds,
                                                 int substeps, int threads, const EvalOptions& how,
-                                                int flights) {
+                                                int flights, double prefix_seconds,
+                                                std::vector<ConvergenceCheck>* prefix) {
   const int levels = std::clamp(flights, 2, 3);
   std::vector<ConvergenceCheck> out(genomes.size());
+  if (prefix != nullptr) prefix->assign(genomes.size(), {});
   std::vector<int> base(genomes.size());
   for (std::size_t g = 0; g < genomes.size(); ++g) {
     out[g].flights.resize(levels);
+    if (prefix != nullptr) (*prefix)[g].flights.resize(levels);
     base[g] =
         substeps > 0 ? substeps : resolve_substeps(develop(genomes[g], species[g]), SimOptions{});
   }
@@ -111,7 +125,9 @@ std::vector<ConvergenceCheck> check_convergence(const std::vector<Genome>& genom
     for (std::size_t t; (t = next++) < tasks.size();) {
       const auto [g, k] = tasks[t];
       try {
-        out[g].flights[k] = fly_for_convergence(genomes[g], species[g], seconds, base[g] << k, how);
+        out[g].flights[k] =
+            fly_for_convergence(genomes[g], species[g], seconds, base[g] << k, how, prefix_seconds,
+                                prefix != nullptr ? &(*prefix)[g].flights[k] : nullptr);
       } catch (...) {
         errors[t] = std::current_exception();
       }
@@ -124,9 +140,13 @@ std::vector<ConvergenceCheck> check_convergence(const std::vector<Genome>& genom
   for (const std::exception_ptr& e : errors) {
     if (e) std::rethrow_exception(e);
   }
-  for (ConvergenceCheck& c : out) {
+  auto compare = [&](ConvergenceCheck& c) {
     c.differences = convergence_differences(c.flights[0], c.flights[1]);
     if (levels == 3) c.fine_differences = convergence_differences(c.flights[1], c.flights[2]);
+  };
+  for (ConvergenceCheck& c : out) compare(c);
+  if (prefix != nullptr) {
+    for (ConvergenceCheck& c : *prefix) compare(c);
   }
   return out;
 }

@@ -32,9 +32,13 @@ struct ConvergenceFlight {
 };
 
 /// Flies `genome` for `seconds` with `substeps` (0: the automatic rule) and evaluates it
-/// with `how` (its stepper and servo; T_eval is `seconds`).
+/// with `how` (its stepper and servo; T_eval is `seconds`). `prefix`, when not null, receives
+/// the flight of the first `prefix_seconds` (at most `seconds`), the same bits as flying that
+/// long: one flight for two tests.
 ConvergenceFlight fly_for_convergence(const Genome& genome, const Species& species, double seconds,
-                                      int substeps, const EvalOptions& how = {});
+                                      int substeps, const EvalOptions& how = {},
+                                      double prefix_seconds = 0.0,
+                                      ConvergenceFlight* prefix = nullptr);
 
 /// Whether `fine` (more sub-steps) confirms `coarse`: empty when it does, else one phrase per
 /// quantity that differs, e.g. "mean speed 11.2 vs 10.1 m/s (10% > 2%)".
@@ -57,10 +61,13 @@ ConvergenceCheck check_convergence(const Genome& genome, const Species& species,
 
 /// check_convergence for several genomes, their 3 flights each spread over `threads` threads
 /// (the results do not depend on the count). `flights` 2 flies n and 2n only (the verdict;
-/// fine_differences stays empty), for a little under half the cost.
+/// fine_differences stays empty), for a little under half the cost. `prefix`, when not null,
+/// receives the test over the flights' first `prefix_seconds` too (see fly_for_convergence).
 std::vector<ConvergenceCheck> check_convergence(const std::vector<Genome>& genomes,
                                                 const std::vector<Species>& species, double seconds,
                                                 int substeps, int threads,
-                                                const EvalOptions& how = {}, int flights = 3);
+                                                const EvalOptions& how = {}, int flights = 3,
+                                                double prefix_seconds = 0.0,
+                                                std::vector<ConvergenceCheck>* prefix = nullptr);
 
 }  // namespace flyer

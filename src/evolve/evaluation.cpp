@@ -1,6 +1,7 @@
 #include "evolve/evaluation.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "core/error.h"
 #include "model/development.h"
@@ -78,14 +79,54 @@ EvalResult eval_result_from_json(const Json& j, const std::string& source) {
   return r;
 }
 
+namespace {
+
+// What the fitness adds up over a flight of T_eval `params.eval_seconds`.
+struct FitnessTally {
+  FitnessTally(const FitnessParams& params, const EvalResult& start, double mass, double dt)
+      : p(params), acc(params, mass, start.target_speed_m_s, dt), r(start), dt(dt) {}
+
+  void add(const StepSample& sample) {
+    acc.add(sample);
+    speed_sum += sample.forward_speed;
+  }
+
+  // The result for a flight that ended as `summary` says.
+  EvalResult result(const FlightSummary& summary) const {
+    EvalResult out = r;
+    out.end_reason = summary.end_reason;
+    out.flight_time_s = acc.steps() * dt;
+    out.speed_term = acc.mean_speed_term();
+    out.equilibrium_term = acc.mean_equilibrium_term();
+    out.moment_term = acc.mean_moment_term();
+    out.torque_term = acc.mean_torque_term();
+    out.speed_ratio = acc.mean_speed_ratio();
+    out.mean_speed_m_s = acc.steps() > 0 ? speed_sum / acc.steps() : 0.0;
+    out.clapping = acc.clapped();
+    out.fitness =
+        total_fitness(acc.flight_fitness(out.flight_time_s), out.clapping, out.morph_error, p);
+    return out;
+  }
+
+  FitnessParams p;
+  FitnessAccumulator acc;
+  EvalResult r;  // what is known before the flight (and whether it stopped early)
+  double dt;
+  double speed_sum = 0.0;
+};
+
+}  // namespace
+
 EvalResult evaluate_genome(const Genome& genome, const Species& species, const EvalOptions& options,
                            double early_threshold, FlightSummary* flight,
-                           const FlightWatcher& watch) {
+                           const FlightWatcher& watch, EvalPrefix* prefix) {
   const CreatureModel model = develop(genome, species);
   EvalResult r;
   r.viable = model.viable;
   if (!model.viable) {
-    if (flight != nullptr) *flight = simulate_flight(model, SimOptions{});  // ends at once
+    const FlightSummary none = simulate_flight(model, SimOptions{});  // ends at once
+    if (flight != nullptr) *flight = none;
+    if (prefix != nullptr) *prefix = {prefix->seconds, r, none};
     return r;
   }
   const FitnessParams& p = options.fitness;
@@ -101,32 +142,46 @@ EvalResult evaluate_genome(const Genome& genome, const Species& species, const E
   if (options.launch == Launch::kFixed) sim.start_altitude = species.start_height_m;
   const double dt = species.time_step_s;
   const int decision_step = static_cast<int>(std::llround(p.eval_seconds * p.early_fraction / dt));
-  FitnessAccumulator acc(p, mm.mass_kg, r.target_speed_m_s, dt);
-  double mean_speed_sum = 0.0;
-  const FlightSummary summary =
-      simulate_flight(model, sim, nullptr, [&](const FlightState& state, const StepSample& sample) {
-        acc.add(sample);
-        mean_speed_sum += sample.forward_speed;
+  FitnessTally tally(p, r, mm.mass_kg, dt);
+  // The prefix's own tally (its T_eval is shorter) and the step it ends at.
+  FitnessParams prefix_params = p;
+  SimOptions prefix_sim = sim;
+  if (prefix != nullptr) {
+    if (!(prefix->seconds <= p.eval_seconds) || std::isfinite(early_threshold)) {
+      throw std::invalid_argument(
+          "evaluate_genome: a prefix longer than the flight, or with early termination");
+    }
+    prefix_params.eval_seconds = prefix_sim.seconds = prefix->seconds;
+  }
+  FitnessTally prefix_tally(prefix_params, r, mm.mass_kg, dt);
+  const int prefix_step = prefix != nullptr ? prefix_sim.step_count(dt) : -1;
+  bool prefix_taken = false;
+  const FlightSummary summary = simulate_flight(
+      model, sim, nullptr,
+      [&](const FlightState& state, const StepSample& sample, const FlightTally& so_far) {
+        tally.add(sample);
         if (watch) watch(state);
+        if (state.step() <= prefix_step) {
+          prefix_tally.add(sample);
+          if (state.step() == prefix_step) {
+            prefix->flight = so_far.summary(state);
+            prefix->eval = prefix_tally.result(prefix->flight);
+            prefix_taken = true;
+          }
+        }
         if (state.step() == decision_step && !state.ended() &&
-            stops_early(acc, state.time(), r.morph_error, early_threshold, p)) {
-          r.early_terminated = true;
+            stops_early(tally.acc, state.time(), r.morph_error, early_threshold, p)) {
+          tally.r.early_terminated = true;
           return false;
         }
         return true;
       });
   if (flight != nullptr) *flight = summary;
-  r.end_reason = summary.end_reason;
-  r.flight_time_s = acc.steps() * dt;
-  r.speed_term = acc.mean_speed_term();
-  r.equilibrium_term = acc.mean_equilibrium_term();
-  r.moment_term = acc.mean_moment_term();
-  r.torque_term = acc.mean_torque_term();
-  r.speed_ratio = acc.mean_speed_ratio();
-  r.mean_speed_m_s = acc.steps() > 0 ? mean_speed_sum / acc.steps() : 0.0;
-  r.clapping = acc.clapped();
-  r.fitness = total_fitness(acc.flight_fitness(r.flight_time_s), r.clapping, r.morph_error, p);
-  return r;
+  if (prefix != nullptr && !prefix_taken) {  // the flight ended before the prefix did
+    prefix->flight = summary;
+    prefix->eval = prefix_tally.result(summary);
+  }
+  return tally.result(summary);
 }
 
 }  // namespace flyer

@@ -62,12 +62,23 @@ EvalResult eval_result_from_json(const Json& j, const std::string& source);
 /// Sees the flight's state after each flown step, for what the fitness does not measure.
 using FlightWatcher = std::function<void(const FlightState&)>;
 
+/// The evaluation of a flight's first `seconds`, taken from a longer flight: the same bits as
+/// evaluating with T_eval = `seconds`, since a flight does not depend on how long it was asked
+/// to last (what flyer qualify uses to test the 45 s evaluation inside the 120 s flight).
+struct EvalPrefix {
+  double seconds = 0.0;  ///< In: the prefix's length (s), at most the flight's.
+  EvalResult eval;       ///< Out.
+  FlightSummary flight;  ///< Out.
+};
+
 /// Evaluates a genome. `early_threshold`: a creature whose interim fitness after
 /// T_eval * early_fraction is below it stops there and keeps that fitness (-infinity: never).
 /// `flight`, when not null, receives the flight's summary (end altitude, sub-steps, ...);
-/// `watch`, when set, is called after every flown step.
+/// `watch`, when set, is called after every flown step; `prefix`, when not null, receives the
+/// evaluation of the flight's first `prefix->seconds` (only without early termination).
 EvalResult evaluate_genome(const Genome& genome, const Species& species, const EvalOptions& options,
                            double early_threshold = -std::numeric_limits<double>::infinity(),
-                           FlightSummary* flight = nullptr, const FlightWatcher& watch = nullptr);
+                           FlightSummary* flight = nullptr, const FlightWatcher& watch = nullptr,
+                           EvalPrefix* prefix = nullptr);
 
 }  // namespace flyer

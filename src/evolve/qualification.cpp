@@ -60,11 +60,17 @@ std::vector<Qualification> qualify(const std::vector<Genome>& genomes,
                                    const std::vector<Species>& species,
                                    const QualificationRule& rule, int substeps, int threads,
                                    const EvalOptions& how) {
-  // The verdict needs n and 2n only (SPEC section 7); 4n would more than double the cost.
-  const std::vector<ConvergenceCheck> evaluation =
-      check_convergence(genomes, species, rule.seconds, substeps, threads, how, 2);
-  const std::vector<ConvergenceCheck> cruise =
-      check_convergence(genomes, species, rule.cruise_seconds, substeps, threads, how, 2);
+  // The verdict needs n and 2n only (SPEC section 7); 4n would more than double the cost. The
+  // evaluation is the cruise's beginning (the same bits), unless it is the longer one.
+  std::vector<ConvergenceCheck> evaluation;
+  std::vector<ConvergenceCheck> cruise;
+  if (rule.seconds <= rule.cruise_seconds) {
+    cruise = check_convergence(genomes, species, rule.cruise_seconds, substeps, threads, how, 2,
+                               rule.seconds, &evaluation);
+  } else {
+    evaluation = check_convergence(genomes, species, rule.seconds, substeps, threads, how, 2);
+    cruise = check_convergence(genomes, species, rule.cruise_seconds, substeps, threads, how, 2);
+  }
   std::vector<Qualification> out(genomes.size());
   for (std::size_t g = 0; g < genomes.size(); ++g) {
     Qualification& q = out[g];

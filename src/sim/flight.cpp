@@ -33,12 +33,41 @@ void record_frame(const CreatureModel& model, const FlightState& s, FlightRecord
   for (const Vec3& f : s.aero_forces()) push3(r.aero_forces, f);
 }
 
+FlightTally::FlightTally(const CreatureModel& model, const FlightState& state)
+    : flying_(state.body_count() > 0) {
+  start_.v_mp_m_s = model.morphometrics.v_mp_m_s;
+  start_.substeps = state.substeps();
+  if (flying_) {
+    start_.altitude_start_m = state.com().z();
+    start_.altitude_min_m = start_.altitude_start_m;
+    start_x_ = state.com().x();
+  }
+}
+
+void FlightTally::add(const FlightState& state, const StepSample& sample) {
+  speed_sum_ += sample.forward_speed;
+  start_.clapped = start_.clapped || sample.clapping;
+  start_.altitude_min_m = std::min(start_.altitude_min_m, state.com().z());
+}
+
+FlightSummary FlightTally::summary(const FlightState& state) const {
+  FlightSummary s = start_;
+  s.end_reason = state.end_reason();
+  if (state.ended()) s.detail = state.end_detail();
+  s.steps = state.step();
+  s.flight_time_s = state.step() * state.dt();
+  if (flying_ && state.end_reason() != EndReason::kNonviable) {
+    s.mean_speed_m_s = state.step() > 0 ? speed_sum_ / state.step() : 0.0;
+    s.altitude_end_m = state.com().z();
+    s.distance_m = state.com().x() - start_x_;
+  }
+  return s;
+}
+
 FlightSummary simulate_flight(const CreatureModel& model, const SimOptions& options,
                               FlightRecording* recording, const StepObserver& observer) {
   FlightState state(model, options);
-  FlightSummary summary;
-  summary.v_mp_m_s = model.morphometrics.v_mp_m_s;
-  summary.substeps = state.substeps();
+  FlightTally tally(model, state);
   const bool flying = state.body_count() > 0;
   if (recording != nullptr) {
     // The recording says how many sub-steps were taken, not "auto".
@@ -54,32 +83,20 @@ FlightSummary simulate_flight(const CreatureModel& model, const SimOptions& opti
     }
     if (flying) record_frame(model, state, *recording);
   }
-  if (flying) {
-    summary.altitude_start_m = state.com().z();
-    summary.altitude_min_m = summary.altitude_start_m;
-  }
-  const double start_x = flying ? state.com().x() : 0.0;
-  double speed_sum = 0.0;
+  bool stopped = false;
   while (!state.ended()) {
     const StepSample sample = step_flight(model, options, state);
     if (state.ended() && state.end_reason() == EndReason::kNonviable) break;
-    speed_sum += sample.forward_speed;
-    summary.clapped = summary.clapped || sample.clapping;
-    summary.altitude_min_m = std::min(summary.altitude_min_m, state.com().z());
+    tally.add(state, sample);
     if (recording != nullptr) record_frame(model, state, *recording);
-    if (observer && !observer(state, sample)) {
-      summary.detail = "stopped by the caller at step " + std::to_string(state.step());
+    if (observer && !observer(state, sample, tally)) {
+      stopped = true;
       break;
     }
   }
-  summary.end_reason = state.end_reason();
-  if (state.ended()) summary.detail = state.end_detail();
-  summary.steps = state.step();
-  summary.flight_time_s = state.step() * state.dt();
-  if (flying && state.end_reason() != EndReason::kNonviable) {
-    summary.mean_speed_m_s = state.step() > 0 ? speed_sum / state.step() : 0.0;
-    summary.altitude_end_m = state.com().z();
-    summary.distance_m = state.com().x() - start_x;
+  FlightSummary summary = tally.summary(state);
+  if (stopped && !state.ended()) {
+    summary.detail = "stopped by the caller at step " + std::to_string(state.step());
   }
   if (recording != nullptr) {
     recording->summary = summary;

@@ -12,9 +12,27 @@
 
 namespace flyer {
 
-/// Called after every step with the state and what the step produced; returning false stops
-/// the flight there (the fitness's early termination).
-using StepObserver = std::function<bool(const FlightState&, const StepSample&)>;
+/// What a flight's summary is made of, added up step by step.
+class FlightTally {
+ public:
+  /// Starts at `state`'s launch.
+  FlightTally(const CreatureModel& model, const FlightState& state);
+  /// Adds the step `state` has just flown, which produced `sample`.
+  void add(const FlightState& state, const StepSample& sample);
+  /// The summary of the flight as it stands at `state`: a flight still going counts as
+  /// completed, so after step N it is the summary of the same flight asked for N steps.
+  FlightSummary summary(const FlightState& state) const;
+
+ private:
+  FlightSummary start_;
+  double start_x_ = 0.0;
+  double speed_sum_ = 0.0;
+  bool flying_ = false;
+};
+
+/// Called after every step with the state, what the step produced and the tally so far;
+/// returning false stops the flight there (the fitness's early termination).
+using StepObserver = std::function<bool(const FlightState&, const StepSample&, const FlightTally&)>;
 
 /// Flies `model` under `options` until the flight ends. If `recording` is not null it receives
 /// the launch frame and one frame per step. Never throws for a creature that cannot fly: its
