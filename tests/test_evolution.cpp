@@ -1,12 +1,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "core/error.h"
 #include "evolve/best_creatures.h"
 #include "evolve/checkpoint.h"
 #include "evolve/evolution.h"
 #include "evolve/thread_pool_evaluator.h"
+#include "model/development.h"
 #include "model/species.h"
 #include "test_helpers.h"
 
@@ -197,6 +199,80 @@ TEST(BestCreatures, QualifiedPicksTakeOneOfEachDesignBeforeTwins) {
   EXPECT_EQ(picks(), "1 2 3 ");
   EXPECT_EQ(choose_qualified(flown, species, 1), 1);
   EXPECT_EQ(picks(), "1 ");
+}
+
+// The distinct designs: another segment count or joint type, whatever the size.
+TEST(BestCreatures, SkeletonDesignsDifferInSegmentsOrJointsNotSize) {
+  const Species species = load_species("medium");
+  const Genome a = test::sample_genome();
+  Genome resized = a;  // 20% slower beat and longer segments: another design by size only
+  resized.cycle_period *= 1.2;
+  for (SegmentGene& s : resized.segments) s.length *= 1.1;
+  EXPECT_TRUE(same_design(a, resized, species, DesignKey::kSkeleton));
+  EXPECT_FALSE(same_design(a, resized, species, DesignKey::kSize));
+  Genome rejointed = a;
+  SegmentGene& last = rejointed.segments.back();
+  last.joint = last.joint == JointType::kSweep ? JointType::kDihedral : JointType::kSweep;
+  if (last.has_dihedral() && last.dihedral.empty()) last.dihedral = {{0.5, 0.0}, {-0.5, 0.5}};
+  if (last.has_sweep() && last.sweep.empty()) last.sweep = {{0.5, 0.0}, {-0.5, 0.5}};
+  ASSERT_TRUE(develop(rejointed, species).viable);
+  EXPECT_FALSE(same_design(a, rejointed, species, DesignKey::kSkeleton));
+  Genome shorter = a;
+  shorter.segments.pop_back();
+  ASSERT_TRUE(develop(shorter, species).viable);
+  EXPECT_FALSE(same_design(a, shorter, species, DesignKey::kSkeleton));
+  // Qualifiers in fitness order: A, A resized, A rejointed. By skeleton the second design is
+  // the rejointed one; by size the resized one.
+  std::vector<QualifiedCandidate> flown(3);
+  const Genome genomes[] = {a, resized, rejointed};
+  for (int k = 0; k < 3; ++k) {
+    flown[k].individual.id = k + 1;
+    flown[k].individual.genome = genomes[k];
+  }
+  EXPECT_EQ(choose_qualified(flown, species, 2, DesignKey::kSkeleton), 2);
+  EXPECT_TRUE(flown[0].picked && !flown[1].picked && flown[2].picked);
+  EXPECT_EQ(flown[1].same_design_as, 1u);
+  EXPECT_EQ(choose_qualified(flown, species, 2, DesignKey::kSize), 2);
+  EXPECT_TRUE(flown[0].picked && flown[1].picked && !flown[2].picked);
+}
+
+// flyer best --also: an earlier checkpoint's creatures are candidates too, counted once.
+TEST(BestCreatures, EarlierCheckpointsAddTheirCreaturesOnce) {
+  const EvolutionConfig c = small_run();
+  ThreadPoolEvaluator evaluator(2);
+  EvolutionState s = start_evolution(c, evaluator);
+  run_generation(s, evaluator);
+  const auto dir = test::temp_dir("best_also");
+  const auto earlier = dir / "gen1.json";
+  write_checkpoint(dir, s);
+  std::filesystem::rename(dir / "checkpoint.json", earlier);
+  const std::vector<Individual> gen1 = s.cells;
+  while (s.generation < c.generations) run_generation(s, evaluator);
+  const std::vector<Individual> extra = read_earlier_individuals(s, {earlier});
+  EXPECT_GE(extra.size(), gen1.size());  // its population and hall of fame
+  std::size_t lost = 0;  // generation-1 creatures the final population no longer holds
+  for (const Individual& i : gen1) {
+    bool kept = false;
+    for (const Individual& j : s.cells) kept = kept || j.id == i.id;
+    for (const Individual& j : s.hall_of_fame) kept = kept || j.id == i.id;
+    lost += kept ? 0 : 1;
+  }
+  ASSERT_GT(lost, 0u);
+  const std::vector<Individual> without = best_distinct(s, 1000, 0.0);
+  const std::vector<Individual> with = best_distinct(s, 1000, 0.0, extra);
+  EXPECT_GT(with.size(), without.size());
+  for (std::size_t i = 0; i < with.size(); ++i) {
+    for (std::size_t j = i + 1; j < with.size(); ++j) EXPECT_NE(with[i].id, with[j].id);
+  }
+  // The same checkpoint twice adds nothing more.
+  EXPECT_EQ(best_distinct(s, 1000, 0.0, read_earlier_individuals(s, {earlier, earlier})).size(),
+            with.size());
+  // Another run's checkpoint, or none, is the user's mistake.
+  EvolutionState other = s;
+  other.config.seed = 7;
+  EXPECT_THROW(read_earlier_individuals(other, {earlier}), InputError);
+  EXPECT_THROW(read_earlier_individuals(s, {dir / "missing.json"}), InputError);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Evolution, AShortRealRunImproves) {

@@ -134,6 +134,10 @@ QualificationRule qualification_rule_from(const Args& args) {
 std::vector<Opt> creature_pick_options(int max_top, bool rule_seconds) {
   std::vector<Opt> out = {
       int_opt("top", "4", 1, max_top, "Creatures per run"),
+      text_opt("designs", "size",
+               "What makes another design: size (mass, span, wing area or frequency 2% apart) "
+               "or skeleton (segment count or joint types; with --qualified it tries the "
+               "fittest three of each skeleton in turn)"),
       flag_opt("qualified", "Only creatures that meet the rule of flyer qualify")};
   std::vector<Opt> rule = {
       int_opt("candidates", "40", 1, 1000, "How many of the best distinct to look at"),
@@ -153,6 +157,7 @@ CreaturePick creature_pick_from(const Args& args) {
   pick.candidates = static_cast<int>(args.integer("candidates"));
   pick.rule = qualification_rule_from(args);
   pick.threads = convergence_threads_from(args);
+  pick.designs = enum_from_name(kDesignKeyNames, "--designs", args.text("designs"));
   return pick;
 }
 

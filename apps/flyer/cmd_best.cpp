@@ -15,18 +15,24 @@ namespace flyer::cli {
 
 OptionTable best_options() {
   OptionTable table(
-      "best", "RUN_DIR [--top N] [--qualified [--candidates C]] [--out DIR --prefix P] [--json]",
+      "best",
+      "RUN_DIR [--top N] [--designs size|skeleton] [--qualified [--candidates C]] "
+      "[--also CHECKPOINT]... [--out DIR --prefix P] [--json]",
       "The best distinct creatures of an evolution run (hall of fame and final population; "
       "designs differing by under 2% in mass, span, wing area and frequency count once). "
       "--qualified keeps only those that meet the shipping rule of flyer qualify (flown as the "
       "run evaluated them), looking at up to --candidates of them in order of fitness and "
-      "saying why each one it skips fails. --out writes them as genome files P1.json ... "
-      "PN.json.");
+      "saying why each one it skips fails. --designs skeleton counts another segment count or "
+      "joint type as another design instead; --also adds the creatures of an earlier "
+      "checkpoint of the run. --out writes them as genome files P1.json ... PN.json.");
   table.add({text_opt("runs", nullptr, "The run directory (or give it as RUN_DIR)"),
              text_opt("out", nullptr, "Folder for the genome files"),
              text_opt("prefix", nullptr,
                       "File and creature name prefix (default: S, M or H by "
                       "species)"),
+             list_opt("also",
+                      "An earlier checkpoint of the same run (a copy of its checkpoint.json; "
+                      "repeat for more): its population and hall of fame are candidates too"),
              flag_opt("json", "Print a JSON array")});
   table.add(creature_pick_options(1000));
   return table;
@@ -53,8 +59,11 @@ int run_best(int argc, char** argv) {
       throw InputError("--out: cannot create the folder " + out.string());
     }
   }
-  const std::vector<Individual> best = pick_creatures(
-      state, creature_pick_from(r), [](const QualifiedCandidate& c) { report_skipped("best", c); });
+  CreaturePick pick = creature_pick_from(r);
+  const std::vector<std::string> also = r.list("also");
+  pick.extra = read_earlier_individuals(state, {also.begin(), also.end()});
+  const std::vector<Individual> best =
+      pick_creatures(state, pick, [](const QualifiedCandidate& c) { report_skipped("best", c); });
   Json list = Json::array();
   if (!r.flag("json")) {
     std::printf("%s: generation %d, %zu distinct creatures%s\n", args[0].c_str(), state.generation,

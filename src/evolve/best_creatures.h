@@ -6,6 +6,7 @@
 #include <functional>
 #include <vector>
 
+#include "core/enum_names.h"
 #include "evolve/evolution.h"
 #include "evolve/qualification.h"
 
@@ -15,11 +16,25 @@ namespace flyer {
 /// frequency all differ by less than this fraction (and they have as many segments).
 inline constexpr double kDistinctDifference = 0.02;
 
-/// Up to `n` individuals of the hall of fame and the final population, fittest first (ties by
-/// id): first one of each distinct design among those within 5% of the best fitness; if a
-/// converged population has fewer designs than that, the fittest remaining distinct genomes.
+/// What makes two picked creatures different designs.
+enum class DesignKey {
+  kSize,      ///< Mass, half span, wing area or frequency 2% apart, or another segment count.
+  kSkeleton,  ///< Another segment count or joint type somewhere along the wing (what the
+              ///< article-runs issue calls a distinct design, less the controllers).
+};
+inline constexpr EnumName<DesignKey> kDesignKeyNames[] = {{DesignKey::kSize, "size"},
+                                                          {DesignKey::kSkeleton, "skeleton"}};
+
+/// Whether `a` and `b` are the same design under `key`; false when either is not viable.
+bool same_design(const Genome& a, const Genome& b, const Species& species, DesignKey key);
+
+/// Up to `n` individuals of the hall of fame and the final population (and `extra`: another
+/// checkpoint's, say), fittest first (ties by id): first one of each distinct design among
+/// those within 5% of the best fitness; if a converged population has fewer designs than
+/// that, the fittest remaining distinct genomes. The same id or genome counts once.
 std::vector<Individual> best_distinct(const EvolutionState& state, int n,
-                                      double min_difference = kDistinctDifference);
+                                      double min_difference = kDistinctDifference,
+                                      const std::vector<Individual>& extra = {});
 
 /// A candidate best_qualified looked at and the shipping rule's verdict on it.
 struct QualifiedCandidate {
@@ -30,18 +45,28 @@ struct QualifiedCandidate {
   std::uint64_t same_design_as = 0;
 };
 
-/// Marks which of `flown` (in fitness order, verdicts filled) to pick: up to `n` that qualify,
-/// first one of each design (the fittest; best_distinct's 2% test), then, when fewer designs
-/// than `n` qualify, the fittest other qualifiers. Returns how many designs it picked.
-int choose_qualified(std::vector<QualifiedCandidate>& flown, const Species& species, int n);
+/// Marks which of `flown` (in the order flown, verdicts filled) to pick: up to `n` that
+/// qualify, first one of each design under `key` (the first flown), then, when fewer designs
+/// than `n` qualify, the other qualifiers in order. Returns how many designs it picked.
+int choose_qualified(std::vector<QualifiedCandidate>& flown, const Species& species, int n,
+                     DesignKey key = DesignKey::kSize);
+
+/// With DesignKey::kSkeleton, how many creatures of one skeleton best_qualified tries (the
+/// fittest first) before it tries the next skeleton's.
+inline constexpr int kTriesPerSkeleton = 3;
 
 /// The fittest `n` creatures of the run that meet `rule`, of distinct designs where the run
-/// holds them, flown as the run evaluated them (its sub-steps, servo and launch):
-/// best_distinct's first `candidates`, qualified in that order, a few at a time on `threads`
-/// threads, until `n` designs pass (choose_qualified). Returns the candidates it flew, in order,
-/// each marked, less qualifiers of other designs flown beyond the n-th pick.
+/// holds them, flown as the run evaluated them (its sub-steps, servo and launch), a few at a
+/// time on `threads` threads, until `n` designs pass (choose_qualified), flying at most
+/// `candidates`. kSize flies best_distinct's creatures in fitness order; kSkeleton first those
+/// whose run evaluation completed, in rounds of kTriesPerSkeleton per skeleton (skeletons in
+/// the order of their fittest creature), never one whose skeleton is already picked until the
+/// skeletons run out. Returns the candidates it flew, in
+/// order, each marked, less qualifiers of other designs flown beyond the n-th pick.
 std::vector<QualifiedCandidate> best_qualified(const EvolutionState& state, int n, int candidates,
-                                               const QualificationRule& rule, int threads);
+                                               const QualificationRule& rule, int threads,
+                                               DesignKey key = DesignKey::kSize,
+                                               const std::vector<Individual>& extra = {});
 
 /// How a command picks a run's creatures (flyer best, table, figures).
 struct CreaturePick {
@@ -50,6 +75,10 @@ struct CreaturePick {
   int candidates = 40;     ///< With `qualified`: how many of the best distinct to look at.
   QualificationRule rule;  ///< With `qualified`.
   int threads = 1;         ///< With `qualified`: flights at once.
+  DesignKey designs = DesignKey::kSize;  ///< What counts as another design.
+  /// More candidates: earlier checkpoints of the same run (flyer best --also), whose designs
+  /// a converged final population may have lost.
+  std::vector<Individual> extra;
 };
 
 /// The run's creatures as `pick` asks: best_distinct's first `top`, or with `qualified`

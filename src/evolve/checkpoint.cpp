@@ -83,4 +83,27 @@ EvolutionState read_checkpoint(const std::filesystem::path& dir) {
   return checkpoint_from_json(parse_json(text, path.string()), path.string());
 }
 
+std::vector<Individual> read_earlier_individuals(const EvolutionState& run,
+                                                 const std::vector<std::filesystem::path>& files) {
+  std::vector<Individual> out;
+  for (const std::filesystem::path& file : files) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec)) {
+      throw InputError(file.string() +
+                       ": no such checkpoint file (a copy of a run's checkpoint.json)");
+    }
+    const EvolutionState s =
+        checkpoint_from_json(parse_json(read_file(file), file.string()), file.string());
+    if (s.config.species.name != run.config.species.name || s.config.seed != run.config.seed) {
+      throw InputError(file.string() + ": a checkpoint of another run (species " +
+                       s.config.species.name + ", seed " + std::to_string(s.config.seed) +
+                       "; expected species " + run.config.species.name + ", seed " +
+                       std::to_string(run.config.seed) + ")");
+    }
+    out.insert(out.end(), s.hall_of_fame.begin(), s.hall_of_fame.end());
+    out.insert(out.end(), s.cells.begin(), s.cells.end());
+  }
+  return out;
+}
+
 }  // namespace flyer

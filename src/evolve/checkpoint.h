@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <vector>
 
 #include "core/json_fields.h"
 #include "evolve/evolution.h"
@@ -18,5 +19,11 @@ EvolutionState checkpoint_from_json(const Json& json, const std::string& source)
 void write_checkpoint(const std::filesystem::path& dir, const EvolutionState& state);
 /// Reads `dir`/checkpoint.json.
 EvolutionState read_checkpoint(const std::filesystem::path& dir);
+
+/// The hall of fame and population of each of `files`, checkpoints of `run` from earlier
+/// generations (a copy of its checkpoint.json then: flyer best --also). InputError for a
+/// missing file or one of another run (another species or seed).
+std::vector<Individual> read_earlier_individuals(const EvolutionState& run,
+                                                 const std::vector<std::filesystem::path>& files);
 
 }  // namespace flyer

@@ -24,4 +24,31 @@ for id in $(json_get out.txt '" ".join(str(i["id"]) for i in j)'); do
 done
 [ "$skipped" -ge 1 ] || fail "none of the plain best was skipped: $(cat skipped.txt)"
 expect_one_line_error "$FLYER" best run --qualified --candidates 0
+# --designs skeleton: another segment count or joint type makes another design. Where the size
+# rule picks one skeleton among the same 12 candidates, this one picks more, each different.
+skeletons='",".join(sorted(set(str(len(i["genome"]["segments"])) + ":" + "/".join(s["joint"] for s in i["genome"]["segments"]) for i in j)))'
+expect_status 0 "$FLYER" best run --top 3 --qualified --candidates 12 "${RULE[@]}" --threads 2 \
+  --json
+by_size=$(json_get out.txt "$skeletons")
+expect_status 0 "$FLYER" best run --top 3 --qualified --designs skeleton --candidates 12 \
+  "${RULE[@]}" --threads 2 --json
+by_skeleton=$(json_get out.txt "$skeletons")
+cp out.txt skeleton_picks.txt
+picks=$(json_get out.txt 'len(j)')
+n_size=$(tr ',' '\n' <<<"$by_size" | wc -l)
+n_skeleton=$(tr ',' '\n' <<<"$by_skeleton" | wc -l)
+[ "$n_skeleton" -eq "$picks" ] || fail "two picks share a skeleton: $by_skeleton"
+[ "$n_skeleton" -gt "$n_size" ] || fail "skeleton picks $by_skeleton, size picks $by_size"
+expect_one_line_error "$FLYER" best run --designs shape
+# --also: an earlier checkpoint of the run adds its creatures (this copy adds none new);
+# another run's is refused.
+cp run/checkpoint.json earlier.json
+expect_status 0 "$FLYER" best run --top 3 --qualified --designs skeleton --candidates 12 \
+  "${RULE[@]}" --threads 2 --json --also earlier.json
+cmp -s out.txt skeleton_picks.txt || fail "the run's own checkpoint changed the picks"
+expect_status 0 "$FLYER" evolve --species medium --grid 5x5 --generations 1 --eval-seconds 1 \
+  --seed 4 --threads 2 --out other --quiet
+expect_one_line_error "$FLYER" best run --also other/checkpoint.json
+contains err.txt "a checkpoint of another run (species medium, seed 4"
+expect_one_line_error "$FLYER" best run --also missing.json
 echo "best --qualified: ok"
