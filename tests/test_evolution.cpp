@@ -157,6 +157,27 @@ TEST(BestCreatures, FittestFirstAndDistinctDesigns) {
   }
   EXPECT_EQ(best[0].id, top.id);
   for (const Individual& b : best) EXPECT_NE(b.id, 999999u);
+  // By skeleton: the fittest first, then the fittest of other skeletons, not the fitter
+  // resized copy of the best (another design by size only).
+  Individual resized = top;
+  resized.id = 999998;
+  resized.genome.cycle_period *= 1.2;
+  resized.result.fitness -= 1e-9;
+  s.hall_of_fame.push_back(resized);
+  EXPECT_EQ(best_distinct(s, 2)[1].id, 999998u);
+  CreaturePick by_skeleton;
+  by_skeleton.top = 3;
+  by_skeleton.designs = DesignKey::kSkeleton;
+  const std::vector<Individual> skeletons = pick_creatures(s, by_skeleton);
+  ASSERT_EQ(skeletons.size(), 3u);
+  EXPECT_EQ(skeletons[0].id, top.id);
+  for (std::size_t i = 0; i < skeletons.size(); ++i) {
+    EXPECT_NE(skeletons[i].id, 999998u);
+    for (std::size_t j = i + 1; j < skeletons.size(); ++j) {
+      EXPECT_FALSE(same_design(skeletons[i].genome, skeletons[j].genome, s.config.species,
+                               DesignKey::kSkeleton));
+    }
+  }
   // Never the same genome twice, whatever the tolerance.
   const std::vector<Individual> many = best_distinct(s, 1000, 0.0);
   for (std::size_t i = 0; i < many.size(); ++i) {

@@ -235,6 +235,32 @@ std::vector<QualifiedCandidate> best_qualified(const EvolutionState& state, int 
 std::vector<Individual> pick_creatures(
     const EvolutionState& state, const CreaturePick& pick,
     const std::function<void(const QualifiedCandidate&)>& skipped) {
+  if (!pick.qualified && pick.designs == DesignKey::kSkeleton) {
+    // The fittest of each skeleton, skeletons in the order of their fittest; then, when the
+    // run holds fewer skeletons, the fittest others.
+    const std::vector<Individual> all =
+        best_distinct(state, INT_MAX, kDistinctDifference, pick.extra);
+    std::vector<Individual> out;
+    std::vector<bool> taken(all.size(), false);
+    for (std::size_t k = 0; k < all.size() && static_cast<int>(out.size()) < pick.top; ++k) {
+      bool seen = false;
+      for (const Individual& i : out) {
+        seen = seen || same_design(i.genome, all[k].genome, state.config.species, pick.designs);
+      }
+      if (!seen) {
+        out.push_back(all[k]);
+        taken[k] = true;
+      }
+    }
+    for (std::size_t k = 0; k < all.size() && static_cast<int>(out.size()) < pick.top; ++k) {
+      if (!taken[k]) out.push_back(all[k]);
+    }
+    std::stable_sort(out.begin(), out.end(), [](const Individual& a, const Individual& b) {
+      if (a.result.fitness != b.result.fitness) return a.result.fitness > b.result.fitness;
+      return a.id < b.id;
+    });
+    return out;
+  }
   if (!pick.qualified) return best_distinct(state, pick.top, kDistinctDifference, pick.extra);
   std::vector<Individual> out;
   for (const QualifiedCandidate& c :
