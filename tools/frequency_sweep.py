@@ -2,7 +2,7 @@
 """What a creature's wingbeat frequency buys under the fitness of SPEC section 9.
 
 Flies each genome with only its cycle period changed, over frequencies spread across its
-species' range, each flight checked with `flyer converge` (n, 2n and 4n sub-steps), and
+species' range, each flight checked with `flyer converge --flights 2` (n and 2n sub-steps), and
 writes one CSV row per genome and frequency: the verdict, how the flight ended, the fitness
 and the mean of each term of eq. (13). With --torque-mgb X the species' largest motor torque
 (motor_max_torque_mgb, ours) is X instead, through a copy of the species file.
@@ -69,7 +69,7 @@ def main():
                 files.append(os.path.join(tmp, f"g{k}.json"))
                 json.dump(g, open(files[-1], "w"))
             out = subprocess.run([a.flyer, "converge", *files, "--seconds", str(a.seconds),
-                                  "--threads", str(a.threads), "--json"],
+                                  "--flights", "2", "--threads", str(a.threads), "--json"],
                                  capture_output=True, text=True)
             if out.returncode not in (0, 3):  # 3: a flight not converged, a result here
                 print(f"frequency_sweep.py: {path}: {out.stderr.strip()}", file=sys.stderr)

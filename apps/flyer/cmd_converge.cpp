@@ -14,14 +14,17 @@
 namespace flyer::cli {
 OptionTable converge_options() {
   OptionTable table(
-      "converge", "GENOME... [--substeps N] [--seconds S] [--threads T] [--json]",
+      "converge", "GENOME... [--substeps N] [--seconds S] [--flights 3] [--threads T] [--json]",
       "Flies each creature at its physics sub-steps and at twice and four times them, and says "
       "whether the flight is converged (SPEC section 7): with twice the sub-steps it must end the "
       "same way (crash times within 5%), with mean speed within 2%, end altitude within "
-      "max(2.5 m, 20% of the altitude change) and fitness within 2%. Exit 0 when every creature "
+      "max(2.5 m, 20% of the altitude change) and fitness within 2%. --flights 2 leaves out "
+      "the four-times flight (the verdict needs n and 2n). Exit 0 when every creature "
       "converges, 3 when one does not.");
   table.add(convergence_test_options());
   table.add({real_opt("seconds", "45", 0.01, 1e5, "Seconds to fly"),
+             int_opt("flights", "3", 2, 3,
+                     "Flights per creature: 2 (n and 2n sub-steps, the verdict) or 3 (also 4n)"),
              flag_opt("json", "Print one JSON array")});
   return table;
 }
@@ -37,8 +40,8 @@ int run_converge(int argc, char** argv) {
   const double seconds = r.real("seconds");
   const int threads = convergence_threads_from(r);
   const EvalOptions how = convergence_eval_options_from(r);
-  const std::vector<ConvergenceCheck> checks =
-      check_convergence(genomes, species, seconds, substeps, threads, how);
+  const std::vector<ConvergenceCheck> checks = check_convergence(
+      genomes, species, seconds, substeps, threads, how, static_cast<int>(r.integer("flights")));
 
   bool all = true;
   Json out = Json::array();

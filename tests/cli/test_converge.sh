@@ -25,6 +25,16 @@ for f in c["flights"]:
     assert all(0 < e[t] <= 1 for t in ("speed_term", "equilibrium_term", "moment_term",
                                         "torque_term")), e
 PY
+cp out.txt three.json
+# --flights 2: the same n and 2n flights, without the 4n one.
+expect_status 0 "$FLYER" converge "$GENOMES/coarse_step_H1.json" --seconds 45 --json --flights 2
+$PY - <<'PY' || fail "converge --flights 2: $(cat out.txt)"
+import json
+[two], [three] = json.load(open("out.txt")), json.load(open("three.json"))
+assert two["flights"] == three["flights"][:2], (two["flights"], three["flights"])
+assert two["converged"] and two["fine_differences"] == [], two
+PY
+expect_one_line_error "$FLYER" converge "$GENOMES/coarse_step_H1.json" --flights 4
 
 # simulate --json says how many sub-steps the flight took; a recording keeps one frame per
 # species step whatever that count.
