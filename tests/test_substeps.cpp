@@ -317,13 +317,14 @@ TEST(Qualification, EvaluationTakenFromTheCruisesBeginningIsTheShorterFlight) {
   EXPECT_EQ(first.flight.steps, 250);
   EXPECT_EQ(whole.flight.steps, 600);
   EXPECT_NE(first.eval.fitness, whole.eval.fitness);
-  // The first runs' S1 crashes at about 9.4 s under converged physics: inside a 10 s prefix.
-  const Species small = load_species("small");
-  const Genome s1 = read_genome_file(test::creature_path("small", "S1"));
+  // The first runs' H1 crashes at about 3.5 s under converged physics: inside a 5 s prefix.
+  const Species heavy = load_species("heavy");
+  const Genome h1 = read_genome_file(test::data_path("genomes/coarse_step_H1.json"));
   ConvergenceFlight crashed;
-  fly_for_convergence(s1, small, 12.0, 0, {}, 10.0, &crashed);
+  fly_for_convergence(h1, heavy, 8.0, 0, {}, 5.0, &crashed);
   EXPECT_EQ(crashed.flight.end_reason, EndReason::kCrashed);
-  expect_same_flight(crashed, fly_for_convergence(s1, small, 10.0, 0));
+  EXPECT_LT(crashed.flight.flight_time_s, 5.0);
+  expect_same_flight(crashed, fly_for_convergence(h1, heavy, 5.0, 0));
   // Through qualify, at n and 2n sub-steps.
   QualificationRule rule;
   rule.seconds = 2.5;
