@@ -155,8 +155,8 @@ std::vector<QualifiedCandidate> best_qualified(const EvolutionState& state, int 
   } else {
     // Creatures whose run evaluation flew the whole T_eval first (flown as the run flew it,
     // one that crashed there crashes again with the run's build), in rounds: the fittest
-    // kTriesPerSkeleton of each skeleton, skeletons in the order of their fittest, then the next of
-    // each, ...
+    // kTriesPerSkeleton of each skeleton, skeletons in the order of their fittest, then the
+    // next of each, ...
     const std::vector<Individual> all = best_distinct(state, INT_MAX, kDistinctDifference, extra);
     std::vector<std::vector<int>> skeletons;
     std::vector<std::vector<Individual>> members;
