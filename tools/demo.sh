@@ -63,7 +63,7 @@ flown=$(python3 -c "import json; print(json.load(open('$out/best.json'))['steps'
 cat "$out/table.md"
 
 echo
-echo "== the shipping rule (flyer qualify): 45 s and 120 s flights, each at its sub-steps and twice them"
+echo "== the shipping rule (flyer qualify): a 120 s flight at its sub-steps and twice them, its first 45 s the evaluation"
 echo "-- M1, from the article-setting medium run (docs/RESULTS.md):"
 "$flyer" qualify assets/creatures/medium/M1.json
 echo "-- the demo's best, bred in seconds:"
