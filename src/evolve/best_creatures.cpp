@@ -20,13 +20,25 @@ struct Design {
   std::vector<int> skeleton;
 };
 
+// Segment count, then each segment's joint type: read off the genome, nothing developed.
+std::vector<int> skeleton_of(const Genome& g) {
+  std::vector<int> out = {static_cast<int>(g.segments.size())};
+  for (const SegmentGene& s : g.segments) out.push_back(static_cast<int>(s.joint));
+  return out;
+}
+
+// Fittest first, ties by id: the order of every pick.
+bool fitter(const Individual& a, const Individual& b) {
+  if (a.result.fitness != b.result.fitness) return a.result.fitness > b.result.fitness;
+  return a.id < b.id;
+}
+
 std::optional<Design> design_of_genome(const Genome& g, const Species& species) {
   const CreatureModel m = develop(g, species);
   if (!m.viable) return std::nullopt;
   const Morphometrics& mm = m.morphometrics;
   Design d{{mm.mass_kg, mm.half_span_m, mm.wing_area_m2, mm.frequency_hz}, g.segments.size(), {}};
-  d.skeleton.push_back(static_cast<int>(g.segments.size()));
-  for (const SegmentGene& s : g.segments) d.skeleton.push_back(static_cast<int>(s.joint));
+  d.skeleton = skeleton_of(g);
   return d;
 }
 
@@ -55,12 +67,7 @@ std::vector<Individual> best_distinct(const EvolutionState& state, int n, double
   std::vector<Individual> candidates = state.hall_of_fame;
   candidates.insert(candidates.end(), state.cells.begin(), state.cells.end());
   candidates.insert(candidates.end(), extra.begin(), extra.end());
-  std::stable_sort(candidates.begin(), candidates.end(),
-                   [](const Individual& a, const Individual& b) {
-                     if (a.result.fitness != b.result.fitness)
-                       return a.result.fitness > b.result.fitness;
-                     return a.id < b.id;
-                   });
+  std::stable_sort(candidates.begin(), candidates.end(), fitter);
   auto design_of = [&](const Individual& c) -> std::optional<Design> {
     if (!c.result.viable) return std::nullopt;
     return design_of_genome(c.genome, state.config.species);
@@ -101,10 +108,7 @@ std::vector<Individual> best_distinct(const EvolutionState& state, int n, double
     if (taken(c) || !design_of(c)) continue;
     chosen.push_back(c);
   }
-  std::stable_sort(chosen.begin(), chosen.end(), [](const Individual& a, const Individual& b) {
-    if (a.result.fitness != b.result.fitness) return a.result.fitness > b.result.fitness;
-    return a.id < b.id;
-  });
+  std::stable_sort(chosen.begin(), chosen.end(), fitter);
   return chosen;
 }
 
@@ -166,7 +170,7 @@ std::vector<QualifiedCandidate> best_qualified(const EvolutionState& state, int 
         rest.push_back(i);
         continue;
       }
-      const std::vector<int> skeleton = design_of_genome(i.genome, species)->skeleton;
+      const std::vector<int> skeleton = skeleton_of(i.genome);
       const auto at = std::find(skeletons.begin(), skeletons.end(), skeleton) - skeletons.begin();
       if (at == static_cast<std::ptrdiff_t>(skeletons.size())) {
         skeletons.push_back(skeleton);
@@ -191,7 +195,7 @@ std::vector<QualifiedCandidate> best_qualified(const EvolutionState& state, int 
   auto design_picked = [&](const Individual& i) {
     if (key == DesignKey::kSize) return false;
     for (const QualifiedCandidate& c : out) {
-      if (c.picked && same_design(c.individual.genome, i.genome, species, key)) return true;
+      if (c.picked && skeleton_of(c.individual.genome) == skeleton_of(i.genome)) return true;
     }
     return false;
   };
@@ -245,7 +249,7 @@ std::vector<Individual> pick_creatures(
     for (std::size_t k = 0; k < all.size() && static_cast<int>(out.size()) < pick.top; ++k) {
       bool seen = false;
       for (const Individual& i : out) {
-        seen = seen || same_design(i.genome, all[k].genome, state.config.species, pick.designs);
+        seen = seen || skeleton_of(i.genome) == skeleton_of(all[k].genome);
       }
       if (!seen) {
         out.push_back(all[k]);
@@ -255,10 +259,7 @@ std::vector<Individual> pick_creatures(
     for (std::size_t k = 0; k < all.size() && static_cast<int>(out.size()) < pick.top; ++k) {
       if (!taken[k]) out.push_back(all[k]);
     }
-    std::stable_sort(out.begin(), out.end(), [](const Individual& a, const Individual& b) {
-      if (a.result.fitness != b.result.fitness) return a.result.fitness > b.result.fitness;
-      return a.id < b.id;
-    });
+    std::stable_sort(out.begin(), out.end(), fitter);
     return out;
   }
   if (!pick.qualified) return best_distinct(state, pick.top, kDistinctDifference, pick.extra);
