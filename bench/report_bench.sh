@@ -27,7 +27,7 @@ again=$(seconds "$flyer" report --runs "${runs[@]}" --out "$work/rep" --top 4 --
 size=$(du -sb "$work/rep" | cut -f1)
 media=$(du -sb "$work/rep/media" | cut -f1)
 creatures=$(ls "$work/rep"/creature-*.html | wc -l)
-"$flyer" simulate assets/creatures/small/S1.json --seconds 45 --no-gravity --out "$work/s1.rec" >/dev/null
+"$flyer" simulate tests/data/genomes/first_runs_S1.json --seconds 45 --no-gravity --out "$work/s1.rec" >/dev/null
 "$flyer" simulate tests/data/genomes/first_runs_M1.json --seconds 45 --out "$work/m1.rec" >/dev/null
 s1=$("$flyer" export "$work/s1.rec" --viewer "$work/s1.js" | sed -E 's/.*: ([0-9]+) bytes for ([0-9.]+) s.*/\1 \2/')
 m1=$("$flyer" export "$work/m1.rec" --viewer "$work/m1.js" | sed -E 's/.*: ([0-9]+) bytes for ([0-9.]+) s.*/\1 \2/')

@@ -239,18 +239,15 @@ TEST_P(ShippedCreatures, FlapperStaysAloftTenSeconds) {
 INSTANTIATE_TEST_SUITE_P(AllSpecies, ShippedCreatures,
                          ::testing::Values("small", "medium", "heavy"));
 
-// The first runs' evolved creatures (S1-S4, still shipped in assets/creatures; H1-H4, kept in
-// tests/data/genomes since the heavy article run replaced them; docs/RESULTS.md) were bred at
-// the bare species step with the Euler servo: there each flies the whole 45 s evaluation at
-// 0.8 V_mp or more, with its wing loading and aspect ratio in range. (The article runs'
-// creatures: cli.test_shipped_qualify holds them to the shipping rule.)
+// The first runs' evolved creatures (S1-S4 and H1-H4, kept in tests/data/genomes as the article
+// runs replace them; docs/RESULTS.md) were bred at the bare species step with the Euler servo:
+// there each flies the whole 45 s evaluation at 0.8 V_mp or more, with its wing loading and
+// aspect ratio in range. (The article runs' creatures: cli.test_shipped_qualify holds them to
+// the shipping rule.)
 class FirstRunsCreatures : public ::testing::TestWithParam<std::string> {
  protected:
-  /// The parameter: a shipped small creature's name, or a genome file of tests/data/genomes.
-  CreatureModel creature() const {
-    const std::string p = GetParam();
-    return p.ends_with(".json") ? data_creature(p) : shipped_creature("small", p);
-  }
+  /// The parameter: a genome file of tests/data/genomes.
+  CreatureModel creature() const { return data_creature(GetParam()); }
 };
 
 TEST_P(FirstRunsCreatures, FliesTheFullEvaluationNearVmpAtTheCoarseStep) {
@@ -278,9 +275,10 @@ TEST_P(FirstRunsCreatures, CrashesUnderConvergedPhysicsAsDocsResultsSays) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, FirstRunsCreatures,
-                         ::testing::Values("S1", "S2", "S3", "S4", "coarse_step_H1.json",
-                                           "first_runs_H2.json", "first_runs_H3.json",
-                                           "first_runs_H4.json"));
+                         ::testing::Values("first_runs_S1.json", "first_runs_S2.json",
+                                           "first_runs_S3.json", "first_runs_S4.json",
+                                           "coarse_step_H1.json", "first_runs_H2.json",
+                                           "first_runs_H3.json", "first_runs_H4.json"));
 
 std::string flight_bytes(const CreatureModel& m, double seconds) {
   SimOptions o;

@@ -3,7 +3,7 @@ source "$(dirname "$0")/lib.sh"
 # gives the numbers `flyer export --csv` prints; damaged files raise a clear error.
 NUMPY_PY=/usr/bin/python3  # Debian's, with python3-numpy (tools/bootstrap.sh)
 $NUMPY_PY -c "import numpy" 2>/dev/null || fail "no numpy for $NUMPY_PY (tools/bootstrap.sh installs python3-numpy)"
-expect_status 0 "$FLYER" simulate "$CREATURES/small/S1.json" --seconds 2 --out s1.rec
+expect_status 0 "$FLYER" simulate "$GENOMES/first_runs_S1.json" --seconds 2 --out s1.rec
 expect_status 0 "$FLYER" export s1.rec --csv s1.csv --npz s1.npz
 contains out.txt "s1.npz: "
 # The CSV on standard output stays a CSV when other outputs are written beside it.

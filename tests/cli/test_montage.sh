@@ -2,7 +2,7 @@ source "$(dirname "$0")/lib.sh"
 # flyer montage: several flights tiled in one movie, time-synchronised (issue 14).
 export LP_NUM_THREADS=2
 REC="$ROOT/tests/data/golden_flight.rec"  # 1 s
-expect_status 0 "$FLYER" simulate "$CREATURES/small/S1.json" --seconds 0.5 --out s1.rec
+expect_status 0 "$FLYER" simulate "$GENOMES/first_runs_S1.json" --seconds 0.5 --out s1.rec
 expect_status 0 "$FLYER" simulate "$CREATURES/medium/M1.json" --seconds 1.5 --out m1.rec
 expect_status 0 "$FLYER" montage "$REC" s1.rec m1.rec --out m.mp4 --width 320 --height 240 \
   --labels "golden,S1,M1" --no-shadow
@@ -49,7 +49,7 @@ expect_one_line_error "$FLYER" montage --out x.mp4
 expect_one_line_error "$FLYER" montage "$REC" s1.rec m1.rec --out x.mp4 --grid 1x2
 expect_one_line_error "$FLYER" montage "$REC" --out x.mp4 --grid 2by2
 expect_one_line_error "$FLYER" montage "$REC" s1.rec --out x.mp4 --labels "only one"
-expect_one_line_error "$FLYER" montage "$CREATURES/small/S1.json" --out x.mp4
+expect_one_line_error "$FLYER" montage "$GENOMES/first_runs_S1.json" --out x.mp4
 expect_one_line_error "$FLYER" montage "$REC" --out x.mkv
 head -c 100 "$REC" >cut.rec
 expect_one_line_error "$FLYER" montage cut.rec --out x.mp4

@@ -21,9 +21,9 @@ expect_one_line_error "$FLYER" filmstrip "$REC" --playback 10 --count 8 --out st
 [ -e strip2.png ] && fail "a refused strip left a file"
 
 # The warning: S1 beats at 20 Hz, too fast for 30 frames/s; H1 at about 1 Hz is not.
-expect_status 0 "$FLYER" render "$CREATURES/small/S1.json" --seconds 0.2 --out s1.mp4 "${size[@]}"
+expect_status 0 "$FLYER" render "$GENOMES/first_runs_S1.json" --seconds 0.2 --out s1.mp4 "${size[@]}"
 contains err.txt "S1 beats at 20 Hz: use --playback 0.1 or lower to see the wingbeat"
-expect_status 0 "$FLYER" render "$CREATURES/small/S1.json" --seconds 0.2 --out s1.mp4 "${size[@]}" --playback 0.1
+expect_status 0 "$FLYER" render "$GENOMES/first_runs_S1.json" --seconds 0.2 --out s1.mp4 "${size[@]}" --playback 0.1
 grep -q "beats at" err.txt && fail "a warning at --playback 0.1: $(cat err.txt)"
 expect_status 0 "$FLYER" render "$CREATURES/heavy/H1.json" --seconds 0.2 --out h1.mp4 "${size[@]}"
 grep -q "beats at" err.txt && fail "a warning for the heavy creature: $(cat err.txt)"
