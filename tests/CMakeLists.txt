@@ -35,7 +35,8 @@ set(FLYER_SLOW_TESTS
   "Evolution.SameSeedSameRunWithOneTwoAndFourThreads:Evolution.AShortRealRunImproves:\
 Evolution.TheBestNeverDecreasesWithDistinctNeighbourPicks:\
 Evolution.GenerationDrawsHalfThePopulationAsChildren:Checkpoint.*:EvolutionRun.*:\
-BestCreatures.FittestFirstAndDistinctDesigns:Shipped/*")
+BestCreatures.FittestFirstAndDistinctDesigns:Shipped/*:\
+Disturbance.ATinyRollGrowsIntoACrashOnM1AndDiesAwayOnH1")
 gtest_discover_tests(flyer_tests TEST_FILTER "-${FLYER_SLOW_TESTS}" PROPERTIES LABELS unit
                      DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(flyer_tests TEST_FILTER "${FLYER_SLOW_TESTS}" PROPERTIES LABELS slow COST 15

@@ -7,6 +7,7 @@
 #include "core/csv.h"
 #include "core/error.h"
 #include "core/hash.h"
+#include "core/math.h"
 #include "experiments/creature_table.h"
 #include "experiments/disturbance.h"
 #include "experiments/strouhal.h"
@@ -203,12 +204,13 @@ TEST(Disturbance, PitchDownTurnsTheNoseDown) {
 // Two hand-made flights of one body for measure_disturbance: both fly level along x at 10 m and
 // 5 m/s; from the impulse at step kStart the disturbed one rolls (right wing down) by
 // roll_deg(k), turns its heading by yaw_rate_deg per step and sinks linearly by `drop_m` over
-// the window. Every metric has an answer worked out by hand.
+// the window; both hold their nose `pitch_deg` up. Every metric has an answer worked out by hand.
 constexpr int kStart = 100, kAfter = 200;
 constexpr double kDt = 0.01;
 
 FlightRecording one_body_flight(int frames, const std::function<double(int)>& roll_deg,
-                                double yaw_rate_deg, double drop_m, double yaw0_deg = 0.0) {
+                                double yaw_rate_deg, double drop_m, double yaw0_deg = 0.0,
+                                double pitch_deg = 0.0) {
   FlightRecording r;
   r.time_step_s = kDt;
   r.cycle_period_s = 0.5;
@@ -219,6 +221,7 @@ FlightRecording one_body_flight(int frames, const std::function<double(int)>& ro
     const int k = std::max(0, f - kStart);
     const double z = 10.0 - drop_m * k / kAfter;
     const Quat q = Quat(Eigen::AngleAxisd(deg_to_rad(yaw0_deg + yaw_rate_deg * k), Vec3::UnitZ())) *
+                   Quat(Eigen::AngleAxisd(deg_to_rad(-pitch_deg), Vec3::UnitY())) *
                    Quat(Eigen::AngleAxisd(deg_to_rad(roll_deg(k)), Vec3::UnitX()));
     r.time.push_back(f * kDt);
     r.com.insert(r.com.end(), {5.0 * f * kDt, 0.0, z});
@@ -262,6 +265,22 @@ TEST(Disturbance, MetricsOfAHandMadeRollAreTheWorkedOutOnes) {
   EXPECT_EQ(r.metrics["path"].get<std::string>(), "falling_spiral");  // 3 m of 10 > a quarter
   EXPECT_FALSE(r.metrics["crashed"].get<bool>());
   EXPECT_NEAR(r.profile[30].deviation_deg, 12.0, 1e-4);
+}
+
+// The roll of a creature that levels out on a new heading, nose up: its bank angle is back,
+// though its attitude is not the undisturbed one (turned 100 degrees, a rotation about its
+// forward axis would count a third of that turn).
+TEST(Disturbance, ARollIsTheBankAngleWhateverTheHeading) {
+  const int frames = kStart + kAfter + 1;
+  const FlightRecording level = one_body_flight(
+      frames, [](int) { return 0.0; }, 0.0, 0.0, 0.0, 20.0);
+  const FlightRecording turned = one_body_flight(frames, roll_and_return, 0.5, 0.0, 0.0, 20.0);
+  const DisturbanceResult r = measure_disturbance(roll_spec(), kStart, kDt, turned, level);
+  EXPECT_NEAR(r.profile[30].deviation_deg, 12.0, 1e-4);
+  EXPECT_NEAR(r.metrics["peak_deviation_deg"].get<double>(), 20.0, 1e-4);
+  // Within 2 degrees from step 55 on, where the roll is 2 degrees to the float of the poses.
+  EXPECT_NEAR(r.metrics["return_within_10pct_s"].get<double>(), 0.555, 0.0051);
+  EXPECT_NEAR(r.metrics["heading_change_deg"].get<double>(), 100.0, 1e-3);
 }
 
 TEST(Disturbance, HeadingChangeIsTheTurnSummedOverTheWindow) {
@@ -313,8 +332,35 @@ TEST(Disturbance, RollOfTheFirstRunsM1IsPinned) {
   // 1.75 kg M1 over (4.4 degrees at release) and it crashes.
   EXPECT_EQ(r.metrics["path"].get<std::string>(), "crash");
   EXPECT_EQ(r.metrics["crashed"].get<bool>(), true);
-  EXPECT_NEAR(r.metrics["deviation_at_release_deg"].get<double>(), 4.41785729, 1e-6);
+  EXPECT_NEAR(r.metrics["deviation_at_release_deg"].get<double>(), 4.41682549, 1e-6);
   EXPECT_EQ(fnv1a(encode_recording(r.disturbed)), 7522277971383994007ULL);
+}
+
+// docs/RESULTS.md, "Lateral stability": a roll 10,000 times smaller than the article's smallest
+// grows on M1 into a spiral that crashes it (its 120 s cruise needs the mirror symmetry of an
+// undisturbed flight), where H1 damps even the article's 100 N m away.
+double roll_deg_at(const FlightRecording& r, int frame) {
+  return rad_to_deg(attitude_of(r.orientation(frame, 0)).roll);
+}
+
+TEST(Disturbance, ATinyRollGrowsIntoACrashOnM1AndDiesAwayOnH1) {
+  DisturbanceSpec spec = roll_spec();
+  spec.torque = 0.01;
+  spec.after_steps = 11800;  // to 120 s at M1's 10 ms step
+  const DisturbanceResult m1 = run_disturbance(test::shipped_creature("medium", "M1"), spec);
+  EXPECT_LT(m1.metrics["deviation_at_release_deg"].get<double>(), 0.001);
+  EXPECT_EQ(m1.metrics["crashed"].get<bool>(), true);
+  EXPECT_GT(m1.metrics["peak_deviation_deg"].get<double>(), 30.0);
+  EXPECT_EQ(m1.undisturbed.summary.end_reason, EndReason::kCompleted);
+
+  spec.torque = 100.0;
+  spec.after_steps = 5900;  // to 120 s at H1's 20 ms step
+  const DisturbanceResult h1 = run_disturbance(test::shipped_creature("heavy", "H1"), spec);
+  EXPECT_EQ(h1.metrics["crashed"].get<bool>(), false);
+  const int impulse = h1.metrics["impulse_step"].get<int>();
+  const double early = std::abs(roll_deg_at(h1.disturbed, impulse + 10));
+  EXPECT_GT(early, 1.0);
+  EXPECT_LT(std::abs(roll_deg_at(h1.disturbed, h1.disturbed.frame_count() - 1)), 0.001 * early);
 }
 
 }  // namespace

@@ -110,8 +110,11 @@ DisturbanceResult measure_disturbance(const DisturbanceSpec& spec, int start, do
     row.time_s = k * dt;
     row.disturbed = state_at(out.disturbed, start + k);
     row.undisturbed = state_at(out.undisturbed, start + k);
-    const Vec3 rot = relative_rotation_deg(out.disturbed, out.undisturbed, start + k);
-    row.deviation_deg = pitch ? rot.y() : rot.x();
+    // A roll is read as the bank angles' difference: a rotation about the forward axis, like
+    // the pitch's, would count the pitch once the heading has turned (a creature that levels
+    // out on a new heading would never be back).
+    row.deviation_deg = pitch ? relative_rotation_deg(out.disturbed, out.undisturbed, start + k).y()
+                              : wrap_deg(row.disturbed.roll_deg - row.undisturbed.roll_deg);
     out.profile.push_back(row);
     const double dev = row.deviation_deg;
     if (start + k < out.disturbed.frame_count() && std::abs(dev) > std::abs(peak)) {

@@ -27,8 +27,9 @@ struct DisturbanceSpec {
 struct ProfileRow {
   int step = 0;  ///< From the impulse's first step.
   double time_s = 0.0;
-  /// The disturbed body's rotation away from the undisturbed one about the disturbed axis
-  /// (pitch: nose up positive; roll: right wing down positive), degrees.
+  /// Pitch: the disturbed body's rotation away from the undisturbed one about its lateral
+  /// axis (nose up positive); roll: the disturbed bank angle minus the undisturbed one (right
+  /// wing down positive, whatever the heading), degrees.
   double deviation_deg = 0.0;
   struct State {
     double altitude_m, pitch_deg, roll_deg, yaw_deg, speed_m_s;
