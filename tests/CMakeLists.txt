@@ -36,7 +36,8 @@ set(FLYER_SLOW_TESTS
 Evolution.TheBestNeverDecreasesWithDistinctNeighbourPicks:\
 Evolution.GenerationDrawsHalfThePopulationAsChildren:Checkpoint.*:EvolutionRun.*:\
 BestCreatures.FittestFirstAndDistinctDesigns:Shipped/*:\
-Disturbance.ATinyRollGrowsIntoACrashOnM1AndDiesAwayOnH1")
+Disturbance.ATinyRollGrowsIntoACrashOnM1AndDiesAwayOnH1:\
+Evaluation.ABankedLaunchShowsTheSpiralThatALevelOneHides")
 gtest_discover_tests(flyer_tests TEST_FILTER "-${FLYER_SLOW_TESTS}" PROPERTIES LABELS unit
                      DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(flyer_tests TEST_FILTER "${FLYER_SLOW_TESTS}" PROPERTIES LABELS slow COST 15

@@ -128,6 +128,31 @@ TEST(Evaluation, AFixedLaunchStartsEveryCreatureAtTheSpeciesHeight) {
   EXPECT_EQ(eval_options_from_json(old, "old").launch, Launch::kEq14);
 }
 
+// docs/RESULTS.md, "Lateral stability": M1 flies the 120 s level only because nothing banks it.
+// Launched banked 1 degree it spirals into the ground; H1 levels out and flies on.
+TEST(Evaluation, ABankedLaunchShowsTheSpiralThatALevelOneHides) {
+  const auto m1 = test::shipped_creature("medium", "M1");
+  const auto h1 = test::shipped_creature("heavy", "H1");
+  EvalOptions o;
+  o.fitness.eval_seconds = 120.0;
+  FlightSummary level, banked, h1_banked;
+  evaluate_genome(m1.genome, m1.species, o, -1e9, &level);
+  EXPECT_EQ(level.end_reason, EndReason::kCompleted);
+  o.launch_bank_deg = 1.0;
+  const EvalResult r = evaluate_genome(m1.genome, m1.species, o, -1e9, &banked);
+  EXPECT_EQ(banked.end_reason, EndReason::kCrashed);
+  EXPECT_LT(r.flight_time_s, 90.0);
+  evaluate_genome(h1.genome, h1.species, o, -1e9, &h1_banked);
+  EXPECT_EQ(h1_banked.end_reason, EndReason::kCompleted);
+  // Run files keep the bank; a file without it (every run before it) launches level.
+  EXPECT_EQ(eval_options_from_json(eval_options_to_json(o), "rt").launch_bank_deg, 1.0);
+  Json old = eval_options_to_json(EvalOptions{});
+  EXPECT_FALSE(old.contains("launch_bank_deg"));
+  EXPECT_EQ(eval_options_from_json(old, "old").launch_bank_deg, 0.0);
+  old["launch_bank_deg"] = 120.0;
+  EXPECT_THROW(eval_options_from_json(old, "bad"), InputError);
+}
+
 TEST(Evaluation, EarlyTerminationStopsAtAQuarterAndKeepsTheInterimFitness) {
   const auto glider = test::shipped_creature("medium", "glider");
   EvalOptions o;

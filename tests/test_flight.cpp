@@ -105,6 +105,44 @@ TEST(Motors, FeedbackTorqueEqualsStaticLoad) {
   }
 }
 
+TEST(Flight, ABankedLaunchTurnsTheWholePoseAboutTheForwardAxis) {
+  const CreatureModel m = shipped_creature("medium", "M1");
+  SimOptions o;
+  o.seconds = 1.0;
+  const FlightState level(m, o);
+  o.start_bank_deg = 10.0;
+  FlightState banked(m, o);
+  const Quat turn(Eigen::AngleAxisd(deg_to_rad(10.0), Vec3::UnitX()));
+  const Vec3 origin(0, 0, m.morphometrics.start_altitude_m);
+  for (int b = 0; b < level.body_count(); ++b) {
+    const Pose l = level.body_pose(b), k = banked.body_pose(b);
+    EXPECT_LT((k.position - (origin + turn * (l.position - origin))).norm(), 1e-12) << b;
+    EXPECT_LT(k.orientation.angularDistance(turn * l.orientation), 1e-12) << b;
+  }
+  // Right wing down (a positive roll), and the velocity stays level.
+  EXPECT_NEAR(rad_to_deg(attitude_of(banked.body_pose(0).orientation).roll), 10.0, 1e-9);
+  double right_z = 0.0, left_z = 0.0;
+  for (int b = 0; b < banked.body_count(); ++b) {
+    if (m.bodies[b].side == Side::kRight) right_z += banked.body_pose(b).position.z();
+    if (m.bodies[b].side == Side::kLeft) left_z += banked.body_pose(b).position.z();
+  }
+  EXPECT_LT(right_z, left_z - 0.1);
+  EXPECT_LT((banked.com_velocity() - level.com_velocity()).norm(), 1e-12);
+  // Flown one step the joints hold their neutral pose as the level flight's do (the pose is
+  // the developed one, turned).
+  SimOptions flat = o;
+  flat.start_bank_deg = 0.0;
+  FlightState level1(m, flat), banked1(m, o);
+  step_flight(m, flat, level1);
+  step_flight(m, o, banked1);
+  for (std::size_t d = 0; d < m.dofs.size(); ++d) {
+    EXPECT_NEAR(banked1.dof_angles()[d], level1.dof_angles()[d], 1e-6) << m.dofs[d].name;
+  }
+  // Recorded in the options only when banked, so level recordings keep their bytes.
+  EXPECT_FALSE(sim_options_to_json(SimOptions{}).contains("start_bank_deg"));
+  EXPECT_EQ(sim_options_from_json(sim_options_to_json(o), "rt").start_bank_deg, 10.0);
+}
+
 TEST(Flight, NanWindEndsNonviableWithoutAborting) {
   const CreatureModel m = develop(sample_genome(), load_species("medium"));
   SimOptions o;

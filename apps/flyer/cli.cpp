@@ -71,6 +71,8 @@ std::vector<Opt> flight_options() {
                "torque|force:STEP:COUNT:X,Y,Z[:body|world] on the central body (repeatable)"),
       real_opt("altitude", nullptr, 1e-9, 1e6, "Launch altitude (m); default eq. (14)"),
       real_opt("speed", nullptr, -1000.0, 1000.0, "Launch speed (m/s); default V_mp"),
+      real_opt("bank", "0", -90, 90,
+               "Launch bank (degrees, right wing down; the velocity stays level); default 0"),
       substeps_option(),
       text_opt("servo", "exact",
                "Joint servo integration: exact (the default) or euler (the first runs', for "
@@ -96,13 +98,21 @@ std::vector<Opt> convergence_test_options() {
                    "Joint servo integration: exact (the default) or euler (the first runs')"),
           text_opt("launch", "eq14",
                    "Launch altitude, as flyer evolve --launch: eq14 or fixed (the species' "
-                   "start height)")};
+                   "start height)"),
+          launch_bank_option()};
+}
+
+Opt launch_bank_option() {
+  return real_opt("launch-bank", "0", -90, 90,
+                  "Launch banked by this angle (degrees, right wing down; ours): a lateral mode "
+                  "then grows from it rather than from round-off. 0: level, the article's");
 }
 
 EvalOptions convergence_eval_options_from(const Args& args) {
   EvalOptions how;
   how.servo = parse_servo(args.text("servo"));
   how.launch = enum_from_name(kLaunchNames, "--launch", args.text("launch"));
+  how.launch_bank_deg = args.real("launch-bank");
   return how;
 }
 
@@ -261,6 +271,7 @@ SimOptions sim_options_from(const Args& args) {
   for (const auto& text : args.list("impulse")) o.impulses.push_back(parse_impulse(text));
   if (args.given("altitude")) o.start_altitude = args.real("altitude");
   if (args.given("speed")) o.start_speed = args.real("speed");
+  o.start_bank_deg = args.real("bank");
   return o;
 }
 

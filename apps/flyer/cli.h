@@ -65,10 +65,12 @@ Opt substeps_option();
 /// --substeps of `args`: 0 for auto; InputError out of range.
 int substeps_from(const Args& args);
 
+/// --launch-bank DEG, as flyer evolve takes it (EvalOptions::launch_bank_deg).
+Opt launch_bank_option();
 /// The options of the commands that fly creatures at several sub-steps to test them (converge,
-/// qualify): --substeps, --threads, --servo and --launch.
+/// qualify): --substeps, --threads, --servo, --launch and --launch-bank.
 std::vector<Opt> convergence_test_options();
-/// Their EvalOptions (servo and launch), and --threads (default: every core).
+/// Their EvalOptions (servo, launch and bank), and --threads (default: every core).
 EvalOptions convergence_eval_options_from(const Args& args);
 int convergence_threads_from(const Args& args);
 

@@ -92,6 +92,7 @@ EvolutionConfig config_from(const Args& r) {
       enum_from_name(kEarlyReferenceOptionNames, "--early-reference", r.text("early-reference"));
   c.eval.fitness.early_percentile = r.real("early-percentile");
   c.eval.launch = enum_from_name(kLaunchNames, "--launch", r.text("launch"));
+  c.eval.launch_bank_deg = r.real("launch-bank");
   return c;
 }
 
@@ -152,6 +153,7 @@ OptionTable evolve_options() {
        text_opt("launch", "eq14",
                 "Launch altitude: eq14 (eq. (14), higher for heavier wing loading) or fixed (the "
                 "species' start_height_m for every creature; ours)"),
+       launch_bank_option(),
        text_opt("evaluator", "threads",
                 "Where evaluations run: threads, or mpi (under mpirun or srun)"),
        required(text_opt("out", nullptr, "New run directory"),
@@ -227,7 +229,7 @@ int evolve_with(const Args& r, Evaluator& evaluator, int threads) {
     // --evaluator may change on resume, like --threads.
     r.forbid({"species", "population", "grid", "eval-seconds", "seed", "matings", "morph-penalty",
               "target", "fitness-mean", "stepper", "substeps", "servo", "neighbour-picks",
-              "early-reference", "early-percentile", "launch", "out"},
+              "early-reference", "early-percentile", "launch", "launch-bank", "out"},
              "with --resume (the run keeps its settings; only --generations, --threads and "
              "--evaluator may change)");
     req.dir = r.text("resume");

@@ -15,6 +15,7 @@ Json eval_options_to_json(const EvalOptions& o) {
   put_step_fields(j, o.substeps, o.servo);  // absent in runs made before sub-steps
   // Absent for eq. (14), as in every run made before the choice.
   if (o.launch != Launch::kEq14) j["launch"] = enum_name(kLaunchNames, o.launch);
+  if (o.launch_bank_deg != 0.0) j["launch_bank_deg"] = o.launch_bank_deg;  // absent: level
   return j;
 }
 
@@ -26,6 +27,9 @@ EvalOptions eval_options_from_json(const Json& j, const std::string& source) {
   read_step_fields(r, j, o.substeps, o.servo);
   if (j.is_object() && j.contains("launch")) {
     if (auto l = r.choice(j, "", "launch", kLaunchNames)) o.launch = *l;
+  }
+  if (j.is_object() && j.contains("launch_bank_deg")) {
+    o.launch_bank_deg = r.number_in(j, "", "launch_bank_deg", {-90.0, 90.0}).value_or(0.0);
   }
   r.throw_if_problems();
   return o;
@@ -140,6 +144,7 @@ EvalResult evaluate_genome(const Genome& genome, const Species& species, const E
   sim.substeps = options.substeps;
   sim.servo = options.servo;
   if (options.launch == Launch::kFixed) sim.start_altitude = species.start_height_m;
+  sim.start_bank_deg = options.launch_bank_deg;
   const double dt = species.time_step_s;
   const int decision_step = static_cast<int>(std::llround(p.eval_seconds * p.early_fraction / dt));
   FitnessTally tally(p, r, mm.mass_kg, dt);

@@ -31,6 +31,9 @@ struct EvalOptions {
   int substeps = 0;  ///< Physics sub-steps per species step; 0: the automatic rule (substeps.h).
   Servo servo = Servo::kExact;
   Launch launch = Launch::kEq14;
+  /// Ours: every flight starts banked by this angle (degrees, SimOptions::start_bank_deg), so
+  /// that the fitness sees a lateral mode that a symmetric launch never excites; 0: level.
+  double launch_bank_deg = 0.0;
 };
 
 Json eval_options_to_json(const EvalOptions& o);

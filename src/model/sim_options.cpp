@@ -85,6 +85,7 @@ Json sim_options_to_json(const SimOptions& o) {
   j["wind"] = vec_json(o.wind);
   j["start_altitude"] = o.start_altitude ? Json(*o.start_altitude) : Json();
   j["start_speed"] = o.start_speed ? Json(*o.start_speed) : Json();
+  if (o.start_bank_deg != 0.0) j["start_bank_deg"] = o.start_bank_deg;  // absent: level
   Json imps = Json::array();
   for (const Impulse& i : o.impulses) {
     imps.push_back({{"kind", i.kind == Impulse::Kind::kTorque ? "torque" : "force"},
@@ -116,6 +117,9 @@ SimOptions sim_options_from_json(const Json& j, const std::string& source) {
       auto& field = std::string(key) == "start_altitude" ? o.start_altitude : o.start_speed;
       field = r.number(j, "", key);
     }
+  }
+  if (j.is_object() && j.contains("start_bank_deg")) {
+    o.start_bank_deg = r.number_in(j, "", "start_bank_deg", {-90.0, 90.0}).value_or(0.0);
   }
   if (const Json* imps = r.member(j, "", "impulses"); imps != nullptr && imps->is_array()) {
     for (std::size_t k = 0; k < imps->size(); ++k) {

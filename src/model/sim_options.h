@@ -55,6 +55,10 @@ struct SimOptions {
   Vec3 wind = Vec3::Zero();              ///< Constant wind (m/s), world frame.
   std::optional<double> start_altitude;  ///< Overrides eq. (14) (m).
   std::optional<double> start_speed;     ///< Overrides V_mp as the launch speed (m/s).
+  /// Ours: the creature starts banked by this angle about its forward axis (degrees, right
+  /// wing down positive; its velocity stays level). A symmetric launch leaves a lateral mode
+  /// only round-off to grow from (docs/RESULTS.md, "Lateral stability").
+  double start_bank_deg = 0.0;
   std::vector<Impulse> impulses;
   double max_speed = 1000.0;  ///< A body faster than this ends the flight (m/s).
   /// Physics sub-steps per recorded (species) step: 0 is the automatic rule of substeps.h,

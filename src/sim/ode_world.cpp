@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <mutex>
 
+#include "core/math.h"
+
 namespace flyer {
 namespace {
 
@@ -81,6 +83,11 @@ OdeWorld::OdeWorld(const CreatureModel& model, const SimOptions& options, const 
   dWorldSetQuickStepNumIterations(world_, options.quick_iterations);
   dWorldSetAutoDisableFlag(world_, 0);
 
+  // A banked launch turns the whole neutral pose about the forward axis through the origin;
+  // a level one (the default) places it as developed, bit for bit.
+  const bool banked = options.start_bank_deg != 0.0;
+  const Quat bank(Eigen::AngleAxisd(deg_to_rad(options.start_bank_deg), Vec3::UnitX()));
+  auto place = [&](const Vec3& v) { return banked ? Vec3(bank * v) : v; };
   for (const BodyModel& b : model.bodies) {
     dBodyID id = dBodyCreate(world_);
     dMass mass;
@@ -90,8 +97,12 @@ OdeWorld::OdeWorld(const CreatureModel& model, const SimOptions& options, const 
     // rounding so ODE's check that the centre of mass sits at the body origin holds.
     dMassTranslate(&mass, -mass.c[0], -mass.c[1], -mass.c[2]);
     dBodySetMass(id, &mass);
-    const Vec3 p = origin + b.com;
+    const Vec3 p = origin + place(b.com);
     dBodySetPosition(id, p.x(), p.y(), p.z());
+    if (banked) {
+      const dQuaternion q = {bank.w(), bank.x(), bank.y(), bank.z()};
+      dBodySetQuaternion(id, q);
+    }
     dBodySetLinearVel(id, velocity.x(), velocity.y(), velocity.z());
     bodies_.push_back(id);
   }
@@ -99,7 +110,8 @@ OdeWorld::OdeWorld(const CreatureModel& model, const SimOptions& options, const 
   feedback_.resize(model.joints.size());
   for (std::size_t i = 0; i < model.joints.size(); ++i) {
     const JointModel& j = model.joints[i];
-    const Vec3 anchor = origin + j.anchor;
+    const Vec3 anchor = origin + place(j.anchor);
+    const Vec3 sweep_axis = place(j.sweep_axis), dihedral_axis = place(j.dihedral_axis);
     dJointID id = nullptr;
     // Body 1 is the segment, body 2 its parent: angles are the segment's rotation.
     if (j.type == JointType::kBoth) {
@@ -108,8 +120,8 @@ OdeWorld::OdeWorld(const CreatureModel& model, const SimOptions& options, const 
       dJointSetUniversalAnchor(id, anchor.x(), anchor.y(), anchor.z());
       // Axis 1 is fixed in the segment (the wing-plane normal turns with the flap), axis 2 in
       // the parent (the parent's axis).
-      dJointSetUniversalAxis1(id, j.sweep_axis.x(), j.sweep_axis.y(), j.sweep_axis.z());
-      dJointSetUniversalAxis2(id, j.dihedral_axis.x(), j.dihedral_axis.y(), j.dihedral_axis.z());
+      dJointSetUniversalAxis1(id, sweep_axis.x(), sweep_axis.y(), sweep_axis.z());
+      dJointSetUniversalAxis2(id, dihedral_axis.x(), dihedral_axis.y(), dihedral_axis.z());
       const Range s = model.dofs[j.sweep_dof].limits, d = model.dofs[j.dihedral_dof].limits;
       dJointSetUniversalParam(id, dParamLoStop, s.lo);
       dJointSetUniversalParam(id, dParamHiStop, s.hi);
@@ -120,7 +132,7 @@ OdeWorld::OdeWorld(const CreatureModel& model, const SimOptions& options, const 
       dJointAttach(id, bodies_[j.child], bodies_[j.parent]);
       dJointSetHingeAnchor(id, anchor.x(), anchor.y(), anchor.z());
       const bool dihedral = j.type == JointType::kDihedral;
-      const Vec3 axis = dihedral ? j.dihedral_axis : j.sweep_axis;
+      const Vec3 axis = dihedral ? dihedral_axis : sweep_axis;
       dJointSetHingeAxis(id, axis.x(), axis.y(), axis.z());
       const Range lim = model.dofs[dihedral ? j.dihedral_dof : j.sweep_dof].limits;
       dJointSetHingeParam(id, dParamLoStop, lim.lo);

@@ -81,4 +81,9 @@ done
 check "abs(__import__('json').load(open('launch_eq14.json'))[0]['flights'][0]['altitude_start_m'] - 14.6) < 0.1" "eq14 launch height"
 check "abs(__import__('json').load(open('launch_fixed.json'))[0]['flights'][0]['altitude_start_m'] - 10.0) < 0.1" "fixed launch height"
 expect_one_line_error "$FLYER" converge "$CREATURES/medium/glider.json" --launch high
+# --launch-bank as evolve takes it: M1's spiral, hidden by a level launch, ends a banked 60 s.
+run "$FLYER" converge "$CREATURES/medium/M1.json" --seconds 70 --launch-bank 1 --json
+[ "$(json_get out.txt "j[0]['flights'][0]['end_reason']")" = crashed ] ||
+  fail "M1 launched banked 1 degree did not crash in 70 s: $(cat out.txt)"
+expect_one_line_error "$FLYER" converge "$CREATURES/medium/M1.json" --launch-bank -91
 echo "converge: ok"

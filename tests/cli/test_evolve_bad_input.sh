@@ -39,4 +39,11 @@ cp good.json run/checkpoint.json
 expect_one_line_error "$FLYER" evolve --resume run --species small
 expect_one_line_error "$FLYER" evolve --resume run --generations 0
 expect_one_line_error "$FLYER" evolve --resume nowhere
+# --launch-bank: kept in the run's config, in range, fixed for the run.
+expect_one_line_error "$FLYER" evolve --species medium "${base[@]}" --launch-bank 91 --out b
+expect_status 0 "$FLYER" evolve --species medium "${base[@]}" --threads 1 --launch-bank 2 --out banked
+[ "$(json_get banked/config.json "j['run']['eval']['launch_bank_deg']")" = 2.0 ] ||
+  fail "config.json does not keep --launch-bank: $(cat banked/config.json)"
+grep -q launch_bank run/config.json && fail "a level run's config names a bank"
+expect_one_line_error "$FLYER" evolve --resume banked --launch-bank 0
 echo ok

@@ -26,6 +26,11 @@ expect_status 0 "$FLYER" simulate "$FLAPPER" --seconds 1 --no-gravity --wind 0,2
   --altitude 50 --speed 8 --json
 check "abs($(json_get out.txt "j['altitude_start_m']") - 50) < 0.1" "--altitude"
 
+# A banked launch: the first row's roll is the bank (right wing down positive).
+expect_status 0 "$FLYER" simulate "$FLAPPER" --seconds 0.1 --bank 7.5 --csv -
+check "abs(float([r for r in __import__('csv').DictReader(open('out.txt'))][0]['roll_deg']) - 7.5) < 1e-6" "--bank"
+expect_one_line_error "$FLYER" simulate "$FLAPPER" --seconds 0.1 --bank 95
+
 # A crash is a result, not an error.
 expect_status 0 "$FLYER" simulate "$CREATURES/medium/glider.json" --seconds 30 --json
 [ "$(json_get out.txt "j['end_reason']")" = crashed ] || fail "glider from eq. (14) height should land"
