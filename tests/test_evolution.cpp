@@ -22,7 +22,9 @@ EvolutionConfig small_run() {
   c.height = 5;
   c.generations = 4;
   c.seed = 99;
-  c.eval.fitness.eval_seconds = 3.0;
+  // Short flights (random creatures crash within about 3 s): what these tests check is the
+  // bookkeeping of a run, not how far its creatures fly.
+  c.eval.fitness.eval_seconds = 0.5;
   return c;
 }
 
@@ -124,7 +126,7 @@ TEST(Checkpoint, ResumedRunEqualsUninterrupted) {
 }
 
 TEST(Checkpoint, ForeignAndDamagedDocumentsAreRefused) {
-  const Json good = checkpoint_to_json(run(small_run(), 1));
+  const Json good = checkpoint_to_json(run(small_run(), 2));
   Json foreign = good;
   foreign["format"] = "flyer-genome";
   EXPECT_THROW(checkpoint_from_json(foreign, "x"), InputError);

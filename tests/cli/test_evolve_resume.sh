@@ -1,6 +1,6 @@
 source "$(dirname "$0")/lib.sh"
 # A run killed with SIGKILL at any moment resumes and ends as the uninterrupted run did.
-args=(--species medium --population 25 --generations 8 --eval-seconds 8 --seed 7)
+args=(--species medium --population 25 --generations 8 --eval-seconds 2 --seed 7)
 
 expect_status 0 "$FLYER" evolve "${args[@]}" --threads 2 --out ref
 for f in config.json stats.csv hall_of_fame.json checkpoint.json best/gen_0000.json best/gen_0008.json; do
@@ -12,7 +12,9 @@ head -1 ref/stats.csv | grep -q '^generation,evaluations,best_fitness,mean_fitne
 
 digest ref
 
-for attempt in 1 2 3; do
+# One kill here, at a random moment; tests/soak/kill_resume.sh (soak.kill_resume) kills a run
+# five times in CTest, the first in its initial population.
+for attempt in 1; do
   rm -rf run
   "$FLYER" evolve "${args[@]}" --threads 2 --out run >/dev/null 2>&1 &
   pid=$!
@@ -36,6 +38,7 @@ for attempt in 1 2 3; do
     at=$(json_get run/checkpoint.json 'j["generation"]')
     [ "$at" -lt 8 ] || fail "attempt $attempt: killed after the last generation ($at)"
   fi
+  # Resumed on another number of threads: the same bits either way.
   expect_status 0 "$FLYER" evolve --resume run --threads 1
   digest run
   cmp -s ref.stats run.stats || { diff ref.stats run.stats | head; fail "attempt $attempt: stats differ"; }

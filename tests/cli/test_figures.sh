@@ -49,11 +49,12 @@ ls -a figs | grep -q '\.tmp\.' && fail "temporary files left in figs"
 
 # A given genome stands in for its species in every figure (and is the disturbances' subject);
 # the run's medium creatures are picked by the shipping rule (here over 1 s and 2 s flights).
-# The given one is the first runs' H2: it crashes within seconds, so its disturbance flights
-# are short (the shipped H2 flies them whole: 37 s more).
+# The given one is the first runs' H2. The first call drew the figures at the converged
+# default; this one draws them at the bare species step (--substeps 1: the flights cost a
+# thirteenth, 33 -> 12 s here), which leaves the pick alone (qualify's rule, its own steps).
 cp "$GENOMES/first_runs_H2.json" given.json
 expect_status 0 "$FLYER" figures --runs run --out figs2 --creatures given.json --top 2 \
-  --qualified --candidates 8 --seconds 1 --cruise-seconds 2 --threads 2
+  --qualified --candidates 8 --seconds 1 --cruise-seconds 2 --threads 2 --substeps 1
 $PY - <<'PY' || fail "figures with --creatures and --qualified: $(cat figs2/data/creatures.csv)"
 import csv, json
 rows = list(csv.DictReader(open("figs2/data/creatures.csv")))

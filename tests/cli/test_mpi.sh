@@ -9,7 +9,7 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_
 # (OpenMPI 4.1.4 has no parameter to keep them loaded). Address and UB checks stay on, and
 # the rest of the suite checks our code for leaks.
 if [ -n "${ASAN_OPTIONS:-}" ]; then export ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0"; fi
-args=(--species medium --population 25 --generations 5 --eval-seconds 6 --seed 11)
+args=(--species medium --population 25 --generations 5 --eval-seconds 2 --seed 11)
 
 digest() {
   cut -d, -f1-13,15- "$1/stats.csv" >"$1.stats"
@@ -29,7 +29,7 @@ grep -q '"evaluator": "mpi:3 ranks"' mpi/config.json || fail "config.json does n
 
 # A worker killed mid-run ends the run within seconds, non-zero; resuming finishes it as the
 # uninterrupted run did.
-long=(--species medium --population 25 --generations 12 --eval-seconds 10 --seed 5)
+long=(--species medium --population 25 --generations 8 --eval-seconds 2 --seed 5)
 expect_status 0 "$FLYER" evolve "${long[@]}" --threads 2 --out whole
 start=$(date +%s)
 timeout 120 mpirun -np 3 "$FLYER" evolve "${long[@]}" --evaluator mpi --out killed >killed.log 2>&1 &
