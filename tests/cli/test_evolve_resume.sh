@@ -12,39 +12,32 @@ head -1 ref/stats.csv | grep -q '^generation,evaluations,best_fitness,mean_fitne
 
 digest ref
 
-# One kill here, at a random moment; tests/soak/kill_resume.sh (soak.kill_resume) kills a run
-# five times in CTest, the first in its initial population.
-for attempt in 1; do
-  rm -rf run
-  "$FLYER" evolve "${args[@]}" --threads 2 --out run >/dev/null 2>&1 &
-  pid=$!
-  # Somewhere inside the run, whatever the machine's load: once a random number of
-  # generations (-1: none yet, up to 6 of 8) is saved, after a random part of a second.
-  read -r target delay < <($PY -c "import random; random.seed($attempt); print(random.randint(-1, 6), round(random.uniform(0, 0.5), 3))")
-  while kill -0 "$pid" 2>/dev/null; do
-    rows=0
-    [ -f run/stats.csv ] && rows=$(wc -l <run/stats.csv)
-    [ -f run/config.json ] && { [ "$target" -lt 0 ] || [ "$rows" -ge $((target + 2)) ]; } && break
-    sleep 0.02
-  done
-  sleep "$delay"
-  kill -9 "$pid" 2>/dev/null
-  wait "$pid" 2>/dev/null
-  killed=$?
-  # The kill must have landed inside the run: the process died of SIGKILL (128 + 9), before
-  # the checkpoint of the last generation (a resume of a finished run would prove nothing).
-  [ "$killed" -eq 137 ] || fail "attempt $attempt: the run was not killed (exit $killed)"
-  if [ -f run/checkpoint.json ]; then
-    at=$(json_get run/checkpoint.json 'j["generation"]')
-    [ "$at" -lt 8 ] || fail "attempt $attempt: killed after the last generation ($at)"
-  fi
-  # Resumed on another number of threads: the same bits either way.
-  expect_status 0 "$FLYER" evolve --resume run --threads 1
-  digest run
-  cmp -s ref.stats run.stats || { diff ref.stats run.stats | head; fail "attempt $attempt: stats differ"; }
-  cmp -s ref.state run.state || fail "attempt $attempt: population or hall of fame differ"
-  ls run/best | grep -c json | grep -qx 9 || fail "best/ should hold 9 genomes"
+# One kill here, inside generation 2 (once generation 1 is saved, whatever the machine's load,
+# and 0.3 s later); tests/soak/kill_resume.sh (soak.kill_resume) kills a run five times in
+# CTest, from its initial population on.
+"$FLYER" evolve "${args[@]}" --threads 2 --out run >/dev/null 2>&1 &
+pid=$!
+while kill -0 "$pid" 2>/dev/null; do
+  rows=0
+  [ -f run/stats.csv ] && rows=$(wc -l <run/stats.csv)
+  [ -f run/config.json ] && [ "$rows" -ge 3 ] && break
+  sleep 0.02
 done
+sleep 0.3
+kill -9 "$pid" 2>/dev/null
+wait "$pid" 2>/dev/null
+killed=$?
+# The kill must have landed inside the run: the process died of SIGKILL (128 + 9), before
+# the checkpoint of the last generation (a resume of a finished run would prove nothing).
+[ "$killed" -eq 137 ] || fail "the run was not killed (exit $killed)"
+at=$(json_get run/checkpoint.json 'j["generation"]')
+[ "$at" -lt 8 ] || fail "killed after the last generation ($at)"
+# Resumed on another number of threads: the same bits either way.
+expect_status 0 "$FLYER" evolve --resume run --threads 1
+digest run
+cmp -s ref.stats run.stats || { diff ref.stats run.stats | head; fail "resumed stats differ"; }
+cmp -s ref.state run.state || fail "the resumed population or hall of fame differ"
+ls run/best | grep -c json | grep -qx 9 || fail "best/ should hold 9 genomes"
 
 # A run kept as its config.json and checkpoint.json alone (as docs/results/ keeps the long
 # runs) resumes: best/ and the rest are made again from the checkpoint.
