@@ -7,8 +7,11 @@ writes one CSV row per genome and frequency: the verdict, how the flight ended, 
 and the mean of each term of eq. (13). With --torque-mgb X the species' largest motor torque
 (motor_max_torque_mgb, ours) is X instead, through a copy of the species file.
 
-  tools/frequency_sweep.py GENOME... [--points 8] [--torque-mgb X] [--seconds 45]
-                           [--flyer build/apps/flyer/flyer] --csv OUT.csv
+  tools/frequency_sweep.py GENOME... [--points 8 | --frequencies F,F,...] [--torque-mgb X]
+                           [--seconds 45] [--flyer build/apps/flyer/flyer] --csv OUT.csv
+
+--frequencies flies those (Hz, inside the species' range) instead of --points spread over it,
+for a closer look at part of the range; the own frequency is always flown too.
 """
 import argparse
 import csv
@@ -35,6 +38,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("genomes", nargs="+")
     ap.add_argument("--points", type=int, default=8, help="frequencies across the range")
+    ap.add_argument("--frequencies", help="F,F,...: these frequencies (Hz) instead of --points")
     ap.add_argument("--torque-mgb", type=float, help="motor_max_torque_mgb for the flights")
     ap.add_argument("--seconds", type=float, default=45.0)
     ap.add_argument("--threads", type=int, default=2)
@@ -43,6 +47,13 @@ def main():
     a = ap.parse_args()
     if a.points < 2:
         ap.error("--points: expected 2 or more")  # exit 2, as flyer's bad input
+    chosen = None
+    if a.frequencies is not None:
+        try:
+            chosen = [float(f) for f in a.frequencies.split(",")]
+        except ValueError:
+            ap.error(f"--frequencies: \"{a.frequencies}\" is not a list of numbers (Hz), "
+                     "for example 4.5,5,5.5")
 
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
@@ -60,8 +71,16 @@ def main():
                 genome["species"] = species_path
             lo, hi = species["frequency_hz"]
             own = round(1.0 / genome["cycle_period"], 6)
-            freqs = sorted({round(lo + (hi - lo) * k / (a.points - 1), 6) for k in range(a.points)}
-                           | {own})
+            if chosen is None:
+                spread = {round(lo + (hi - lo) * k / (a.points - 1), 6) for k in range(a.points)}
+            else:
+                outside = [f for f in chosen if not lo <= f <= hi]
+                if outside:
+                    print(f"frequency_sweep.py: {path}: --frequencies: {outside[0]:g} Hz is "
+                          f"outside the species' range, {lo:g}-{hi:g} Hz", file=sys.stderr)
+                    sys.exit(2)
+                spread = {round(f, 6) for f in chosen}
+            freqs = sorted(spread | {own})
             files = []
             for k, f in enumerate(freqs):
                 # The creature's own frequency flies its own period, bit for bit.

@@ -24,6 +24,22 @@ assert float(a[0]["torque_term"]) > float(a[1]["torque_term"]) > float(a[2]["tor
 # A tenth of the torque limit binds: the same creature flies otherwise.
 assert a[1]["altitude_end_m"] != b[1]["altitude_end_m"], (a[1], b[1])
 PY
+# --frequencies: those, with the own one, in order; one outside the range or not a number is
+# refused without a CSV.
+expect_status 0 /usr/bin/python3 "$SWEEP" "$M1" --frequencies 3,2 --seconds 2 --flyer "$FLYER" \
+  --csv d.csv
+$PY - "$M1" <<'PY' || fail "frequency sweep --frequencies: $(cat d.csv)"
+import csv, json, sys
+own = 1 / json.load(open(sys.argv[1]))["cycle_period"]
+d = list(csv.DictReader(open("d.csv")))
+assert [float(r["frequency_hz"]) for r in d] == [2.0, round(own, 6), 3.0], d
+assert [r["own"] for r in d] == ["False", "True", "False"], d
+PY
+expect_status 2 /usr/bin/python3 "$SWEEP" "$M1" --frequencies 2,9 --flyer "$FLYER" --csv e.csv
+grep -q "9 Hz is outside the species' range, 1-8 Hz" err.txt || fail "range not named: $(cat err.txt)"
+expect_status 2 /usr/bin/python3 "$SWEEP" "$M1" --frequencies 2,fast --flyer "$FLYER" --csv e.csv
+grep -q "not a list of numbers" err.txt || fail "bad list not named: $(cat err.txt)"
+[ -e e.csv ] && fail "a refused sweep wrote its CSV"
 # The own-frequency row is the creature's own flight, to the bit.
 expect_status 0 "$FLYER" converge "$M1" --seconds 2 --json
 $PY - <<'PY' || fail "own row against flyer converge: $(cat out.txt)"
