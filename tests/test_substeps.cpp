@@ -255,6 +255,10 @@ TEST(Qualification, NamesEachBrokenConditionOfTheShippingRule) {
   unconverged.cruise.differences =
       convergence_differences(unconverged.cruise.flights[0], unconverged.cruise.flights[1]);
   EXPECT_EQ(only(unconverged).rfind("120 s flight not converged (end altitude", 0), 0u);
+  // A screened verdict flew no second flight: it says nothing of convergence.
+  Qualification screened = unconverged;
+  screened.screened = true;
+  EXPECT_TRUE(qualification_failures(screened, medium, rule).empty());
   // The evaluation differs at twice the sub-steps.
   Qualification evaluation = q;
   evaluation.evaluation.flights[1] = synthetic(EndReason::kCrashed, 30, 13.0, 10.0, 0.0, 1.0);
@@ -336,6 +340,46 @@ TEST(Qualification, EvaluationTakenFromTheCruisesBeginningIsTheShorterFlight) {
                        fly_for_convergence(m1, medium, 2.5, first.substeps << k));
   }
   EXPECT_EQ(q.cruise.flights[0].flight.steps, 400);
+}
+
+// The screen of flyer best --qualified: what the flight at the sub-steps fails skips the flight
+// at twice them, and the verdicts are those of the whole test.
+TEST(Qualification, AScreenSkipsTwiceTheSubStepsForWhatTheFirstFlightFails) {
+  const Species medium = load_species("medium");
+  const Species heavy = load_species("heavy");
+  const Genome m1 = read_genome_file(test::creature_path("medium", "M1"));
+  // The first runs' H1 crashes at about 3.5 s under converged physics.
+  const Genome h1 = read_genome_file(test::data_path("genomes/coarse_step_H1.json"));
+  QualificationRule rule;
+  rule.seconds = 2.5;
+  rule.cruise_seconds = 5.0;
+  const std::vector<Qualification> whole = qualify({m1, h1}, {medium, heavy}, rule, 0, 2);
+  const std::vector<Qualification> screened =
+      qualify({m1, h1}, {medium, heavy}, rule, 0, 2, {}, true);
+  ASSERT_EQ(screened.size(), 2u);
+  // M1 passes the screen: its verdict is the whole test's, flight for flight.
+  EXPECT_TRUE(whole[0].qualifies());
+  EXPECT_FALSE(screened[0].screened);
+  EXPECT_EQ(screened[0].failures, whole[0].failures);
+  ASSERT_EQ(screened[0].cruise.flights.size(), 2u);
+  for (int k = 0; k < 2; ++k) {
+    expect_same_flight(screened[0].cruise.flights[k], whole[0].cruise.flights[k]);
+    expect_same_flight(screened[0].evaluation.flights[k], whole[0].evaluation.flights[k]);
+  }
+  // H1 is screened out by its crash, flown once: the same flight, the same crash.
+  EXPECT_TRUE(screened[1].screened);
+  ASSERT_EQ(screened[1].cruise.flights.size(), 1u);
+  ASSERT_EQ(screened[1].evaluation.flights.size(), 1u);
+  expect_same_flight(screened[1].cruise.flights[0], whole[1].cruise.flights[0]);
+  EXPECT_FALSE(whole[1].qualifies());
+  EXPECT_FALSE(screened[1].qualifies());
+  std::vector<std::string> flown_once;  // the whole test's failures, less convergence
+  for (const std::string& f : whole[1].failures) {
+    if (f.find("not converged") == std::string::npos) flown_once.push_back(f);
+  }
+  EXPECT_EQ(screened[1].failures, flown_once);
+  EXPECT_EQ(screened[1].failures.front().rfind("5 s flight ends crashed at", 0), 0u)
+      << screened[1].failures.front();
 }
 
 }  // namespace

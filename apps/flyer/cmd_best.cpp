@@ -22,7 +22,8 @@ OptionTable best_options() {
       "designs differing by under 2% in mass, span, wing area and frequency count once). "
       "--qualified keeps only those that meet the shipping rule of flyer qualify (flown as the "
       "run evaluated them), looking at up to --candidates of them in order of fitness and "
-      "saying why each one it skips fails. --designs skeleton counts another segment count or "
+      "saying why each one it skips fails (one that fails at the run's sub-steps is not flown "
+      "at twice them). --designs skeleton counts another segment count or "
       "joint type as another design instead; --also adds the creatures of an earlier "
       "checkpoint of the run. --out writes them as genome files P1.json ... PN.json.");
   table.add({text_opt("runs", nullptr, "The run directory (or give it as RUN_DIR)"),

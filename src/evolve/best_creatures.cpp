@@ -220,8 +220,10 @@ std::vector<QualifiedCandidate> best_qualified(const EvolutionState& state, int 
       if (chosen.empty()) break;
       std::vector<Genome> genomes;
       for (std::size_t k : chosen) genomes.push_back(pool[k].genome);
-      const std::vector<Qualification> verdicts = qualify(
-          genomes, std::vector<Species>(genomes.size(), species), rule, how.substeps, threads, how);
+      // Screened: most candidates crash in the long flight, at either step.
+      const std::vector<Qualification> verdicts =
+          qualify(genomes, std::vector<Species>(genomes.size(), species), rule, how.substeps,
+                  threads, how, true);
       for (std::size_t k = 0; k < verdicts.size(); ++k) {
         out.push_back({pool[chosen[k]], verdicts[k]});
         flown[chosen[k]] = true;

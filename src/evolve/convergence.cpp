@@ -104,7 +104,7 @@ std::vector<ConvergenceCheck> check_convergence(const std::vector<Genome>& genom
                                                 int substeps, int threads, const EvalOptions& how,
                                                 int flights, double prefix_seconds,
                                                 std::vector<ConvergenceCheck>* prefix) {
-  const int levels = std::clamp(flights, 2, 3);
+  const int levels = std::clamp(flights, 1, 3);
   std::vector<ConvergenceCheck> out(genomes.size());
   if (prefix != nullptr) prefix->assign(genomes.size(), {});
   std::vector<int> base(genomes.size());
@@ -141,6 +141,7 @@ std::vector<ConvergenceCheck> check_convergence(const std::vector<Genome>& genom
     if (e) std::rethrow_exception(e);
   }
   auto compare = [&](ConvergenceCheck& c) {
+    if (levels == 1) return;
     c.differences = convergence_differences(c.flights[0], c.flights[1]);
     if (levels == 3) c.fine_differences = convergence_differences(c.flights[1], c.flights[2]);
   };

@@ -20,7 +20,7 @@ std::vector<std::string> qualification_failures(const Qualification& q, const Sp
   if (!q.viable) return {"not viable"};
   std::vector<std::string> out;
   char text[200];
-  if (!q.evaluation.converged()) {
+  if (!q.screened && !q.evaluation.converged()) {
     std::snprintf(text, sizeof text, "%g s flight not converged (", rule.seconds);
     out.push_back(text + joined(q.evaluation.differences) + ")");
   }
@@ -31,7 +31,7 @@ std::vector<std::string> qualification_failures(const Qualification& q, const Sp
                   end_reason_name(cruise.end_reason), cruise.flight_time_s);
     out.push_back(text);
   }
-  if (!q.cruise.converged()) {
+  if (!q.screened && !q.cruise.converged()) {
     std::snprintf(text, sizeof text, "%g s flight not converged (", rule.cruise_seconds);
     out.push_back(text + joined(q.cruise.differences) + ")");
   }
@@ -56,35 +56,73 @@ std::vector<std::string> qualification_failures(const Qualification& q, const Sp
   return out;
 }
 
+namespace {
+
+// The evaluation and cruise tests of `genomes` with `flights` flights each (1: the sub-steps
+// alone). The evaluation is the cruise's beginning (the same bits), unless it is the longer one.
+void fly_tests(const std::vector<Genome>& genomes, const std::vector<Species>& species,
+               const QualificationRule& rule, int substeps, int threads, const EvalOptions& how,
+               int flights, std::vector<ConvergenceCheck>& evaluation,
+               std::vector<ConvergenceCheck>& cruise) {
+  if (rule.seconds <= rule.cruise_seconds) {
+    cruise = check_convergence(genomes, species, rule.cruise_seconds, substeps, threads, how,
+                               flights, rule.seconds, &evaluation);
+  } else {
+    evaluation = check_convergence(genomes, species, rule.seconds, substeps, threads, how, flights);
+    cruise =
+        check_convergence(genomes, species, rule.cruise_seconds, substeps, threads, how, flights);
+  }
+}
+
+Qualification verdict(const Genome& genome, const Species& species, const QualificationRule& rule,
+                      const ConvergenceCheck& evaluation, const ConvergenceCheck& cruise,
+                      bool screened) {
+  const CreatureModel model = develop(genome, species);
+  const Morphometrics& m = model.morphometrics;
+  Qualification q;
+  q.viable = model.viable;
+  q.evaluation = evaluation;
+  q.cruise = cruise;
+  q.wing_loading_g_cm2 = m.wing_loading_g_cm2();
+  q.aspect_ratio = m.aspect_ratio;
+  q.morph_error = morphological_error(m, species);
+  q.speed_ratio = m.v_mp_m_s > 0 ? q.cruise.flights[0].flight.mean_speed_m_s / m.v_mp_m_s : 0.0;
+  q.max_tilt_deg = q.cruise.flights[0].max_tilt_deg;
+  q.screened = screened;
+  q.failures = qualification_failures(q, species, rule);
+  return q;
+}
+
+}  // namespace
+
 std::vector<Qualification> qualify(const std::vector<Genome>& genomes,
                                    const std::vector<Species>& species,
                                    const QualificationRule& rule, int substeps, int threads,
-                                   const EvalOptions& how) {
-  // The verdict needs n and 2n only (SPEC section 7); 4n would more than double the cost. The
-  // evaluation is the cruise's beginning (the same bits), unless it is the longer one.
+                                   const EvalOptions& how, bool screen) {
+  std::vector<Qualification> out(genomes.size());
+  std::vector<std::size_t> rest;  // those that fly at n and 2n
   std::vector<ConvergenceCheck> evaluation;
   std::vector<ConvergenceCheck> cruise;
-  if (rule.seconds <= rule.cruise_seconds) {
-    cruise = check_convergence(genomes, species, rule.cruise_seconds, substeps, threads, how, 2,
-                               rule.seconds, &evaluation);
+  if (screen) {
+    fly_tests(genomes, species, rule, substeps, threads, how, 1, evaluation, cruise);
+    for (std::size_t g = 0; g < genomes.size(); ++g) {
+      out[g] = verdict(genomes[g], species[g], rule, evaluation[g], cruise[g], true);
+      if (out[g].qualifies()) rest.push_back(g);
+    }
   } else {
-    evaluation = check_convergence(genomes, species, rule.seconds, substeps, threads, how, 2);
-    cruise = check_convergence(genomes, species, rule.cruise_seconds, substeps, threads, how, 2);
+    for (std::size_t g = 0; g < genomes.size(); ++g) rest.push_back(g);
   }
-  std::vector<Qualification> out(genomes.size());
-  for (std::size_t g = 0; g < genomes.size(); ++g) {
-    Qualification& q = out[g];
-    const CreatureModel model = develop(genomes[g], species[g]);
-    const Morphometrics& m = model.morphometrics;
-    q.viable = model.viable;
-    q.evaluation = evaluation[g];
-    q.cruise = cruise[g];
-    q.wing_loading_g_cm2 = m.wing_loading_g_cm2();
-    q.aspect_ratio = m.aspect_ratio;
-    q.morph_error = morphological_error(m, species[g]);
-    q.speed_ratio = m.v_mp_m_s > 0 ? q.cruise.flights[0].flight.mean_speed_m_s / m.v_mp_m_s : 0.0;
-    q.max_tilt_deg = q.cruise.flights[0].max_tilt_deg;
-    q.failures = qualification_failures(q, species[g], rule);
+  if (rest.empty()) return out;
+  // The verdict needs n and 2n only (SPEC section 7); 4n would more than double the cost.
+  std::vector<Genome> rest_genomes;
+  std::vector<Species> rest_species;
+  for (std::size_t g : rest) {
+    rest_genomes.push_back(genomes[g]);
+    rest_species.push_back(species[g]);
+  }
+  fly_tests(rest_genomes, rest_species, rule, substeps, threads, how, 2, evaluation, cruise);
+  for (std::size_t k = 0; k < rest.size(); ++k) {
+    out[rest[k]] = verdict(rest_genomes[k], rest_species[k], rule, evaluation[k], cruise[k], false);
   }
   return out;
 }

@@ -31,6 +31,10 @@ struct Qualification {
   double speed_ratio = 0.0;           ///< Mean speed of the cruise at its sub-steps / V_mp.
   double max_tilt_deg = 0.0;          ///< The cruise's largest tilt from upright (deg).
   std::vector<std::string> failures;  ///< One phrase per broken condition; empty: qualifies.
+  /// Failed by its flight at the sub-steps alone (qualify's `screen`): twice them were not
+  /// flown, so evaluation and cruise hold that one flight and the failures leave out
+  /// convergence, which was not tested.
+  bool screened = false;
   bool qualifies() const { return failures.empty(); }
 };
 
@@ -40,10 +44,14 @@ std::vector<std::string> qualification_failures(const Qualification& q, const Sp
                                                 const QualificationRule& rule);
 
 /// Checks every genome against `rule` (their flights spread over `threads` threads; the result
-/// does not depend on the count). `substeps` 0 is the automatic rule.
+/// does not depend on the count). `substeps` 0 is the automatic rule. With `screen`, the flights
+/// at the sub-steps come first and only the creatures they do not already fail (by a crash,
+/// the speed, a tumble or the wings) fly at both: who qualifies is the same, a creature
+/// screened out (marked `screened`) costs a third of its test and one that passes the screen a
+/// third more (its flight at the sub-steps twice): for a pool most of whose creatures crash.
 std::vector<Qualification> qualify(const std::vector<Genome>& genomes,
                                    const std::vector<Species>& species,
                                    const QualificationRule& rule, int substeps, int threads,
-                                   const EvalOptions& how = {});
+                                   const EvalOptions& how = {}, bool screen = false);
 
 }  // namespace flyer
