@@ -13,6 +13,41 @@ std::string joined(const std::vector<std::string>& parts) {
   return out;
 }
 
+// The evaluation and cruise tests of `genomes` with `flights` flights each (1: the sub-steps
+// alone). The evaluation is the cruise's beginning (the same bits), unless it is the longer one.
+void fly_tests(const std::vector<Genome>& genomes, const std::vector<Species>& species,
+               const QualificationRule& rule, int substeps, int threads, const EvalOptions& how,
+               int flights, std::vector<ConvergenceCheck>& evaluation,
+               std::vector<ConvergenceCheck>& cruise) {
+  if (rule.seconds <= rule.cruise_seconds) {
+    cruise = check_convergence(genomes, species, rule.cruise_seconds, substeps, threads, how,
+                               flights, rule.seconds, &evaluation);
+  } else {
+    evaluation = check_convergence(genomes, species, rule.seconds, substeps, threads, how, flights);
+    cruise =
+        check_convergence(genomes, species, rule.cruise_seconds, substeps, threads, how, flights);
+  }
+}
+
+Qualification verdict(const Genome& genome, const Species& species, const QualificationRule& rule,
+                      const ConvergenceCheck& evaluation, const ConvergenceCheck& cruise,
+                      bool screened) {
+  const CreatureModel model = develop(genome, species);
+  const Morphometrics& m = model.morphometrics;
+  Qualification q;
+  q.viable = model.viable;
+  q.evaluation = evaluation;
+  q.cruise = cruise;
+  q.wing_loading_g_cm2 = m.wing_loading_g_cm2();
+  q.aspect_ratio = m.aspect_ratio;
+  q.morph_error = morphological_error(m, species);
+  q.speed_ratio = m.v_mp_m_s > 0 ? q.cruise.flights[0].flight.mean_speed_m_s / m.v_mp_m_s : 0.0;
+  q.max_tilt_deg = q.cruise.flights[0].max_tilt_deg;
+  q.screened = screened;
+  q.failures = qualification_failures(q, species, rule);
+  return q;
+}
+
 }  // namespace
 
 std::vector<std::string> qualification_failures(const Qualification& q, const Species& species,
@@ -55,45 +90,6 @@ std::vector<std::string> qualification_failures(const Qualification& q, const Sp
   }
   return out;
 }
-
-namespace {
-
-// The evaluation and cruise tests of `genomes` with `flights` flights each (1: the sub-steps
-// alone). The evaluation is the cruise's beginning (the same bits), unless it is the longer one.
-void fly_tests(const std::vector<Genome>& genomes, const std::vector<Species>& species,
-               const QualificationRule& rule, int substeps, int threads, const EvalOptions& how,
-               int flights, std::vector<ConvergenceCheck>& evaluation,
-               std::vector<ConvergenceCheck>& cruise) {
-  if (rule.seconds <= rule.cruise_seconds) {
-    cruise = check_convergence(genomes, species, rule.cruise_seconds, substeps, threads, how,
-                               flights, rule.seconds, &evaluation);
-  } else {
-    evaluation = check_convergence(genomes, species, rule.seconds, substeps, threads, how, flights);
-    cruise =
-        check_convergence(genomes, species, rule.cruise_seconds, substeps, threads, how, flights);
-  }
-}
-
-Qualification verdict(const Genome& genome, const Species& species, const QualificationRule& rule,
-                      const ConvergenceCheck& evaluation, const ConvergenceCheck& cruise,
-                      bool screened) {
-  const CreatureModel model = develop(genome, species);
-  const Morphometrics& m = model.morphometrics;
-  Qualification q;
-  q.viable = model.viable;
-  q.evaluation = evaluation;
-  q.cruise = cruise;
-  q.wing_loading_g_cm2 = m.wing_loading_g_cm2();
-  q.aspect_ratio = m.aspect_ratio;
-  q.morph_error = morphological_error(m, species);
-  q.speed_ratio = m.v_mp_m_s > 0 ? q.cruise.flights[0].flight.mean_speed_m_s / m.v_mp_m_s : 0.0;
-  q.max_tilt_deg = q.cruise.flights[0].max_tilt_deg;
-  q.screened = screened;
-  q.failures = qualification_failures(q, species, rule);
-  return q;
-}
-
-}  // namespace
 
 std::vector<Qualification> qualify(const std::vector<Genome>& genomes,
                                    const std::vector<Species>& species,
