@@ -370,6 +370,7 @@ TEST(Qualification, AScreenSkipsTwiceTheSubStepsForWhatTheFirstFlightFails) {
   EXPECT_TRUE(screened[1].screened);
   ASSERT_EQ(screened[1].cruise.flights.size(), 1u);
   ASSERT_EQ(screened[1].evaluation.flights.size(), 1u);
+  EXPECT_FALSE(screened[1].cruise.converged()) << "one flight tested nothing";
   expect_same_flight(screened[1].cruise.flights[0], whole[1].cruise.flights[0]);
   EXPECT_FALSE(whole[1].qualifies());
   EXPECT_FALSE(screened[1].qualifies());

@@ -53,7 +53,8 @@ struct ConvergenceCheck {
   std::vector<ConvergenceFlight> flights;     ///< n, 2n, 4n (n and 2n when asked for two).
   std::vector<std::string> differences;       ///< n against 2n; empty: converged.
   std::vector<std::string> fine_differences;  ///< 2n against 4n.
-  bool converged() const { return differences.empty(); }
+  /// A check of one flight (a screen) tested nothing: it is not converged.
+  bool converged() const { return flights.size() >= 2 && differences.empty(); }
 };
 
 ConvergenceCheck check_convergence(const Genome& genome, const Species& species, double seconds,
@@ -62,8 +63,8 @@ ConvergenceCheck check_convergence(const Genome& genome, const Species& species,
 /// check_convergence for several genomes, their 3 flights each spread over `threads` threads
 /// (the results do not depend on the count). `flights` 2 flies n and 2n only (the verdict;
 /// fine_differences stays empty), for a little under half the cost; 1 flies n alone, no test
-/// at all (differences stay empty too: not a verdict), for a screen. `prefix`, when not null,
-/// receives the test over the flights' first `prefix_seconds` too (see fly_for_convergence).
+/// at all (differences stay empty, and converged() is false), for a screen. `prefix`, when not
+/// null, receives the test over the flights' first `prefix_seconds` too (see fly_for_convergence).
 std::vector<ConvergenceCheck> check_convergence(const std::vector<Genome>& genomes,
                                                 const std::vector<Species>& species, double seconds,
                                                 int substeps, int threads,
