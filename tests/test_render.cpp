@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "image_compare.h"
 #include "recording/recording.h"
+#include "render/filmstrip.h"
 #include "render/gl/gl_context.h"
 #include "render/render_job.h"
 #include "render/video/png_writer.h"
@@ -140,6 +141,29 @@ TEST(Render, SameRecordingGivesIdenticalPngBytes) {
   const FlightRecording r = golden_flight();
   const RenderOptions o = small_options(CameraMode::kChase);
   EXPECT_EQ(encode_png(render_still(r, o, 0.3)), encode_png(render_still(r, o, 0.3)));
+}
+
+// A strip's panels a whole number of beats apart show one pose eight times: 1.5 s split
+// evenly (42 steps of 5 ms) is 2.995 beats of the small qualifier 19167 (14.26 Hz), and half
+// a beat of it (7 steps) is exactly half, two poses. The strips of Figs. 24-26 and of the batch
+// render sample at eight phases instead, near the interval they asked for.
+TEST(Filmstrip, WingbeatSamplingShowsEightPhasesWhereAnEvenSplitShowsOnePose) {
+  const double period = 0.07011408801451852, dt = 0.005;
+  EXPECT_LT(wingbeat_phase_spread(period, dt, 42, 8), 0.01);
+  const int every = wingbeat_every(period, dt, 42 * dt, 8);
+  EXPECT_GE(wingbeat_phase_spread(period, dt, every, 8), 0.08);  // 1/8 at best
+  EXPECT_NEAR(every, 42, 5);
+  EXPECT_LT(wingbeat_phase_spread(period, dt, 7, 8), 0.01);
+  const int half = wingbeat_every(period, dt, 0.5 * period, 8);
+  EXPECT_GE(wingbeat_phase_spread(period, dt, half, 8), 0.07);
+  EXPECT_NEAR(half, 7, 3);
+  // The heavy H1 (1.597 Hz at 20 ms steps): an even split of 1.5 s (10 steps) is 0.32 of a
+  // beat, its panels in near pairs (0.04 beat apart); sampled at 7 steps they spread.
+  const double heavy = 1 / 1.597;
+  EXPECT_LT(wingbeat_phase_spread(heavy, 0.02, 10, 8), 0.05);
+  EXPECT_GE(wingbeat_phase_spread(heavy, 0.02, wingbeat_every(heavy, 0.02, 0.2, 8), 8), 0.1);
+  // No wingbeat (a glider): the interval asked for.
+  EXPECT_EQ(wingbeat_every(0.0, dt, 42 * dt, 8), 42);
 }
 
 TEST(Render, StillOutsideTheRecordingIsRefused) {

@@ -120,7 +120,8 @@ void render_item(const Item& it, const BatchRequest& req, const std::string& gen
   FilmstripOptions fo;
   fo.camera = CameraMode::kSide;
   fo.count = 8;
-  fo.every = std::max(1, static_cast<int>(std::lround(0.5 * rec.cycle_period_s / rec.time_step_s)));
+  // Near half a beat apart, at eight phases of it (exactly half shows only two).
+  fo.every = wingbeat_every(rec.cycle_period_s, rec.time_step_s, 0.5 * rec.cycle_period_s, 8);
   fo.start = std::min(rec.frame_count() - 1 - 7 * fo.every,
                       static_cast<int>(std::lround(2.0 / rec.time_step_s)));
   if (fo.start < 0) {

@@ -70,7 +70,8 @@ void write_csv(const std::filesystem::path& p, const std::string& text) {
 }
 
 // A film strip of whatever the flight offers: eight images over the first seconds of steady
-// flight, or over what there is of a short one.
+// flight, or over what there is of a short one, at eight phases of the wingbeat (an even
+// split of 1.5 s is three whole beats of a 14.3 Hz creature: eight times one pose).
 void write_sequence_strip(const std::filesystem::path& path, const FlightRecording& r,
                           CameraMode camera) {
   FilmstripOptions o;
@@ -82,8 +83,10 @@ void write_sequence_strip(const std::filesystem::path& path, const FlightRecordi
   const int span = std::min(frames - 1 - start, static_cast<int>(std::lround(1.5 / r.time_step_s)));
   o.start = span >= 7 ? start : 0;
   const int usable = span >= 7 ? span : frames - 1;
-  o.every = std::max(1, usable / (o.count - 1));
-  o.count = std::min(o.count, usable / o.every + 1);
+  const int even = std::max(1, usable / (o.count - 1));
+  o.every = wingbeat_every(r.cycle_period_s, r.time_step_s, even * r.time_step_s, o.count);
+  if (o.start + (o.count - 1) * o.every > frames - 1) o.every = even;  // a short flight
+  o.count = std::min(o.count, (frames - 1 - o.start) / o.every + 1);
   write_png(path, render_filmstrip(r, o), filmstrip_provenance(r, o));
 }
 

@@ -1,5 +1,6 @@
 #include "render/filmstrip.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -22,6 +23,42 @@ void blit(Image& dst, const Image& src, int x0, int y0) {
 }
 
 }  // namespace
+
+double wingbeat_phase_spread(double cycle_period_s, double time_step_s, int every, int count) {
+  if (!(cycle_period_s > 0) || count < 2) return 0.0;
+  std::vector<double> phase;
+  for (int j = 0; j < count; ++j) {
+    const double beats = j * every * time_step_s / cycle_period_s;
+    phase.push_back(beats - std::floor(beats));
+  }
+  std::sort(phase.begin(), phase.end());
+  double gap = phase.front() + 1.0 - phase.back();  // around the cycle
+  for (std::size_t k = 1; k < phase.size(); ++k) gap = std::min(gap, phase[k] - phase[k - 1]);
+  return gap;
+}
+
+int wingbeat_every(double cycle_period_s, double time_step_s, double target_s, int count) {
+  const double target = target_s / time_step_s;  // in steps
+  const int plain = std::max(1, static_cast<int>(std::lround(target)));
+  if (!(cycle_period_s > 0) || count < 2) return plain;
+  const int lo = std::max(1, static_cast<int>(std::floor(0.5 * target)));
+  const int hi = std::max(lo, static_cast<int>(std::ceil(1.5 * target)));
+  double best = 0.0;
+  for (int e = lo; e <= hi; ++e) {
+    best = std::max(best, wingbeat_phase_spread(cycle_period_s, time_step_s, e, count));
+  }
+  // Nearest the target among those within 80% of the best spread.
+  int pick = plain;
+  double off = INFINITY;
+  for (int e = lo; e <= hi; ++e) {
+    if (wingbeat_phase_spread(cycle_period_s, time_step_s, e, count) < 0.8 * best) continue;
+    if (std::abs(e - target) < off) {
+      off = std::abs(e - target);
+      pick = e;
+    }
+  }
+  return pick;
+}
 
 Image render_filmstrip(const FlightRecording& r, const FilmstripOptions& o,
                        std::string* gl_renderer) {

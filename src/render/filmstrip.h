@@ -30,6 +30,17 @@ struct FilmstripOptions {
   int threads = 0;
 };
 
+/// The recorded steps between panels, near `target_s` seconds, at which `count` panels of a
+/// wingbeat of `cycle_period_s` show `count` different phases of it, spread as evenly as the
+/// steps allow (at best 1/count of a beat apart). A fixed interval that is a whole number of
+/// beats shows one pose `count` times, and half a beat only two. Searched within half to one
+/// and a half times the target; `cycle_period_s` 0 (no wingbeat) gives the target.
+int wingbeat_every(double cycle_period_s, double time_step_s, double target_s, int count);
+
+/// The smallest gap between the wingbeat phases (in beats, 0 to 1/count) of `count` panels
+/// `every` steps apart: how well a strip shows the beat.
+double wingbeat_phase_spread(double cycle_period_s, double time_step_s, int every, int count);
+
 /// The strip; throws InputError if the panels run past the recording.
 Image render_filmstrip(const FlightRecording& r, const FilmstripOptions& o,
                        std::string* gl_renderer = nullptr);

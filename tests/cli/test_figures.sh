@@ -44,6 +44,30 @@ for n in names:
     # Non-blank: the bytes vary (a blank image compresses to a handful of distinct values).
     assert len(set(raw[::97])) > 20, (n, "looks blank")
 PY
+# The flight sequences show the wingbeat at eight phases, not one pose eight times: with the
+# even split of 1.5 s they had before, the shipped S1's panels (20 Hz, 42 steps of 5 ms) were
+# five poses and H1's (1.6 Hz, 10 steps of 20 ms) near pairs. Their spacing is in each PNG's
+# provenance; the run is medium, so the heavy and small subjects are the shipped H1 and S1.
+$PY - figs "$ROOT/assets" <<'PY' || fail "the sequences do not show the wingbeat"
+import json, re, struct, sys
+folder, assets = sys.argv[1], sys.argv[2]
+def render_tag(path):
+    b = open(path, "rb").read()
+    at = 8
+    while at < len(b):
+        n, kind = struct.unpack(">I4s", b[at:at + 8])
+        if kind == b"tEXt" and b[at + 8:at + 8 + n].startswith(b"flyer_render\0"):
+            return b[at + 8:at + 8 + n].decode()
+        at += 12 + n
+for fig, species, genome in (("fig24_heavy_sequence", "heavy", "H1"),
+                             ("fig26_small_sequence", "small", "S1")):
+    every = int(re.search(r"every (\d+) steps", render_tag(f"{folder}/{fig}.png")).group(1))
+    period = json.load(open(f"{assets}/creatures/{species}/{genome}.json"))["cycle_period"]
+    dt = json.load(open(f"{assets}/species/{species}.json"))["time_step_s"]
+    phases = sorted((j * every * dt / period) % 1.0 for j in range(8))
+    gap = min([b - a for a, b in zip(phases, phases[1:])] + [phases[0] + 1 - phases[-1]])
+    assert gap >= 0.07, (fig, every, period, gap)
+PY
 [ -s figs/data/creatures.csv ] || fail "no data CSVs beside the figures"
 ls -a figs | grep -q '\.tmp\.' && fail "temporary files left in figs"
 
