@@ -293,6 +293,7 @@ FiguresResult make_figures(const FiguresRequest& req) {
     say(std::string(name) + " disturbance flown for Figs. 21-22");
     if (torque == 100.0) {
       roll_flight = res.disturbed;
+      roll_flight.name = medium.name;
       roll_start = res.metrics["impulse_step"].get<int>();
     }
   }
@@ -308,8 +309,9 @@ FiguresResult make_figures(const FiguresRequest& req) {
   for (const char* species : {"heavy", "medium", "small"}) {
     std::vector<FlightRecording> lineup;
     for (const auto& c : best) {
-      if (c.species.name == species)
-        lineup.push_back(neutral_recording(develop(c.genome, c.species)));
+      if (c.species.name != species) continue;
+      lineup.push_back(neutral_recording(develop(c.genome, c.species)));
+      lineup.back().name = c.name;  // a genome file without a name goes by its file's
     }
     if (lineup.empty()) continue;
     LineupOptions lo;
@@ -342,6 +344,7 @@ FiguresResult make_figures(const FiguresRequest& req) {
     o.seconds = 6.0;
     FlightRecording rec;
     simulate_flight(develop(c.genome, c.species), o, &rec);
+    rec.name = c.name;
     if (rec.frame_count() < 2) throw InputError(c.name + ": the creature cannot fly at all");
     write_sequence_strip(out / file, rec, CameraMode::kSide);
     say(std::string(file) + " drawn");

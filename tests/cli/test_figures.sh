@@ -73,11 +73,13 @@ ls -a figs | grep -q '\.tmp\.' && fail "temporary files left in figs"
 
 # A given genome stands in for its species in every figure (and is the disturbances' subject);
 # the run's medium creatures are picked by the shipping rule (here over 1 s and 2 s flights).
-# The given one is the first runs' H2. The first call drew the figures at the converged
+# The given one is the first runs' H2, without its name, so that it goes by its file's (as the
+# run's qualifier files do). The first call drew the figures at the converged
 # default; this one draws them at the bare species step (--substeps 1: the flights cost a
 # thirteenth, 33 -> 12 s here), which leaves the pick alone (qualify's rule, its own steps).
-cp "$GENOMES/first_runs_H2.json" given.json
-expect_status 0 "$FLYER" figures --runs run --out figs2 --creatures given.json --top 2 \
+$PY -c 'import json, sys; g = json.load(open(sys.argv[1])); del g["name"]; json.dump(g, open("H2.json", "w"))' \
+  "$GENOMES/first_runs_H2.json"
+expect_status 0 "$FLYER" figures --runs run --out figs2 --creatures H2.json --top 2 \
   --qualified --candidates 8 --seconds 1 --cruise-seconds 2 --threads 2 --substeps 1
 $PY - <<'PY' || fail "figures with --creatures and --qualified: $(cat figs2/data/creatures.csv)"
 import csv, json
@@ -87,6 +89,21 @@ assert names[-1] == ("H2", "heavy") and all(s == "medium" for n, s in names[:-1]
 assert 1 <= len(names) - 1 <= 2, names
 assert json.load(open("figs2/data/figures.json"))["subject"] == "H2"
 PY
+# The images name it too (the line-up's labels and the strips' tags), not "creature".
+for f in fig21_roll_sequence fig24_heavy_sequence; do
+  $PY - "figs2/$f.png" <<'PY' || fail "figs2/$f.png does not name H2"
+import struct, sys
+b = open(sys.argv[1], "rb").read()
+at, tags = 8, {}
+while at < len(b):
+    n, kind = struct.unpack(">I4s", b[at:at + 8])
+    if kind == b"tEXt":
+        key, _, value = b[at + 8:at + 8 + n].partition(b"\0")
+        tags[key] = value
+    at += 12 + n
+assert tags[b"flyer_creature"] == b"H2", tags
+PY
+done
 /usr/bin/env python3 -c "
 import struct; b = open('figs2/fig16_lineup.png', 'rb').read(); w, h = struct.unpack('>II', b[16:24])
 assert w == 1600 and 800 < h < 1200, (w, h)  # two rows of 400 and a gap" ||
