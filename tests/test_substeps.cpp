@@ -366,8 +366,24 @@ TEST(Qualification, AScreenSkipsTwiceTheSubStepsForWhatTheFirstFlightFails) {
     expect_same_flight(screened[0].cruise.flights[k], whole[0].cruise.flights[k]);
     expect_same_flight(screened[0].evaluation.flights[k], whole[0].evaluation.flights[k]);
   }
+  // Its flight at the sub-steps is the screen's, not flown again: two flights, as the whole test.
+  EXPECT_EQ(whole[0].flights_flown, 2);
+  EXPECT_EQ(screened[0].flights_flown, 2);
+  // The queue's order depends on the threads; the verdicts do not.
+  for (int threads : {1, 3}) {
+    const std::vector<Qualification> other =
+        qualify({m1, h1}, {medium, heavy}, rule, 0, threads, {}, true);
+    for (std::size_t g = 0; g < 2; ++g) {
+      EXPECT_EQ(other[g].failures, screened[g].failures) << threads << " threads";
+      ASSERT_EQ(other[g].cruise.flights.size(), screened[g].cruise.flights.size());
+      for (std::size_t k = 0; k < other[g].cruise.flights.size(); ++k) {
+        expect_same_flight(other[g].cruise.flights[k], screened[g].cruise.flights[k]);
+      }
+    }
+  }
   // H1 is screened out by its crash, flown once: the same flight, the same crash.
   EXPECT_TRUE(screened[1].screened);
+  EXPECT_EQ(screened[1].flights_flown, 1);
   ASSERT_EQ(screened[1].cruise.flights.size(), 1u);
   ASSERT_EQ(screened[1].evaluation.flights.size(), 1u);
   EXPECT_FALSE(screened[1].cruise.converged()) << "one flight tested nothing";

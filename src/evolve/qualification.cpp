@@ -1,8 +1,14 @@
 #include "evolve/qualification.h"
 
+#include <condition_variable>
 #include <cstdio>
+#include <deque>
+#include <exception>
+#include <mutex>
+#include <thread>
 
 #include "model/development.h"
+#include "model/substeps.h"
 
 namespace flyer {
 namespace {
@@ -13,8 +19,8 @@ std::string joined(const std::vector<std::string>& parts) {
   return out;
 }
 
-// The evaluation and cruise tests of `genomes` with `flights` flights each (1: the sub-steps
-// alone). The evaluation is the cruise's beginning (the same bits), unless it is the longer one.
+// The evaluation and cruise tests of `genomes` with `flights` flights each, unscreened. The
+// evaluation is the cruise's beginning (the same bits), unless it is the longer one.
 void fly_tests(const std::vector<Genome>& genomes, const std::vector<Species>& species,
                const QualificationRule& rule, int substeps, int threads, const EvalOptions& how,
                int flights, std::vector<ConvergenceCheck>& evaluation,
@@ -27,6 +33,22 @@ void fly_tests(const std::vector<Genome>& genomes, const std::vector<Species>& s
     cruise =
         check_convergence(genomes, species, rule.cruise_seconds, substeps, threads, how, flights);
   }
+}
+
+// One creature's flights at `substeps` (0: the automatic rule) << `level`: the cruise, and the
+// evaluation read off its beginning unless it is the longer. Returns the flights flown.
+int fly_level(const Genome& genome, const Species& species, const QualificationRule& rule,
+              int substeps, const EvalOptions& how, int level, ConvergenceFlight& evaluation,
+              ConvergenceFlight& cruise) {
+  const int n = substeps > 0 ? substeps : resolve_substeps(develop(genome, species), SimOptions{});
+  if (rule.seconds <= rule.cruise_seconds) {
+    cruise = fly_for_convergence(genome, species, rule.cruise_seconds, n << level, how,
+                                 rule.seconds, &evaluation);
+    return 1;
+  }
+  evaluation = fly_for_convergence(genome, species, rule.seconds, n << level, how);
+  cruise = fly_for_convergence(genome, species, rule.cruise_seconds, n << level, how);
+  return 2;
 }
 
 Qualification verdict(const Genome& genome, const Species& species, const QualificationRule& rule,
@@ -96,29 +118,86 @@ std::vector<Qualification> qualify(const std::vector<Genome>& genomes,
                                    const QualificationRule& rule, int substeps, int threads,
                                    const EvalOptions& how, bool screen) {
   std::vector<Qualification> out(genomes.size());
-  std::vector<std::size_t> rest;  // those that fly at n and 2n
-  std::vector<ConvergenceCheck> evaluation;
-  std::vector<ConvergenceCheck> cruise;
-  if (screen) {
-    fly_tests(genomes, species, rule, substeps, threads, how, 1, evaluation, cruise);
+  if (!screen) {
+    // The verdict needs n and 2n only (SPEC section 7); 4n would more than double the cost.
+    std::vector<ConvergenceCheck> evaluation, cruise;
+    fly_tests(genomes, species, rule, substeps, threads, how, 2, evaluation, cruise);
     for (std::size_t g = 0; g < genomes.size(); ++g) {
-      out[g] = verdict(genomes[g], species[g], rule, evaluation[g], cruise[g], true);
-      if (out[g].qualifies()) rest.push_back(g);
+      out[g] = verdict(genomes[g], species[g], rule, evaluation[g], cruise[g], false);
+      out[g].flights_flown = rule.seconds <= rule.cruise_seconds ? 2 : 4;
     }
-  } else {
-    for (std::size_t g = 0; g < genomes.size(); ++g) rest.push_back(g);
+    return out;
   }
-  if (rest.empty()) return out;
-  // The verdict needs n and 2n only (SPEC section 7); 4n would more than double the cost.
-  std::vector<Genome> rest_genomes;
-  std::vector<Species> rest_species;
-  for (std::size_t g : rest) {
-    rest_genomes.push_back(genomes[g]);
-    rest_species.push_back(species[g]);
+  // The screen: one queue of flights, each creature's at n; one that its flight at n does not
+  // fail goes to the queue's front at 2n (the longer flight, started before the screens left).
+  std::vector<ConvergenceCheck> evaluation(genomes.size()), cruise(genomes.size());
+  std::vector<int> flown(genomes.size(), 0);
+  std::deque<std::pair<std::size_t, int>> queue;
+  for (std::size_t g = 0; g < genomes.size(); ++g) {
+    evaluation[g].flights.resize(1);
+    cruise[g].flights.resize(1);
+    queue.push_back({g, 0});
   }
-  fly_tests(rest_genomes, rest_species, rule, substeps, threads, how, 2, evaluation, cruise);
-  for (std::size_t k = 0; k < rest.size(); ++k) {
-    out[rest[k]] = verdict(rest_genomes[k], rest_species[k], rule, evaluation[k], cruise[k], false);
+  std::mutex mutex;
+  std::condition_variable changed;
+  int busy = 0;
+  std::exception_ptr error;
+  auto work = [&] {
+    std::unique_lock lock(mutex);
+    for (;;) {
+      changed.wait(lock, [&] { return error || !queue.empty() || busy == 0; });
+      if (error || queue.empty()) return;  // failed, or nothing queued and nothing flying
+      const auto [g, level] = queue.front();
+      queue.pop_front();
+      ++busy;
+      lock.unlock();
+      ConvergenceFlight e, c;
+      int flights = 0;
+      std::exception_ptr failed;
+      bool passes = false;
+      try {
+        flights = fly_level(genomes[g], species[g], rule, substeps, how, level, e, c);
+        if (level == 0) {
+          ConvergenceCheck e1, c1;
+          e1.flights = {e};
+          c1.flights = {c};
+          passes = verdict(genomes[g], species[g], rule, e1, c1, true).qualifies();
+        }
+      } catch (...) {
+        failed = std::current_exception();
+      }
+      lock.lock();
+      --busy;
+      if (failed) {
+        if (!error) error = failed;
+      } else {
+        if (level == 1) {
+          evaluation[g].flights.push_back(e);
+          cruise[g].flights.push_back(c);
+        } else {
+          evaluation[g].flights[0] = e;
+          cruise[g].flights[0] = c;
+        }
+        flown[g] += flights;
+        if (passes) queue.push_front({g, 1});
+      }
+      changed.notify_all();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int i = 1; i < std::max(1, threads); ++i) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  for (std::size_t g = 0; g < genomes.size(); ++g) {
+    const bool whole = cruise[g].flights.size() == 2;
+    if (whole) {
+      cruise[g].differences = convergence_differences(cruise[g].flights[0], cruise[g].flights[1]);
+      evaluation[g].differences =
+          convergence_differences(evaluation[g].flights[0], evaluation[g].flights[1]);
+    }
+    out[g] = verdict(genomes[g], species[g], rule, evaluation[g], cruise[g], !whole);
+    out[g].flights_flown = flown[g];
   }
   return out;
 }

@@ -35,6 +35,10 @@ struct Qualification {
   /// flown, so evaluation and cruise hold that one flight and the failures leave out
   /// convergence, which was not tested.
   bool screened = false;
+  /// The flights this verdict cost: 2 for the whole test (at the sub-steps and twice them, the
+  /// evaluation read off the cruise's beginning), 1 for a creature screened out (twice as many
+  /// where the evaluation is the longer flight).
+  int flights_flown = 0;
   bool qualifies() const { return failures.empty(); }
 };
 
@@ -44,11 +48,13 @@ std::vector<std::string> qualification_failures(const Qualification& q, const Sp
                                                 const QualificationRule& rule);
 
 /// Checks every genome against `rule` (their flights spread over `threads` threads; the result
-/// does not depend on the count). `substeps` 0 is the automatic rule. With `screen`, the flights
-/// at the sub-steps come first and only the creatures they do not already fail (by a crash,
-/// the speed, a tumble or the wings) fly at both: who qualifies is the same, a creature
-/// screened out (marked `screened`) costs a third of its test and one that passes the screen a
-/// third more (its flight at the sub-steps twice): for a pool most of whose creatures crash.
+/// does not depend on the count). `substeps` 0 is the automatic rule. With `screen`, each
+/// creature flies at the sub-steps first, and at twice them only if that flight does not
+/// already fail it (by a crash, the speed, a tumble or the wings): who qualifies is the same,
+/// a creature screened out (marked `screened`) costs a third of its test and one that passes
+/// the screen the whole test (its flight at the sub-steps is the screen's). The flights at
+/// twice the sub-steps start as their screens pass, ahead of the screens still waiting, so no
+/// thread waits for a phase to end: for a pool most of whose creatures crash.
 std::vector<Qualification> qualify(const std::vector<Genome>& genomes,
                                    const std::vector<Species>& species,
                                    const QualificationRule& rule, int substeps, int threads,
