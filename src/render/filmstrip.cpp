@@ -25,7 +25,7 @@ void blit(Image& dst, const Image& src, int x0, int y0) {
 }  // namespace
 
 double wingbeat_phase_spread(double cycle_period_s, double time_step_s, int every, int count) {
-  if (!(cycle_period_s > 0) || count < 2) return 0.0;
+  if (!(cycle_period_s > 0) || !(time_step_s > 0) || count < 2) return 0.0;
   std::vector<double> phase;
   for (int j = 0; j < count; ++j) {
     const double beats = j * every * time_step_s / cycle_period_s;
@@ -38,6 +38,7 @@ double wingbeat_phase_spread(double cycle_period_s, double time_step_s, int ever
 }
 
 int wingbeat_every(double cycle_period_s, double time_step_s, double target_s, int count) {
+  if (!(time_step_s > 0) || !(target_s > 0)) return 1;
   const double target = target_s / time_step_s;  // in steps
   const int plain = std::max(1, static_cast<int>(std::lround(target)));
   if (!(cycle_period_s > 0) || count < 2) return plain;
