@@ -129,7 +129,7 @@ std::vector<Qualification> qualify(const std::vector<Genome>& genomes,
     return out;
   }
   // The screen: one queue of flights, each creature's at n; one that its flight at n does not
-  // fail goes to the queue's front at 2n (the longer flight, started before the screens left).
+  // fail goes to the queue's front at 2n (the longer flight, ahead of the screens still queued).
   std::vector<ConvergenceCheck> evaluation(genomes.size()), cruise(genomes.size());
   std::vector<int> flown(genomes.size(), 0);
   std::deque<std::pair<std::size_t, int>> queue;
