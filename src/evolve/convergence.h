@@ -63,7 +63,7 @@ ConvergenceCheck check_convergence(const Genome& genome, const Species& species,
 /// check_convergence for several genomes, their 3 flights each spread over `threads` threads
 /// (the results do not depend on the count). `flights` 2 flies n and 2n only (the verdict;
 /// fine_differences stays empty), for a little under half the cost; 1 flies n alone, no test
-/// at all (differences stay empty, and converged() is false), for a screen. `prefix`, when not
+/// at all (differences stay empty, and converged() is false). `prefix`, when not
 /// null, receives the test over the flights' first `prefix_seconds` too (see fly_for_convergence).
 std::vector<ConvergenceCheck> check_convergence(const std::vector<Genome>& genomes,
                                                 const std::vector<Species>& species, double seconds,

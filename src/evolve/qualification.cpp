@@ -1,5 +1,6 @@
 #include "evolve/qualification.h"
 
+#include <array>
 #include <condition_variable>
 #include <cstdio>
 #include <deque>
@@ -17,22 +18,6 @@ std::string joined(const std::vector<std::string>& parts) {
   std::string out;
   for (const std::string& p : parts) out += (out.empty() ? "" : "; ") + p;
   return out;
-}
-
-// The evaluation and cruise tests of `genomes` with `flights` flights each, unscreened. The
-// evaluation is the cruise's beginning (the same bits), unless it is the longer one.
-void fly_tests(const std::vector<Genome>& genomes, const std::vector<Species>& species,
-               const QualificationRule& rule, int substeps, int threads, const EvalOptions& how,
-               int flights, std::vector<ConvergenceCheck>& evaluation,
-               std::vector<ConvergenceCheck>& cruise) {
-  if (rule.seconds <= rule.cruise_seconds) {
-    cruise = check_convergence(genomes, species, rule.cruise_seconds, substeps, threads, how,
-                               flights, rule.seconds, &evaluation);
-  } else {
-    evaluation = check_convergence(genomes, species, rule.seconds, substeps, threads, how, flights);
-    cruise =
-        check_convergence(genomes, species, rule.cruise_seconds, substeps, threads, how, flights);
-  }
 }
 
 // One creature's flights at `substeps` (0: the automatic rule) << `level`: the cruise, and the
@@ -118,26 +103,16 @@ std::vector<Qualification> qualify(const std::vector<Genome>& genomes,
                                    const QualificationRule& rule, int substeps, int threads,
                                    const EvalOptions& how, bool screen) {
   std::vector<Qualification> out(genomes.size());
-  if (!screen) {
-    // The verdict needs n and 2n only (SPEC section 7); 4n would more than double the cost.
-    std::vector<ConvergenceCheck> evaluation, cruise;
-    fly_tests(genomes, species, rule, substeps, threads, how, 2, evaluation, cruise);
-    for (std::size_t g = 0; g < genomes.size(); ++g) {
-      out[g] = verdict(genomes[g], species[g], rule, evaluation[g], cruise[g], false);
-      out[g].flights_flown = rule.seconds <= rule.cruise_seconds ? 2 : 4;
-    }
-    return out;
-  }
-  // The screen: one queue of flights, each creature's at n; one that its flight at n does not
-  // fail goes to the queue's front at 2n (the longer flight, ahead of the screens still queued).
-  std::vector<ConvergenceCheck> evaluation(genomes.size()), cruise(genomes.size());
+  // One queue of flights: at n and 2n for every creature, the longer first (SPEC section 7
+  // needs only these two; 4n would more than double the cost). With the screen only n is
+  // queued first; a creature that its flight at n does not fail goes to the queue's front at
+  // 2n (the longer flight, ahead of the screens still queued), its flight at n reused.
+  std::vector<std::array<ConvergenceFlight, 2>> evaluation(genomes.size()), cruise(genomes.size());
+  std::vector<bool> fine(genomes.size(), false);  // flown at 2n
   std::vector<int> flown(genomes.size(), 0);
   std::deque<std::pair<std::size_t, int>> queue;
-  for (std::size_t g = 0; g < genomes.size(); ++g) {
-    evaluation[g].flights.resize(1);
-    cruise[g].flights.resize(1);
-    queue.push_back({g, 0});
-  }
+  for (std::size_t g = 0; g < genomes.size() && !screen; ++g) queue.push_back({g, 1});
+  for (std::size_t g = 0; g < genomes.size(); ++g) queue.push_back({g, 0});
   std::mutex mutex;
   std::condition_variable changed;
   int busy = 0;
@@ -157,7 +132,7 @@ std::vector<Qualification> qualify(const std::vector<Genome>& genomes,
       bool passes = false;
       try {
         flights = fly_level(genomes[g], species[g], rule, substeps, how, level, e, c);
-        if (level == 0) {
+        if (level == 0 && screen) {
           ConvergenceCheck e1, c1;
           e1.flights = {e};
           c1.flights = {c};
@@ -171,13 +146,9 @@ std::vector<Qualification> qualify(const std::vector<Genome>& genomes,
       if (failed) {
         if (!error) error = failed;
       } else {
-        if (level == 1) {
-          evaluation[g].flights.push_back(e);
-          cruise[g].flights.push_back(c);
-        } else {
-          evaluation[g].flights[0] = e;
-          cruise[g].flights[0] = c;
-        }
+        evaluation[g][level] = e;
+        cruise[g][level] = c;
+        if (level == 1) fine[g] = true;
         flown[g] += flights;
         if (passes) queue.push_front({g, 1});
       }
@@ -190,13 +161,14 @@ std::vector<Qualification> qualify(const std::vector<Genome>& genomes,
   for (std::thread& t : pool) t.join();
   if (error) std::rethrow_exception(error);
   for (std::size_t g = 0; g < genomes.size(); ++g) {
-    const bool whole = cruise[g].flights.size() == 2;
-    if (whole) {
-      cruise[g].differences = convergence_differences(cruise[g].flights[0], cruise[g].flights[1]);
-      evaluation[g].differences =
-          convergence_differences(evaluation[g].flights[0], evaluation[g].flights[1]);
+    ConvergenceCheck e, c;
+    e.flights.assign(evaluation[g].begin(), evaluation[g].begin() + (fine[g] ? 2 : 1));
+    c.flights.assign(cruise[g].begin(), cruise[g].begin() + (fine[g] ? 2 : 1));
+    if (fine[g]) {
+      e.differences = convergence_differences(e.flights[0], e.flights[1]);
+      c.differences = convergence_differences(c.flights[0], c.flights[1]);
     }
-    out[g] = verdict(genomes[g], species[g], rule, evaluation[g], cruise[g], !whole);
+    out[g] = verdict(genomes[g], species[g], rule, e, c, !fine[g]);
     out[g].flights_flown = flown[g];
   }
   return out;
