@@ -259,12 +259,18 @@ TEST(Qualification, NamesEachBrokenConditionOfTheShippingRule) {
   Qualification screened = unconverged;
   screened.screened = true;
   EXPECT_TRUE(qualification_failures(screened, medium, rule).empty());
+  // Nor does a rule that tests the evaluation's convergence alone.
+  QualificationRule evaluation_only;
+  evaluation_only.cruise_convergence = false;
+  EXPECT_TRUE(qualification_failures(unconverged, medium, evaluation_only).empty());
   // The evaluation differs at twice the sub-steps.
   Qualification evaluation = q;
   evaluation.evaluation.flights[1] = synthetic(EndReason::kCrashed, 30, 13.0, 10.0, 0.0, 1.0);
   evaluation.evaluation.differences =
       convergence_differences(evaluation.evaluation.flights[0], evaluation.evaluation.flights[1]);
   EXPECT_EQ(only(evaluation).rfind("45 s flight not converged (ends completed vs crashed", 0), 0u);
+  EXPECT_EQ(qualification_failures(evaluation, medium, evaluation_only),
+            qualification_failures(evaluation, medium, rule));
   // Too slow: 0.8 V_mp is the least.
   Qualification slow = q;
   slow.speed_ratio = 0.79;
@@ -342,20 +348,58 @@ TEST(Qualification, EvaluationTakenFromTheCruisesBeginningIsTheShorterFlight) {
   EXPECT_EQ(q.cruise.flights[0].flight.steps, 400);
 }
 
+// M1, which qualifies, and the first runs' H1, which crashes at about 3.5 s under converged
+// physics, against a rule of a 2.5 s evaluation and a 5 s cruise.
+struct QualifyCase {
+  std::vector<Genome> genomes;
+  std::vector<Species> species;
+  QualificationRule rule;
+};
+
+QualifyCase m1_and_h1() {
+  QualifyCase c;
+  c.genomes = {read_genome_file(test::creature_path("medium", "M1")),
+               read_genome_file(test::data_path("genomes/coarse_step_H1.json"))};
+  c.species = {load_species("medium"), load_species("heavy")};
+  c.rule.seconds = 2.5;
+  c.rule.cruise_seconds = 5.0;
+  return c;
+}
+
+// Without the cruise's convergence (the CI check of the shipped creatures), twice the sub-steps
+// fly the evaluation alone: the same flights as the whole test's, less the finer cruise.
+TEST(Qualification, WithoutTheCruisesConvergenceTwiceTheSubStepsFlyTheEvaluationAlone) {
+  QualifyCase c = m1_and_h1();
+  const std::vector<Qualification> whole = qualify(c.genomes, c.species, c.rule, 0, 2);
+  c.rule.cruise_convergence = false;
+  for (bool screen : {false, true}) {
+    const std::vector<Qualification> quick =
+        qualify(c.genomes, c.species, c.rule, 0, 2, {}, screen);
+    // M1 qualifies either way: its evaluation at n and 2n, its cruise at n only.
+    EXPECT_TRUE(quick[0].qualifies()) << screen;
+    EXPECT_EQ(quick[0].flights_flown, 2);
+    EXPECT_EQ(quick[0].cost_s, 5.0 + 2 * 2.5) << "the cruise not flown at twice the sub-steps";
+    EXPECT_EQ(whole[0].cost_s, 3 * 5.0);
+    ASSERT_EQ(quick[0].evaluation.flights.size(), 2u);
+    ASSERT_EQ(quick[0].cruise.flights.size(), 1u);
+    EXPECT_EQ(quick[0].evaluation.flights[1].flight.steps, 250);
+    for (int k = 0; k < 2; ++k) {
+      expect_same_flight(quick[0].evaluation.flights[k], whole[0].evaluation.flights[k]);
+    }
+    expect_same_flight(quick[0].cruise.flights[0], whole[0].cruise.flights[0]);
+    // H1's crash fails it either way; unscreened, its evaluation's convergence is tested.
+    EXPECT_FALSE(quick[1].qualifies());
+    EXPECT_EQ(quick[1].screened, screen);
+    EXPECT_EQ(quick[1].evaluation.flights.size(), screen ? 1u : 2u);
+  }
+}
+
 // The screen of flyer best --qualified: what the flight at the sub-steps fails skips the flight
 // at twice them, and the verdicts are those of the whole test.
 TEST(Qualification, AScreenSkipsTwiceTheSubStepsForWhatTheFirstFlightFails) {
-  const Species medium = load_species("medium");
-  const Species heavy = load_species("heavy");
-  const Genome m1 = read_genome_file(test::creature_path("medium", "M1"));
-  // The first runs' H1 crashes at about 3.5 s under converged physics.
-  const Genome h1 = read_genome_file(test::data_path("genomes/coarse_step_H1.json"));
-  QualificationRule rule;
-  rule.seconds = 2.5;
-  rule.cruise_seconds = 5.0;
-  const std::vector<Qualification> whole = qualify({m1, h1}, {medium, heavy}, rule, 0, 2);
-  const std::vector<Qualification> screened =
-      qualify({m1, h1}, {medium, heavy}, rule, 0, 2, {}, true);
+  const QualifyCase c = m1_and_h1();
+  const std::vector<Qualification> whole = qualify(c.genomes, c.species, c.rule, 0, 2);
+  const std::vector<Qualification> screened = qualify(c.genomes, c.species, c.rule, 0, 2, {}, true);
   ASSERT_EQ(screened.size(), 2u);
   // M1 passes the screen: its verdict is the whole test's, flight for flight.
   EXPECT_TRUE(whole[0].qualifies());
@@ -372,7 +416,7 @@ TEST(Qualification, AScreenSkipsTwiceTheSubStepsForWhatTheFirstFlightFails) {
   // The queue's order depends on the threads; the verdicts do not.
   for (int threads : {1, 3}) {
     const std::vector<Qualification> other =
-        qualify({m1, h1}, {medium, heavy}, rule, 0, threads, {}, true);
+        qualify(c.genomes, c.species, c.rule, 0, threads, {}, true);
     for (std::size_t g = 0; g < 2; ++g) {
       EXPECT_EQ(other[g].failures, screened[g].failures) << threads << " threads";
       ASSERT_EQ(other[g].cruise.flights.size(), screened[g].cruise.flights.size());

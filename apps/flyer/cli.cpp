@@ -129,7 +129,10 @@ std::vector<Opt> qualification_rule_options() {
       real_opt("min-speed-ratio", "0.8", 0.0, 10.0, "Least mean speed of the long flight, in V_mp"),
       real_opt("max-tilt", "90", 0.0, 180.0,
                "Largest tilt of the body from upright in the long flight (deg; past 90 "
-               "it is on its back or nose past the vertical: tumbling, not cruising)")};
+               "it is on its back or nose past the vertical: tumbling, not cruising)"),
+      flag_opt("converge-evaluation-only",
+               "Test convergence over the evaluation only: the long flight is flown at the "
+               "sub-steps alone, not at twice them too (42% less flying at 120 and 45 s)")};
 }
 
 QualificationRule qualification_rule_from(const Args& args) {
@@ -138,6 +141,7 @@ QualificationRule qualification_rule_from(const Args& args) {
   rule.cruise_seconds = args.real("cruise-seconds");
   rule.min_speed_ratio = args.real("min-speed-ratio");
   rule.max_tilt_deg = args.real("max-tilt");
+  rule.cruise_convergence = !args.flag("converge-evaluation-only");
   return rule;
 }
 

@@ -14,20 +14,26 @@ namespace {
 void print_flight(double seconds, const ConvergenceCheck& c) {
   const FlightSummary& f = c.flights[0].flight;
   std::printf("  %5.0f s: %-13s at %2d sub-steps, %-9s %6.1f s, %6.2f m/s, %6.2f -> %6.2f m\n",
-              seconds, c.converged() ? "converged" : "NOT converged", c.flights[0].substeps,
-              end_reason_name(f.end_reason), f.flight_time_s, f.mean_speed_m_s, f.altitude_start_m,
-              f.altitude_end_m);
+              seconds,
+              c.flights.size() < 2 ? "not tested"
+              : c.converged()      ? "converged"
+                                   : "NOT converged",
+              c.flights[0].substeps, end_reason_name(f.end_reason), f.flight_time_s,
+              f.mean_speed_m_s, f.altitude_start_m, f.altitude_end_m);
 }
 
 }  // namespace
 
 OptionTable qualify_options() {
   OptionTable table(
-      "qualify", "GENOME... [--seconds S] [--cruise-seconds C] [--min-speed-ratio R] [--json]",
+      "qualify",
+      "GENOME... [--seconds S] [--cruise-seconds C] [--min-speed-ratio R] "
+      "[--converge-evaluation-only] [--json]",
       "Whether each creature meets the rule for shipping it: flown at its sub-steps and at twice "
       "them (flyer converge's verdict, without its third flight), its --seconds evaluation "
       "converges; its "
-      "--cruise-seconds flight converges and completes without crashing, at a mean speed of at "
+      "--cruise-seconds flight converges (unless --converge-evaluation-only) and completes "
+      "without crashing, at a mean speed of at "
       "least --min-speed-ratio times V_mp, its body never tilted more than --max-tilt from "
       "upright; and its wing loading and aspect ratio are inside the "
       "species' ranges. Exit 0 when every creature qualifies, 3 when one does not.");
@@ -65,6 +71,7 @@ int run_qualify(int argc, char** argv) {
                      {"max_tilt_deg", q.max_tilt_deg},
                      {"seconds", rule.seconds},
                      {"cruise_seconds", rule.cruise_seconds},
+                     {"cruise_convergence_tested", rule.cruise_convergence},
                      {"evaluation", convergence_check_json(q.evaluation)},
                      {"cruise", convergence_check_json(q.cruise)}});
       continue;

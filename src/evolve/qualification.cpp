@@ -20,20 +20,31 @@ std::string joined(const std::vector<std::string>& parts) {
   return out;
 }
 
+struct Flown {
+  int flights = 0;
+  double cost_s = 0.0;
+};
+
 // One creature's flights at `substeps` (0: the automatic rule) << `level`: the cruise, and the
-// evaluation read off its beginning unless it is the longer. Returns the flights flown.
-int fly_level(const Genome& genome, const Species& species, const QualificationRule& rule,
-              int substeps, const EvalOptions& how, int level, ConvergenceFlight& evaluation,
-              ConvergenceFlight& cruise) {
+// evaluation read off its beginning unless it is the longer; at level 1 without the rule's
+// cruise_convergence, the evaluation alone. Returns the flights flown and their cost.
+Flown fly_level(const Genome& genome, const Species& species, const QualificationRule& rule,
+                int substeps, const EvalOptions& how, int level, ConvergenceFlight& evaluation,
+                ConvergenceFlight& cruise) {
   const int n = substeps > 0 ? substeps : resolve_substeps(develop(genome, species), SimOptions{});
+  const double cost = 1 << level;  // a second at 2n sub-steps costs two at n
+  if (level > 0 && !rule.cruise_convergence) {
+    evaluation = fly_for_convergence(genome, species, rule.seconds, n << level, how);
+    return {1, cost * rule.seconds};
+  }
   if (rule.seconds <= rule.cruise_seconds) {
     cruise = fly_for_convergence(genome, species, rule.cruise_seconds, n << level, how,
                                  rule.seconds, &evaluation);
-    return 1;
+    return {1, cost * rule.cruise_seconds};
   }
   evaluation = fly_for_convergence(genome, species, rule.seconds, n << level, how);
   cruise = fly_for_convergence(genome, species, rule.cruise_seconds, n << level, how);
-  return 2;
+  return {2, cost * (rule.seconds + rule.cruise_seconds)};
 }
 
 Qualification verdict(const Genome& genome, const Species& species, const QualificationRule& rule,
@@ -73,7 +84,7 @@ std::vector<std::string> qualification_failures(const Qualification& q, const Sp
                   end_reason_name(cruise.end_reason), cruise.flight_time_s);
     out.push_back(text);
   }
-  if (!q.screened && !q.cruise.converged()) {
+  if (!q.screened && rule.cruise_convergence && !q.cruise.converged()) {
     std::snprintf(text, sizeof text, "%g s flight not converged (", rule.cruise_seconds);
     out.push_back(text + joined(q.cruise.differences) + ")");
   }
@@ -103,13 +114,13 @@ std::vector<Qualification> qualify(const std::vector<Genome>& genomes,
                                    const QualificationRule& rule, int substeps, int threads,
                                    const EvalOptions& how, bool screen) {
   std::vector<Qualification> out(genomes.size());
-  // One queue of flights: at n and 2n for every creature, the longer first (SPEC section 7
-  // needs only these two; 4n would more than double the cost). With the screen only n is
+  // One queue of flights: at n and 2n for every creature, 2n first (SPEC section 7 needs
+  // only these two; 4n would more than double the cost). With the screen only n is
   // queued first; a creature that its flight at n does not fail goes to the queue's front at
-  // 2n (the longer flight, ahead of the screens still queued), its flight at n reused.
+  // 2n (ahead of the screens still queued), its flight at n reused.
   std::vector<std::array<ConvergenceFlight, 2>> evaluation(genomes.size()), cruise(genomes.size());
   std::vector<bool> fine(genomes.size(), false);  // flown at 2n
-  std::vector<int> flown(genomes.size(), 0);
+  std::vector<Flown> flown(genomes.size());
   std::deque<std::pair<std::size_t, int>> queue;
   for (std::size_t g = 0; g < genomes.size() && !screen; ++g) queue.push_back({g, 1});
   for (std::size_t g = 0; g < genomes.size(); ++g) queue.push_back({g, 0});
@@ -127,7 +138,7 @@ std::vector<Qualification> qualify(const std::vector<Genome>& genomes,
       ++busy;
       lock.unlock();
       ConvergenceFlight e, c;
-      int flights = 0;
+      Flown flights;
       std::exception_ptr failed;
       bool passes = false;
       try {
@@ -149,7 +160,8 @@ std::vector<Qualification> qualify(const std::vector<Genome>& genomes,
         evaluation[g][level] = e;
         cruise[g][level] = c;
         if (level == 1) fine[g] = true;
-        flown[g] += flights;
+        flown[g].flights += flights.flights;
+        flown[g].cost_s += flights.cost_s;
         if (passes) queue.push_front({g, 1});
       }
       changed.notify_all();
@@ -163,13 +175,13 @@ std::vector<Qualification> qualify(const std::vector<Genome>& genomes,
   for (std::size_t g = 0; g < genomes.size(); ++g) {
     ConvergenceCheck e, c;
     e.flights.assign(evaluation[g].begin(), evaluation[g].begin() + (fine[g] ? 2 : 1));
-    c.flights.assign(cruise[g].begin(), cruise[g].begin() + (fine[g] ? 2 : 1));
-    if (fine[g]) {
-      e.differences = convergence_differences(e.flights[0], e.flights[1]);
-      c.differences = convergence_differences(c.flights[0], c.flights[1]);
-    }
+    const bool fine_cruise = fine[g] && rule.cruise_convergence;
+    c.flights.assign(cruise[g].begin(), cruise[g].begin() + (fine_cruise ? 2 : 1));
+    if (fine[g]) e.differences = convergence_differences(e.flights[0], e.flights[1]);
+    if (fine_cruise) c.differences = convergence_differences(c.flights[0], c.flights[1]);
     out[g] = verdict(genomes[g], species[g], rule, e, c, !fine[g]);
-    out[g].flights_flown = flown[g];
+    out[g].flights_flown = flown[g].flights;
+    out[g].cost_s = flown[g].cost_s;
   }
   return out;
 }

@@ -18,6 +18,11 @@ struct QualificationRule {
   /// Ours: the long flight's central body never tilts further from upright (deg). A creature
   /// that tumbles can fly converged and fast and climb, but it does not cruise.
   double max_tilt_deg = 90.0;
+  /// Ours: the cruise flown at twice the sub-steps too, its convergence tested. False: only
+  /// the evaluation is flown at twice them and the cruise at the sub-steps alone (the
+  /// article-runs issue's conditions as written): 120 + 2 x 45 instead of 3 x 120 flight-seconds
+  /// at the sub-steps, 42% less, the cost that keeps the small creatures' check in CI.
+  bool cruise_convergence = true;
 };
 
 /// One creature against the rule.
@@ -36,9 +41,13 @@ struct Qualification {
   /// convergence, which was not tested.
   bool screened = false;
   /// The flights this verdict cost: 2 for the whole test (at the sub-steps and twice them, the
-  /// evaluation read off the cruise's beginning), 1 for a creature screened out (twice as many
-  /// where the evaluation is the longer flight).
+  /// evaluation read off the cruise's beginning; at twice them the evaluation alone without
+  /// the rule's cruise_convergence), 1 for a creature screened out (twice as many where the
+  /// evaluation is the longer flight).
   int flights_flown = 0;
+  /// What those flights cost, in seconds flown at the sub-steps (one at twice them counts two):
+  /// 3 x 120 for the whole test, 120 + 2 x 45 without the cruise's convergence.
+  double cost_s = 0.0;
   bool qualifies() const { return failures.empty(); }
 };
 
@@ -51,8 +60,9 @@ std::vector<std::string> qualification_failures(const Qualification& q, const Sp
 /// does not depend on the count). `substeps` 0 is the automatic rule. With `screen`, each
 /// creature flies at the sub-steps first, and at twice them only if that flight does not
 /// already fail it (by a crash, the speed, a tumble or the wings): who qualifies is the same,
-/// a creature screened out (marked `screened`) costs a third of its test and one that passes
-/// the screen the whole test (its flight at the sub-steps is the screen's). The flights at
+/// a creature screened out (marked `screened`) costs a third of its test (4/7 without the
+/// cruise's convergence) and one that passes the screen the whole test (its flight at the
+/// sub-steps is the screen's). The flights at
 /// twice the sub-steps start as their screens pass, ahead of the screens still waiting, so no
 /// thread waits for a phase to end: for a pool most of whose creatures crash.
 std::vector<Qualification> qualify(const std::vector<Genome>& genomes,

@@ -12,6 +12,16 @@ expect_status 0 "$FLYER" qualify "$M1" --seconds 5 --cruise-seconds 10 --threads
 ratio=$(json_get out.txt 'j[0]["speed_ratio"]')
 $PY -c "import sys; r=float(sys.argv[1]); sys.exit(0 if 0.8 <= r <= 1.2 else 1)" "$ratio" ||
   fail "speed ratio $ratio"
+# --converge-evaluation-only flies the long flight at n alone: the same verdict, one cruise
+# flight, its convergence shown as not tested.
+expect_status 0 "$FLYER" qualify "$M1" --seconds 5 --cruise-seconds 10 --converge-evaluation-only --json
+[ "$(json_get out.txt 'len(j[0]["cruise"]["flights"])')" = 1 ] || fail "expected 1 cruise flight"
+[ "$(json_get out.txt 'len(j[0]["evaluation"]["flights"])')" = 2 ] || fail "expected 2 evaluation flights"
+[ "$(json_get out.txt 'j[0]["cruise_convergence_tested"]')" = False ] || fail "$(cat out.txt)"
+[ "$(json_get out.txt 'j[0]["speed_ratio"]')" = "$ratio" ] || fail "another cruise: $(cat out.txt)"
+expect_status 0 "$FLYER" qualify "$M1" --seconds 5 --cruise-seconds 10 --converge-evaluation-only
+contains out.txt "M1 (medium): qualifies"
+contains out.txt "   10 s: not tested    at"
 # Asking for more speed than it flies fails that condition alone.
 expect_status 3 "$FLYER" qualify "$M1" --seconds 5 --cruise-seconds 10 --min-speed-ratio 1.5
 contains out.txt "10 s flight at"
