@@ -45,7 +45,7 @@ print(f"| first build (flights, convergence and disturbance flights, movies, sti
 print(f"| pages and charts again, movies already rendered | {float(pages):.1f} s |")
 print(f"| re-run with nothing changed | {float(again):.1f} s |")
 print(f"| size on disk | {int(size) / 1e6:.1f} MB ({int(media) / 1e6:.1f} MB of it media/) |")
-print(f"| viewer data, S1 (17 bodies), {float(s1s):.0f} s of flight (no gravity) | {int(s1b) / 1e6:.2f} MB |")
+print(f"| viewer data, the first runs' S1 (17 bodies; tests/data), {float(s1s):.0f} s of flight (no gravity) | {int(s1b) / 1e6:.2f} MB |")
 print(f"| viewer data, the first runs' M1 (11 bodies; tests/data), {float(m1s):.0f} s of flight | {int(m1b) / 1e6:.2f} MB |")
 print(f"| viewer frame rate, headless Chromium (SwiftShader), median of {len(fps)} pages | {statistics.median(fps):.0f} frames/s |")
 print("\nTarget: the viewer's data under 2 MB for 45 s of flight.")

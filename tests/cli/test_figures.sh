@@ -45,8 +45,9 @@ for n in names:
     assert len(set(raw[::97])) > 20, (n, "looks blank")
 PY
 # The flight sequences show the wingbeat at eight phases, not one pose eight times: with the
-# even split of 1.5 s they had before, the shipped S1's panels (20 Hz, 42 steps of 5 ms) were
-# five poses and H1's (1.6 Hz, 10 steps of 20 ms) near pairs. Their spacing is in each PNG's
+# even split of 1.5 s they had before, the first runs' S1's panels (20 Hz, 42 steps of 5 ms)
+# were five poses, the small qualifier 22029's (14.3 Hz) one pose, and H1's (1.6 Hz, 10 steps
+# of 20 ms) near pairs. Their spacing is in each PNG's
 # provenance; the run is medium, so the heavy and small subjects are the shipped H1 and S1.
 $PY - figs "$ROOT/assets" <<'PY' || fail "the sequences do not show the wingbeat"
 import json, re, struct, sys
