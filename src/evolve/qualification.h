@@ -62,9 +62,9 @@ std::vector<std::string> qualification_failures(const Qualification& q, const Sp
 /// already fail it (by a crash, the speed, a tumble or the wings): who qualifies is the same,
 /// a creature screened out (marked `screened`) costs a third of its test (4/7 without the
 /// cruise's convergence) and one that passes the screen the whole test (its flight at the
-/// sub-steps is the screen's). The flights at
-/// twice the sub-steps start as their screens pass, ahead of the screens still waiting, so no
-/// thread waits for a phase to end: for a pool most of whose creatures crash.
+/// sub-steps is the screen's). The flights at twice the sub-steps start as their screens pass,
+/// ahead of the screens still waiting, so no thread waits for a phase to end: for a pool most
+/// of whose creatures crash.
 std::vector<Qualification> qualify(const std::vector<Genome>& genomes,
                                    const std::vector<Species>& species,
                                    const QualificationRule& rule, int substeps, int threads,
