@@ -47,7 +47,7 @@ gtest_discover_tests(flyer_tests TEST_FILTER "${FLYER_SLOW_TESTS}" PROPERTIES LA
 # on 2 cores) are given as their COST, so that a clean clone, which has no CTest timing data
 # yet, starts them first instead of ending the run on them (about a minute's tail in CI).
 set(FLYER_LONG_CLI_TESTS test_figures:100 test_mpi:70 test_evolve_resume:35 test_info:21
-    test_report:40 test_movies:20 test_shipped_qualify:100 test_shipped_converge:20 test_render:15 test_simulate:12
+    test_report:40 test_movies:20 test_shipped_qualify:170 test_shipped_converge:20 test_render:15 test_simulate:12
     test_progress:12)
 # A sanitizer build runs slower (2026-12-17, on 2 cores: the CLI tests took 1,525 s of CPU under
 # ASan+UBSan and 701 under TSan against 414 in Release; test_evolve_resume 326 s against 67, and
