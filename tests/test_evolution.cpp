@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -257,6 +258,77 @@ TEST(BestCreatures, SkeletonDesignsDifferInSegmentsOrJointsNotSize) {
   EXPECT_EQ(flown[1].same_design_as, 1u);
   EXPECT_EQ(choose_qualified(flown, species, 2, DesignKey::kSize), 2);
   EXPECT_TRUE(flown[0].picked && flown[1].picked && !flown[2].picked);
+}
+
+// By skeleton the candidates fly in rounds (the fittest three of each skeleton, skeletons by
+// their fittest), so a skeleton whose fittest two fail is picked by its third: a fitter
+// qualifier of another skeleton that comes later still flies and takes the weaker's place,
+// and one below every pick never flies. The picks come fittest first.
+TEST(BestCreatures, SkeletonPicksAreTheFittestQualifierOfEachSkeleton) {
+  EvolutionState s;
+  s.config.species = load_species("medium");
+  const Genome a = test::sample_genome();
+  Genome b = a;
+  SegmentGene& last = b.segments.back();
+  last.joint = last.joint == JointType::kSweep ? JointType::kDihedral : JointType::kSweep;
+  if (last.has_dihedral() && last.dihedral.empty()) last.dihedral = {{0.5, 0.0}, {-0.5, 0.5}};
+  if (last.has_sweep() && last.sweep.empty()) last.sweep = {{0.5, 0.0}, {-0.5, 0.5}};
+  Genome c = a;
+  c.segments.pop_back();
+  Genome d = b;
+  d.segments.erase(d.segments.begin());
+  for (const Genome* g : {&b, &c, &d}) ASSERT_TRUE(develop(*g, s.config.species).viable);
+  // id: skeleton, beat (another size, so best_distinct keeps each), fitness, qualifies.
+  struct Row {
+    std::uint64_t id;
+    const Genome* skeleton;
+    double period_scale, fitness;
+    bool qualifies;
+  };
+  const Row rows[] = {{1, &a, 1.0, 1.00, false}, {2, &a, 1.1, 0.90, false},
+                      {3, &a, 1.2, 0.80, true},  {4, &b, 1.0, 0.95, true},
+                      {5, &c, 1.0, 0.85, true},  {6, &d, 1.0, 0.70, true}};
+  for (const Row& r : rows) {
+    Individual i;
+    i.id = r.id;
+    i.genome = *r.skeleton;
+    i.genome.cycle_period *= r.period_scale;
+    i.result.viable = true;
+    i.result.end_reason = EndReason::kCompleted;
+    i.result.fitness = r.fitness;
+    s.cells.push_back(i);
+  }
+  std::vector<std::uint64_t> judged;
+  const QualifyBatch judge = [&](const std::vector<Genome>& genomes) {
+    std::vector<Qualification> out(genomes.size());
+    for (std::size_t k = 0; k < genomes.size(); ++k) {
+      const auto at = std::find_if(s.cells.begin(), s.cells.end(),
+                                   [&](const Individual& i) { return i.genome == genomes[k]; });
+      judged.push_back(at->id);
+      if (!rows[at->id - 1].qualifies) out[k].failures.push_back("120 s flight ends crashed");
+    }
+    return out;
+  };
+  const std::vector<QualifiedCandidate> flown =
+      best_qualified(s, 2, 40, 1, DesignKey::kSkeleton, {}, judge);
+  // Rounds: a's three (1, 2 fail; 3 qualifies), then b's (4): two skeletons qualify; 5 is
+  // fitter than the weaker pick (3) and flies; 6 is below both picks.
+  EXPECT_EQ(judged, (std::vector<std::uint64_t>{1, 2, 3, 4, 5}));
+  // It returns what it flew less the displaced qualifier 3 (not needed), its picks marked.
+  std::vector<std::uint64_t> returned, picked;
+  for (const QualifiedCandidate& q : flown) {
+    returned.push_back(q.individual.id);
+    if (q.picked) picked.push_back(q.individual.id);
+  }
+  EXPECT_EQ(returned, (std::vector<std::uint64_t>{1, 2, 4, 5}));
+  EXPECT_EQ(picked, (std::vector<std::uint64_t>{4, 5}));
+  // The picks go by fitness, not by the order flown: 3 flown first changes nothing.
+  std::vector<QualifiedCandidate> by_hand(3);
+  for (std::size_t k = 0; k < 3; ++k) by_hand[k].individual = s.cells[2 + k];  // 3, 4, 5
+  EXPECT_EQ(choose_qualified(by_hand, s.config.species, 2, DesignKey::kSkeleton), 2);
+  for (const QualifiedCandidate& q : by_hand) {
+    EXPECT_EQ(q.picked, q.individual.id == 4 || q.individual.id == 5) << q.individual.id;
+  }
 }
 
 // flyer best --also: an earlier checkpoint's creatures are candidates too, counted once.

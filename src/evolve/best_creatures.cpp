@@ -4,7 +4,9 @@
 #include <array>
 #include <climits>
 #include <cmath>
+#include <limits>
 #include <optional>
+#include <stdexcept>
 
 #include "model/development.h"
 
@@ -122,10 +124,19 @@ int choose_qualified(std::vector<QualifiedCandidate>& flown, const Species& spec
     c.picked = false;
     c.same_design_as = 0;
   }
+  // Fitness order, ties in the order flown: by skeleton the creatures fly in rounds, so a
+  // skeleton's third may fly before a fitter creature of another skeleton.
+  std::vector<std::size_t> order(flown.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return flown[a].individual.result.fitness > flown[b].individual.result.fitness;
+  });
   // First one creature of each design, fittest first.
-  for (std::size_t k = 0; k < flown.size() && picked < n; ++k) {
+  for (std::size_t i = 0; i < order.size() && picked < n; ++i) {
+    const std::size_t k = order[i];
     if (!flown[k].qualification.qualifies() || !designs[k]) continue;
-    for (std::size_t j = 0; j < k && flown[k].same_design_as == 0; ++j) {
+    for (std::size_t h = 0; h < i && flown[k].same_design_as == 0; ++h) {
+      const std::size_t j = order[h];
       if (flown[j].picked && designs[j] && same_design_as(*designs[k], *designs[j], key)) {
         flown[k].same_design_as = flown[j].individual.id;
       }
@@ -137,8 +148,9 @@ int choose_qualified(std::vector<QualifiedCandidate>& flown, const Species& spec
   }
   const int distinct = picked;
   // Then, when the run holds fewer designs that qualify, the fittest of the others.
-  for (QualifiedCandidate& c : flown) {
+  for (std::size_t k : order) {
     if (picked >= n) break;
+    QualifiedCandidate& c = flown[k];
     if (c.qualification.qualifies() && !c.picked) {
       c.picked = true;
       ++picked;
@@ -153,6 +165,20 @@ std::vector<QualifiedCandidate> best_qualified(const EvolutionState& state, int 
                                                const std::vector<Individual>& extra) {
   const Species& species = state.config.species;
   const EvalOptions& how = state.config.eval;
+  // Screened: most candidates crash in the long flight, at either step.
+  const QualifyBatch judge = [&](const std::vector<Genome>& genomes) {
+    return qualify(genomes, std::vector<Species>(genomes.size(), species), rule, how.substeps,
+                   threads, how, true);
+  };
+  return best_qualified(state, n, candidates, static_cast<std::size_t>(std::max(1, threads)), key,
+                        extra, judge);
+}
+
+std::vector<QualifiedCandidate> best_qualified(const EvolutionState& state, int n, int candidates,
+                                               std::size_t batch, DesignKey key,
+                                               const std::vector<Individual>& extra,
+                                               const QualifyBatch& judge) {
+  const Species& species = state.config.species;
   std::vector<Individual> pool;
   if (key == DesignKey::kSize) {
     pool = best_distinct(state, candidates, kDistinctDifference, extra);
@@ -201,29 +227,40 @@ std::vector<QualifiedCandidate> best_qualified(const EvolutionState& state, int 
   };
   // A batch of one creature per thread keeps the threads busy (two flights each) without
   // flying many beyond the n-th design that qualifies.
-  const std::size_t batch = static_cast<std::size_t>(std::max(1, threads));
+  batch = std::max<std::size_t>(1, batch);
+  const auto cap = static_cast<std::size_t>(candidates);
   for (bool fill : {false, true}) {
     std::size_t next = 0;
-    auto picks = [&] {
-      choose_qualified(out, species, n, key);
-      return static_cast<int>(std::count_if(out.begin(), out.end(),
-                                            [](const QualifiedCandidate& c) { return c.picked; }));
-    };
-    while (next < pool.size() && out.size() < static_cast<std::size_t>(candidates) &&
-           (fill ? picks() : choose_qualified(out, species, n, key)) < n) {
+    while (next < pool.size() && out.size() < cap) {
+      const int designs = choose_qualified(out, species, n, key);
+      const auto picked = static_cast<int>(std::count_if(
+          out.begin(), out.end(), [](const QualifiedCandidate& c) { return c.picked; }));
+      // By size the pool is in fitness order, so n designs end the search. By skeleton it is
+      // in rounds: a later candidate of another skeleton, fitter than the weakest pick, would
+      // take its place, so it flies too (the picks are the fittest qualifier of each skeleton).
+      if ((fill ? picked : designs) >= n && (fill || key == DesignKey::kSize)) break;
+      double weakest = -std::numeric_limits<double>::infinity();
+      if (designs >= n) {
+        weakest = std::numeric_limits<double>::infinity();
+        for (const QualifiedCandidate& c : out) {
+          if (c.picked) weakest = std::min(weakest, c.individual.result.fitness);
+        }
+      }
       std::vector<std::size_t> chosen;
-      for (; next < pool.size() && chosen.size() < batch &&
-             out.size() + chosen.size() < static_cast<std::size_t>(candidates);
+      for (; next < pool.size() && chosen.size() < batch && out.size() + chosen.size() < cap;
            ++next) {
-        if (!flown[next] && (fill || !design_picked(pool[next]))) chosen.push_back(next);
+        if (!flown[next] && (fill || !design_picked(pool[next])) &&
+            pool[next].result.fitness > weakest) {
+          chosen.push_back(next);
+        }
       }
       if (chosen.empty()) break;
       std::vector<Genome> genomes;
       for (std::size_t k : chosen) genomes.push_back(pool[k].genome);
-      // Screened: most candidates crash in the long flight, at either step.
-      const std::vector<Qualification> verdicts =
-          qualify(genomes, std::vector<Species>(genomes.size(), species), rule, how.substeps,
-                  threads, how, true);
+      const std::vector<Qualification> verdicts = judge(genomes);
+      if (verdicts.size() != genomes.size()) {
+        throw std::logic_error("best_qualified: a verdict per creature expected");
+      }
       for (std::size_t k = 0; k < verdicts.size(); ++k) {
         out.push_back({pool[chosen[k]], verdicts[k]});
         flown[chosen[k]] = true;
@@ -275,6 +312,7 @@ std::vector<Individual> pick_creatures(
       skipped(c);
     }
   }
+  std::stable_sort(out.begin(), out.end(), fitter);  // flown in rounds by skeleton
   return out;
 }
 

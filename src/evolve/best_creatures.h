@@ -45,9 +45,9 @@ struct QualifiedCandidate {
   std::uint64_t same_design_as = 0;
 };
 
-/// Marks which of `flown` (in the order flown, verdicts filled) to pick: up to `n` that
-/// qualify, first one of each design under `key` (the first flown), then, when fewer designs
-/// than `n` qualify, the other qualifiers in order. Returns how many designs it picked.
+/// Marks which of `flown` (verdicts filled) to pick: up to `n` that qualify, first the
+/// fittest of each design under `key` (ties: the first flown), then, when fewer designs than
+/// `n` qualify, the other qualifiers, fittest first. Returns how many designs it picked.
 int choose_qualified(std::vector<QualifiedCandidate>& flown, const Species& species, int n,
                      DesignKey key = DesignKey::kSize);
 
@@ -61,12 +61,23 @@ inline constexpr int kTriesPerSkeleton = 3;
 /// `candidates`. kSize flies best_distinct's creatures in fitness order; kSkeleton first those
 /// whose run evaluation completed, in rounds of kTriesPerSkeleton per skeleton (skeletons in
 /// the order of their fittest creature), never one whose skeleton is already picked until the
-/// skeletons run out. Returns the candidates it flew, in
-/// order, each marked, less qualifiers of other designs flown beyond the n-th pick.
+/// skeletons run out, and once `n` skeletons qualify only those fitter than the weakest pick
+/// (which they would replace). Returns the candidates it flew, in the order flown, each
+/// marked, less qualifiers of other designs flown beyond the n-th pick.
 std::vector<QualifiedCandidate> best_qualified(const EvolutionState& state, int n, int candidates,
                                                const QualificationRule& rule, int threads,
                                                DesignKey key = DesignKey::kSize,
                                                const std::vector<Individual>& extra = {});
+
+/// The verdicts of the shipping rule on one batch of genomes, in order.
+using QualifyBatch = std::function<std::vector<Qualification>(const std::vector<Genome>&)>;
+
+/// best_qualified with the verdicts from `judge`, `batch` genomes at a time: its search apart
+/// from the flying (the tests judge by hand).
+std::vector<QualifiedCandidate> best_qualified(const EvolutionState& state, int n, int candidates,
+                                               std::size_t batch, DesignKey key,
+                                               const std::vector<Individual>& extra,
+                                               const QualifyBatch& judge);
 
 /// How a command picks a run's creatures (flyer best, table, figures).
 struct CreaturePick {
