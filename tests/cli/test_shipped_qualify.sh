@@ -4,9 +4,9 @@
 # range. --converge-evaluation-only leaves out our stricter test of the 120 s flight's own
 # convergence (at twice the sub-steps too): 42% less flying, which keeps S1-S4 inside CI's 20
 # minutes. They passed that one too when shipped (docs/RESULTS.md, "The shipping rule in
-# CI"). S1-S4 come from runs/article-small-s1 (its qualifiers of generations 99-139), M1-M4
+# CI"). S1-S4 come from runs/article-small-s1 (picked at generations 141-150), M1-M4
 # from runs/article-medium-s1, H1-H4 from runs/article-heavy-s1. The small ones go first: at
-# 17-35 sub-steps they are most of the cost.
+# 17-24 sub-steps they are most of the cost.
 source "$(dirname "$0")/lib.sh"
 expect_status 0 "$FLYER" qualify "$CREATURES"/small/S{1,2,3,4}.json "$CREATURES"/medium/M{1,2,3,4}.json \
   "$CREATURES"/heavy/H{1,2,3,4}.json --converge-evaluation-only --threads 2
