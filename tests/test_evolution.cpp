@@ -304,6 +304,11 @@ TEST(BestCreatures, SkeletonPicksAreTheFittestQualifierOfEachSkeleton) {
     for (std::size_t k = 0; k < genomes.size(); ++k) {
       const auto at = std::find_if(s.cells.begin(), s.cells.end(),
                                    [&](const Individual& i) { return i.genome == genomes[k]; });
+      if (at == s.cells.end()) {  // not one of the run's genomes: the search made it up
+        ADD_FAILURE() << "judged a genome the run does not hold";
+        judged.push_back(0);
+        continue;
+      }
       judged.push_back(at->id);
       if (!rows[at->id - 1].qualifies) out[k].failures.push_back("120 s flight ends crashed");
     }
