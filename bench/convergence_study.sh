@@ -13,12 +13,12 @@ study="${FLYER_STUDY:-$build/bench/convergence_study}"
 mkdir -p "$out"
 export FLYER_ASSETS="$root/assets"
 for sp in small medium heavy; do
-  "$study" --species "$sp" --random "$count" --seed 2027 --ladder 1,2 --servo euler \
+  "$study" --species "$sp" --random "$count" --seed 2027 --ladder 1,2 --servo euler --integrator explicit \
     >"$out/random_${sp}_before.csv"
   "$study" --species "$sp" --random "$count" --seed 2027 --ladder 1 --auto >"$out/random_${sp}_after.csv"
 done
 cd "$root"
-"$study" --ladder 1,2 --servo euler assets/creatures/*/*.json >"$out/shipped_before.csv"
+"$study" --ladder 1,2 --servo euler --integrator explicit assets/creatures/*/*.json >"$out/shipped_before.csv"
 "$study" --ladder 1 --auto assets/creatures/*/*.json >"$out/shipped_after.csv"
 python3 - "$out" <<'PY'
 import csv, sys, collections

@@ -15,6 +15,7 @@ add_executable(flyer_tests
   test_power_curve.cpp
   test_recording.cpp
   test_substeps.cpp
+  test_integrator.cpp
   test_movie_time.cpp
   test_yuv.cpp
   test_render.cpp
@@ -86,6 +87,32 @@ if(CLANG_FORMAT)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(SourcesAreClangFormatted PROPERTIES LABELS style)
 endif()
+
+# The shipped creatures flown at the default against their reference flights (the explicit
+# step at four times its sub-steps; docs/RESULTS.md, "The same flights"), 45 s and 120 s each,
+# by SPEC section 7's criterion. tests/reference_flights.cpp says how the data was made.
+add_executable(reference_flights reference_flights.cpp)
+target_link_libraries(reference_flights PRIVATE flyer_evolve)
+target_compile_options(reference_flights PRIVATE ${FLYER_WARNINGS})
+file(GLOB FLYER_SHIPPED_GENOMES RELATIVE ${PROJECT_SOURCE_DIR}
+     ${PROJECT_SOURCE_DIR}/assets/creatures/*/*.json)
+# The four known to differ (docs/RESULTS.md, "The same flights"): the hand-designed flappers'
+# crashes, which issue 10's explicit default misses as well (the heavy one's by 2.3% of
+# fitness), and the medium flapper's slow sink over 45 s at two sub-steps.
+set(FLYER_KNOWN_DIFFERENCES
+    heavy/flapper.json:evaluation heavy/flapper.json:cruise medium/flapper.json:evaluation
+    medium/flapper.json:cruise)
+set(FLYER_KNOWN_ARGS)
+foreach(k ${FLYER_KNOWN_DIFFERENCES})
+  list(APPEND FLYER_KNOWN_ARGS --known assets/creatures/${k})
+endforeach()
+add_test(NAME shipped.same_flights_as_the_reference
+         COMMAND reference_flights --compare tests/data/reference_flights.jsonl --threads 2
+                 ${FLYER_KNOWN_ARGS} ${FLYER_SHIPPED_GENOMES}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(shipped.same_flights_as_the_reference PROPERTIES LABELS cli COST 120
+                     ENVIRONMENT FLYER_ASSETS=${PROJECT_SOURCE_DIR}/assets
+                     TIMEOUT ${FLYER_CLI_TIMEOUT})
 
 # Soak and faults (tests/soak/, docs/RELIABILITY.md): the short forms run here, the long ones
 # through tests/soak/run.sh --long.

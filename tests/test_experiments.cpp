@@ -329,11 +329,13 @@ TEST(Disturbance, RollOfTheFirstRunsM1IsPinned) {
   spec.after_steps = 500;
   const DisturbanceResult r = run_disturbance(m, spec);
   // 100 N m is the smallest of Fig. 21's torques, meant for the heavy species: it throws the
-  // 1.75 kg M1 over (4.4 degrees at release) and it crashes.
+  // 1.75 kg M1 over (4.7 degrees at release) and it crashes. Pinned at the corrected default
+  // (6 sub-steps; 4.42 degrees at issue 10's 11: a torque held over a step of n sub-steps
+  // turns the body by (n + 1) / 2n of its exact half alpha dt^2).
   EXPECT_EQ(r.metrics["path"].get<std::string>(), "crash");
   EXPECT_EQ(r.metrics["crashed"].get<bool>(), true);
-  EXPECT_NEAR(r.metrics["deviation_at_release_deg"].get<double>(), 4.41682549, 1e-6);
-  EXPECT_EQ(fnv1a(encode_recording(r.disturbed)), 7522277971383994007ULL);
+  EXPECT_NEAR(r.metrics["deviation_at_release_deg"].get<double>(), 4.74124988, 1e-6);
+  EXPECT_EQ(fnv1a(encode_recording(r.disturbed)), 2158328868702697185ULL);
 }
 
 // docs/RESULTS.md, "Lateral stability": a roll 10,000 times smaller than the article's smallest

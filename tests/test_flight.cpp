@@ -186,6 +186,7 @@ TEST(Flight, OdeSolverFailureEndsNonviableInEveryThread) {
   // sub-steps the same creature flies on, its failure being a coarse-step artefact too.
   o.substeps = 1;
   o.servo = Servo::kEuler;
+  o.integrator = Integrator::kExplicit;
   const FlightSummary alone = simulate_flight(m, o);
   EXPECT_EQ(alone.end_reason, EndReason::kNonviable);
   EXPECT_NE(alone.detail.find("ODE error"), std::string::npos) << alone.detail;
@@ -204,11 +205,13 @@ TEST(Flight, OdeSolverFailureEndsNonviableInEveryThread) {
 TEST(Flight, AFailedConstraintSolveEndsTheFlightNonviable) {
   // A young creature of the article-setting small run (generation 13, id 2933): at step 158
   // ODE's LCP solver meets s <= 0 and would go on with the step's remaining constraint forces
-  // set to zero; the flight ends there instead.
+  // set to zero; the flight ends there instead. With the explicit step it was evolved under
+  // (the corrected default flies it again at twice the sub-steps, where it crashes instead).
   const CreatureModel m = test::data_creature("ode_lcp_error.json");
   ASSERT_TRUE(m.viable);
   SimOptions o;
   o.seconds = 2.0;
+  o.integrator = Integrator::kExplicit;
   const FlightSummary s = simulate_flight(m, o);
   EXPECT_EQ(s.end_reason, EndReason::kNonviable);
   EXPECT_NE(s.detail.find("LCP internal error"), std::string::npos) << s.detail;
@@ -295,6 +298,7 @@ TEST_P(FirstRunsCreatures, FliesTheFullEvaluationNearVmpAtTheCoarseStep) {
   o.seconds = 45.0;
   o.substeps = 1;
   o.servo = Servo::kEuler;
+  o.integrator = Integrator::kExplicit;
   const FlightSummary s = simulate_flight(m, o);
   EXPECT_EQ(s.end_reason, EndReason::kCompleted) << s.detail;
   EXPECT_GE(s.mean_speed_m_s, 0.8 * m.morphometrics.v_mp_m_s);

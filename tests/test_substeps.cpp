@@ -68,6 +68,7 @@ TEST(Substeps, OneSubstepWithEulerServoReproducesThePreSubstepRecording) {
   o.seconds = 2.0;
   o.substeps = 1;
   o.servo = Servo::kEuler;
+  o.integrator = Integrator::kExplicit;
   o.impulses.push_back(parse_impulse("torque:20:5:0,30,0"));
   FlightRecording r;
   simulate_flight(m, o, &r);
@@ -93,24 +94,38 @@ TEST(Substeps, SubstepsChangeTheFlightButNotItsFrames) {
 }
 
 TEST(Substeps, AutomaticRuleKeepsEachBound) {
-  for (const char* species : {"small", "medium", "heavy"}) {
-    for (const char* name : {"glider", "flapper"}) {
-      const CreatureModel m = shipped_creature(species, name);
-      const SubstepNeeds n = substep_needs(m);
-      const double h = m.species.time_step_s / n.substeps;
-      SCOPED_TRACE(std::string(species) + " " + name + ": " + std::to_string(n.substeps));
-      EXPECT_GE(n.steps_per_wingbeat * n.substeps, kMinPhysicsStepsPerWingbeat - 1e-9);
-      EXPECT_LE(h, kMaxStepPerTimeConstant * n.aero_time_constant_s + 1e-12);
-      EXPECT_LE(n.max_joint_rate_rad_s * h, kMaxJointTurnPerStep + 1e-12);
-      // The smallest count that does: one fewer breaks a bound.
-      if (n.substeps > 1) {
-        const double h1 = m.species.time_step_s / (n.substeps - 1);
-        EXPECT_TRUE(n.steps_per_wingbeat * (n.substeps - 1) < kMinPhysicsStepsPerWingbeat ||
-                    h1 > kMaxStepPerTimeConstant * n.aero_time_constant_s ||
-                    n.max_joint_rate_rad_s * h1 > kMaxJointTurnPerStep);
+  for (const Integrator integrator :
+       {Integrator::kCorrected, Integrator::kMidpoint, Integrator::kExplicit}) {
+    const SubstepRule rule = substep_rule(integrator);
+    for (const char* species : {"small", "medium", "heavy"}) {
+      for (const char* name : {"glider", "flapper"}) {
+        const CreatureModel m = shipped_creature(species, name);
+        const SubstepNeeds n = substep_needs(m, integrator);
+        const double h = m.species.time_step_s / n.substeps;
+        SCOPED_TRACE(std::string(enum_name(kIntegratorNames, integrator)) + " " + species + " " +
+                     name + ": " + std::to_string(n.substeps));
+        EXPECT_GE(n.steps_per_wingbeat * n.substeps, rule.min_steps_per_wingbeat - 1e-9);
+        EXPECT_LE(h, rule.max_step_per_time_constant * n.aero_time_constant_s + 1e-12);
+        EXPECT_LE(n.max_joint_rate_rad_s * h, rule.max_joint_turn_rad + 1e-12);
+        // The smallest count that does: one fewer breaks a bound.
+        if (n.substeps > 1) {
+          const double h1 = m.species.time_step_s / (n.substeps - 1);
+          EXPECT_TRUE(n.steps_per_wingbeat * (n.substeps - 1) < rule.min_steps_per_wingbeat ||
+                      h1 > rule.max_step_per_time_constant * n.aero_time_constant_s ||
+                      n.max_joint_rate_rad_s * h1 > rule.max_joint_turn_rad);
+        }
       }
     }
   }
+}
+
+TEST(Substeps, ExplicitRuleIsIssueTensSoOldRunsResumeAsTheyWere) {
+  const SubstepRule r = substep_rule(Integrator::kExplicit);
+  EXPECT_EQ(r.min_steps_per_wingbeat, 20.0);
+  EXPECT_EQ(r.max_step_per_time_constant, 0.5);
+  EXPECT_EQ(r.max_joint_turn_rad, 0.05);
+  // The shipped M1 took 12 sub-steps under it (docs/RESULTS.md).
+  EXPECT_EQ(substep_needs(shipped_creature("medium", "M1"), Integrator::kExplicit).substeps, 12);
 }
 
 TEST(Substeps, JointRateIsThePeakOfEquationOne) {
@@ -215,6 +230,7 @@ TEST(Convergence, CoarseStepArtefactIsCaughtAndTheDefaultConverges) {
   const Species heavy = load_species("heavy");
   EvalOptions euler;
   euler.servo = Servo::kEuler;
+  euler.integrator = Integrator::kExplicit;
   const ConvergenceCheck coarse = check_convergence(g, heavy, 45.0, 1, euler);
   EXPECT_FALSE(coarse.converged());
   EXPECT_EQ(coarse.flights[0].flight.end_reason, EndReason::kCompleted);

@@ -74,9 +74,8 @@ std::vector<Opt> flight_options() {
       real_opt("bank", "0", -90, 90,
                "Launch bank (degrees, right wing down; the velocity stays level); default 0"),
       substeps_option(),
-      text_opt("servo", "exact",
-               "Joint servo integration: exact (the default) or euler (the first runs', for "
-               "comparison)")};
+      servo_option(),
+      integrator_option()};
   for (Opt& o : opts) o.group = "Flight";
   return opts;
 }
@@ -85,8 +84,25 @@ int substeps_from(const Args& args) {
   return parse_substeps(args.text("substeps"));
 }
 
+Opt servo_option() {
+  return text_opt("servo", "exact",
+                  "Joint servo integration: exact (the default) or euler (the first runs', for "
+                  "comparison)");
+}
+
 Servo parse_servo(const std::string& text) {
   return enum_from_name(kServoNames, "--servo", text);
+}
+
+Opt integrator_option() {
+  return text_opt("integrator", "corrected",
+                  "Physics sub-step: corrected (the default: joint errors corrected in full each "
+                  "step), midpoint (corrected, with forces extrapolated to mid-step) or explicit "
+                  "(issue 10's, every run before it)");
+}
+
+Integrator parse_integrator(const std::string& text) {
+  return enum_from_name(kIntegratorNames, "--integrator", text);
 }
 
 std::vector<Opt> convergence_test_options() {
@@ -94,8 +110,8 @@ std::vector<Opt> convergence_test_options() {
                    "Sub-steps of the flight under test: auto (the default rule) or 1 to 1000 "
                    "(1: the bare species step)"),
           int_opt("threads", nullptr, 1, 4096, "Flights at once (default: all cores)"),
-          text_opt("servo", "exact",
-                   "Joint servo integration: exact (the default) or euler (the first runs')"),
+          servo_option(),
+          integrator_option(),
           text_opt("launch", "eq14",
                    "Launch altitude, as flyer evolve --launch: eq14 or fixed (the species' "
                    "start height)"),
@@ -111,6 +127,7 @@ Opt launch_bank_option() {
 EvalOptions convergence_eval_options_from(const Args& args) {
   EvalOptions how;
   how.servo = parse_servo(args.text("servo"));
+  how.integrator = parse_integrator(args.text("integrator"));
   how.launch = enum_from_name(kLaunchNames, "--launch", args.text("launch"));
   how.launch_bank_deg = args.real("launch-bank");
   return how;
@@ -271,6 +288,7 @@ SimOptions sim_options_from(const Args& args) {
   o.motors = !args.flag("no-motors");
   o.substeps = substeps_from(args);
   o.servo = parse_servo(args.text("servo"));
+  o.integrator = parse_integrator(args.text("integrator"));
   if (args.given("wind")) o.wind = parse_vec3(args.text("wind"), "--wind");
   for (const auto& text : args.list("impulse")) o.impulses.push_back(parse_impulse(text));
   if (args.given("altitude")) o.start_altitude = args.real("altitude");

@@ -102,8 +102,12 @@ Json convergence_check_json(const ConvergenceCheck& check);
 
 /// The value of --substeps: 0 for "auto", else 1 to kMaxSubsteps; InputError otherwise.
 int parse_substeps(const std::string& text);
-/// The value of --servo: exact or euler; InputError otherwise.
+/// --servo and --integrator, written once for every command that takes them, and their values:
+/// exact or euler, corrected, midpoint or explicit; InputError otherwise.
+Opt servo_option();
 Servo parse_servo(const std::string& text);
+Opt integrator_option();
+Integrator parse_integrator(const std::string& text);
 
 /// Writes `text` to `path` atomically, or to standard output when `path` is "-".
 void write_output(const std::string& path, const std::string& text);

@@ -56,6 +56,7 @@ int run_converge(int argc, char** argv) {
       j["species"] = species[g].name;
       j["seconds"] = seconds;
       j["substeps"] = c.flights[0].substeps;
+      j["integrator"] = enum_name(kIntegratorNames, how.integrator);
       out.push_back(j);
       continue;
     }

@@ -83,6 +83,7 @@ EvolutionConfig config_from(const Args& r) {
   c.eval.stepper = enum_from_name(kStepperNames, "--stepper", r.text("stepper"));
   c.eval.substeps = substeps_from(r);
   c.eval.servo = parse_servo(r.text("servo"));
+  c.eval.integrator = parse_integrator(r.text("integrator"));
   const std::string picks = r.text("neighbour-picks");
   if (picks != "distinct" && picks != "independent") {
     throw InputError("--neighbour-picks: \"" + picks + "\" is not distinct or independent");
@@ -138,8 +139,8 @@ OptionTable evolve_options() {
        text_opt("stepper", "world", "ODE stepper: world or quick"),
        text_opt("substeps", "auto",
                 "Physics sub-steps per species step: auto (the converged default) or 1 to 1000"),
-       text_opt("servo", "exact",
-                "Joint servo integration: exact (the default) or euler (the first runs')"),
+       servo_option(),
+       integrator_option(),
        text_opt("neighbour-picks", "distinct",
                 "A mating's three neighbour picks: distinct cells (the default) or independent "
                 "(the first runs', where the best could be replaced by its own child)"),
@@ -227,11 +228,12 @@ int evolve_with(const Args& r, Evaluator& evaluator, int threads) {
   req.threads = threads;
   if (r.given("resume")) {
     // --evaluator may change on resume, like --threads.
-    r.forbid({"species", "population", "grid", "eval-seconds", "seed", "matings", "morph-penalty",
-              "target", "fitness-mean", "stepper", "substeps", "servo", "neighbour-picks",
-              "early-reference", "early-percentile", "launch", "launch-bank", "out"},
-             "with --resume (the run keeps its settings; only --generations, --threads and "
-             "--evaluator may change)");
+    r.forbid(
+        {"species", "population", "grid", "eval-seconds", "seed", "matings", "morph-penalty",
+         "target", "fitness-mean", "stepper", "substeps", "servo", "integrator", "neighbour-picks",
+         "early-reference", "early-percentile", "launch", "launch-bank", "out"},
+        "with --resume (the run keeps its settings; only --generations, --threads and "
+        "--evaluator may change)");
     req.dir = r.text("resume");
     if (r.given("generations")) req.generations = static_cast<int>(r.integer("generations"));
   } else {

@@ -46,15 +46,16 @@ int run_simulate(int argc, char** argv) {
     j["species"] = model.species.name;
     j["seconds_requested"] = sim.seconds;
     j["substeps"] = summary.substeps;
+    j["integrator"] = enum_name(kIntegratorNames, sim.integrator);
     if (!out.empty()) j["recording"] = out;
     if (!csv.empty()) j["csv"] = csv;
     std::cout << j.dump(2) << "\n";
   } else {
-    std::printf("%s: %s after %.3f s of %.3f s (%d steps, %d sub-steps each)%s%s\n",
+    std::printf("%s: %s after %.3f s of %.3f s (%d steps, %d %s sub-steps each)%s%s\n",
                 model.genome.name.empty() ? args[0].c_str() : model.genome.name.c_str(),
                 end_reason_name(summary.end_reason), summary.flight_time_s, sim.seconds,
-                summary.steps, summary.substeps, summary.detail.empty() ? "" : ": ",
-                summary.detail.c_str());
+                summary.steps, summary.substeps, enum_name(kIntegratorNames, sim.integrator),
+                summary.detail.empty() ? "" : ": ", summary.detail.c_str());
     std::printf("  mean forward speed %.3f m/s (V_mp %.3f m/s, ratio %.3f)\n",
                 summary.mean_speed_m_s, summary.v_mp_m_s,
                 summary.v_mp_m_s > 0 ? summary.mean_speed_m_s / summary.v_mp_m_s : 0.0);

@@ -39,9 +39,9 @@ ConvergenceFlight fly_for_convergence(const Genome& genome, const Species& speci
   EvalOptions o = how;
   o.fitness.eval_seconds = seconds;
   ConvergenceFlight out;
-  out.substeps = substeps > 0 ? substeps : resolve_substeps(develop(genome, species), SimOptions{});
-  // Early termination never applies here (the threshold below is -infinity).
-  o.substeps = out.substeps;
+  // Early termination never applies here (the threshold below is -infinity). At the automatic
+  // sub-steps the flight may be flown again at more (simulate_flight): out.substeps says.
+  o.substeps = substeps;
   EvalPrefix first{prefix_seconds, {}, {}};
   SimOptions first_sim;
   first_sim.seconds = prefix_seconds;
@@ -50,12 +50,14 @@ ConvergenceFlight fly_for_convergence(const Genome& genome, const Species& speci
   out.eval = evaluate_genome(
       genome, species, o, -INFINITY, &out.flight,
       [&](const FlightState& s) {
+        if (s.step() == 1) out.max_tilt_deg = first_tilt = 0.0;      // flown again from its launch
         const Vec3 up = s.body_pose(0).orientation * Vec3::UnitZ();  // body 0: the central body
         out.max_tilt_deg =
             std::max(out.max_tilt_deg, rad_to_deg(std::acos(std::clamp(up.z(), -1.0, 1.0))));
         if (s.step() <= first_steps) first_tilt = out.max_tilt_deg;
       },
       prefix != nullptr ? &first : nullptr);
+  out.substeps = out.flight.substeps;
   if (prefix != nullptr) *prefix = {out.substeps, first.flight, first.eval, first_tilt};
   return out;
 }
@@ -111,35 +113,47 @@ std::vector<ConvergenceCheck> check_convergence(const std::vector<Genome>& genom
   for (std::size_t g = 0; g < genomes.size(); ++g) {
     out[g].flights.resize(levels);
     if (prefix != nullptr) (*prefix)[g].flights.resize(levels);
-    base[g] =
-        substeps > 0 ? substeps : resolve_substeps(develop(genomes[g], species[g]), SimOptions{});
+    base[g] = substeps > 0 ? substeps : automatic_substeps(genomes[g], species[g], how);
   }
   // Tasks in decreasing cost (4n first), so the slowest flights do not start last.
   std::vector<std::pair<std::size_t, int>> tasks;
   for (int k = levels - 1; k >= 0; --k) {
     for (std::size_t g = 0; g < genomes.size(); ++g) tasks.push_back({g, k});
   }
-  std::atomic<std::size_t> next{0};
-  std::vector<std::exception_ptr> errors(tasks.size());
-  auto work = [&] {
-    for (std::size_t t; (t = next++) < tasks.size();) {
-      const auto [g, k] = tasks[t];
-      try {
-        out[g].flights[k] =
-            fly_for_convergence(genomes[g], species[g], seconds, base[g] << k, how, prefix_seconds,
-                                prefix != nullptr ? &(*prefix)[g].flights[k] : nullptr);
-      } catch (...) {
-        errors[t] = std::current_exception();
+  // The flight under test at the automatic sub-steps is flown as the automatic rule flies it
+  // (a blow-up flown again at twice the count); the others at fixed multiples of its count.
+  auto fly_all = [&](const std::vector<std::pair<std::size_t, int>>& todo) {
+    std::atomic<std::size_t> next{0};
+    std::vector<std::exception_ptr> errors(todo.size());
+    auto work = [&] {
+      for (std::size_t t; (t = next++) < todo.size();) {
+        const auto [g, k] = todo[t];
+        try {
+          out[g].flights[k] = fly_for_convergence(
+              genomes[g], species[g], seconds, k == 0 && substeps == 0 ? 0 : base[g] << k, how,
+              prefix_seconds, prefix != nullptr ? &(*prefix)[g].flights[k] : nullptr);
+        } catch (...) {
+          errors[t] = std::current_exception();
+        }
       }
+    };
+    std::vector<std::thread> pool;
+    for (int i = 1; i < std::max(1, threads); ++i) pool.emplace_back(work);
+    work();
+    for (std::thread& t : pool) t.join();
+    for (const std::exception_ptr& e : errors) {
+      if (e) std::rethrow_exception(e);
     }
   };
-  std::vector<std::thread> pool;
-  for (int i = 1; i < std::max(1, threads); ++i) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
-  for (const std::exception_ptr& e : errors) {
-    if (e) std::rethrow_exception(e);
+  fly_all(tasks);
+  // A flight under test that was flown again at more sub-steps: its 2n and 4n again.
+  std::vector<std::pair<std::size_t, int>> again;
+  for (std::size_t g = 0; g < genomes.size(); ++g) {
+    if (out[g].flights[0].substeps == base[g]) continue;
+    base[g] = out[g].flights[0].substeps;
+    for (int k = levels - 1; k >= 1; --k) again.push_back({g, k});
   }
+  fly_all(again);
   auto compare = [&](ConvergenceCheck& c) {
     if (levels == 1) return;
     c.differences = convergence_differences(c.flights[0], c.flights[1]);

@@ -31,7 +31,8 @@ struct ConvergenceFlight {
   double max_tilt_deg = 0.0;
 };
 
-/// Flies `genome` for `seconds` with `substeps` (0: the automatic rule) and evaluates it
+/// Flies `genome` for `seconds` with `substeps` (0: the automatic rule, with its flights flown
+/// again on a blow-up; the result's substeps says the count kept) and evaluates it
 /// with `how` (its stepper and servo; T_eval is `seconds`). `prefix`, when not null, receives
 /// the flight of the first `prefix_seconds` (at most `seconds`), the same bits as flying that
 /// long: one flight for two tests.
@@ -47,8 +48,9 @@ std::vector<std::string> convergence_differences(const ConvergenceFlight& coarse
                                                  const ConvergenceTolerance& tol = {});
 
 /// The test as `flyer converge` runs it: the flight at its sub-steps, at twice and four times
-/// them. Converged when the first two agree (SPEC section 7); `fine_differences` says whether
-/// the second and third agree too.
+/// them (at the automatic sub-steps, twice and four times the count the flight kept). Converged
+/// when the first two agree (SPEC section 7); `fine_differences` says whether the second and third
+/// agree too.
 struct ConvergenceCheck {
   std::vector<ConvergenceFlight> flights;     ///< n, 2n, 4n (n and 2n when asked for two).
   std::vector<std::string> differences;       ///< n against 2n; empty: converged.

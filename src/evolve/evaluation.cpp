@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "model/development.h"
+#include "model/substeps.h"
 #include "sim/flight.h"
 
 namespace flyer {
@@ -12,7 +13,7 @@ namespace flyer {
 Json eval_options_to_json(const EvalOptions& o) {
   Json j = {{"fitness", fitness_params_to_json(o.fitness)},
             {"stepper", enum_name(kStepperNames, o.stepper)}};
-  put_step_fields(j, o.substeps, o.servo);  // absent in runs made before sub-steps
+  put_step_fields(j, {o.substeps, o.servo, o.integrator});  // absent in runs made before them
   // Absent for eq. (14), as in every run made before the choice.
   if (o.launch != Launch::kEq14) j["launch"] = enum_name(kLaunchNames, o.launch);
   if (o.launch_bank_deg != 0.0) j["launch_bank_deg"] = o.launch_bank_deg;  // absent: level
@@ -24,7 +25,10 @@ EvalOptions eval_options_from_json(const Json& j, const std::string& source) {
   EvalOptions o;
   if (const Json* f = r.object(j, "", "fitness")) o.fitness = fitness_params_from_json(*f, source);
   if (auto s = r.choice(j, "", "stepper", kStepperNames)) o.stepper = *s;
-  read_step_fields(r, j, o.substeps, o.servo);
+  const StepFields step = read_step_fields(r, j);
+  o.substeps = step.substeps;
+  o.servo = step.servo;
+  o.integrator = step.integrator;
   if (j.is_object() && j.contains("launch")) {
     if (auto l = r.choice(j, "", "launch", kLaunchNames)) o.launch = *l;
   }
@@ -121,6 +125,24 @@ struct FitnessTally {
 
 }  // namespace
 
+SimOptions evaluation_sim_options(const EvalOptions& options, const Species& species) {
+  SimOptions sim;
+  sim.seconds = options.fitness.eval_seconds;
+  sim.stepper = options.stepper;
+  sim.substeps = options.substeps;
+  sim.servo = options.servo;
+  sim.integrator = options.integrator;
+  if (options.launch == Launch::kFixed) sim.start_altitude = species.start_height_m;
+  sim.start_bank_deg = options.launch_bank_deg;
+  return sim;
+}
+
+int automatic_substeps(const Genome& genome, const Species& species, const EvalOptions& options) {
+  SimOptions sim = evaluation_sim_options(options, species);
+  sim.substeps = 0;
+  return resolve_substeps(develop(genome, species), sim);
+}
+
 EvalResult evaluate_genome(const Genome& genome, const Species& species, const EvalOptions& options,
                            double early_threshold, FlightSummary* flight,
                            const FlightWatcher& watch, EvalPrefix* prefix) {
@@ -138,13 +160,7 @@ EvalResult evaluate_genome(const Genome& genome, const Species& species, const E
   r.morph_error = morphological_error(mm, species);
   r.target_speed_m_s = target_speed(mm, p.target);
 
-  SimOptions sim;
-  sim.seconds = p.eval_seconds;
-  sim.stepper = options.stepper;
-  sim.substeps = options.substeps;
-  sim.servo = options.servo;
-  if (options.launch == Launch::kFixed) sim.start_altitude = species.start_height_m;
-  sim.start_bank_deg = options.launch_bank_deg;
+  const SimOptions sim = evaluation_sim_options(options, species);
   const double dt = species.time_step_s;
   const int decision_step = static_cast<int>(std::llround(p.eval_seconds * p.early_fraction / dt));
   FitnessTally tally(p, r, mm.mass_kg, dt);
@@ -164,6 +180,11 @@ EvalResult evaluate_genome(const Genome& genome, const Species& species, const E
   const FlightSummary summary = simulate_flight(
       model, sim, nullptr,
       [&](const FlightState& state, const StepSample& sample, const FlightTally& so_far) {
+        if (state.step() == 1) {  // the first step, or a flight flown again from its launch
+          tally = FitnessTally(p, r, mm.mass_kg, dt);
+          prefix_tally = FitnessTally(prefix_params, r, mm.mass_kg, dt);
+          prefix_taken = false;
+        }
         tally.add(sample);
         if (watch) watch(state);
         if (state.step() <= prefix_step) {

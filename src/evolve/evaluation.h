@@ -30,6 +30,7 @@ struct EvalOptions {
   Stepper stepper = Stepper::kWorldStep;
   int substeps = 0;  ///< Physics sub-steps per species step; 0: the automatic rule (substeps.h).
   Servo servo = Servo::kExact;
+  Integrator integrator = Integrator::kCorrected;
   Launch launch = Launch::kEq14;
   /// Ours: every flight starts banked by this angle (degrees, SimOptions::start_bank_deg), so
   /// that the fitness sees a lateral mode that a symmetric launch never excites; 0: level.
@@ -38,6 +39,13 @@ struct EvalOptions {
 
 Json eval_options_to_json(const EvalOptions& o);
 EvalOptions eval_options_from_json(const Json& j, const std::string& source);
+
+/// The flight options of an evaluation under `options` of a creature of `species`.
+SimOptions evaluation_sim_options(const EvalOptions& options, const Species& species);
+
+/// The sub-steps the automatic rule gives `genome`'s flights under `options` (1 for a
+/// creature that cannot fly), before any blow-up doubles them.
+int automatic_substeps(const Genome& genome, const Species& species, const EvalOptions& options);
 
 /// The fitness of one creature and its sub-scores (SPEC section 9).
 struct EvalResult {

@@ -31,7 +31,7 @@ struct Flown {
 Flown fly_level(const Genome& genome, const Species& species, const QualificationRule& rule,
                 int substeps, const EvalOptions& how, int level, ConvergenceFlight& evaluation,
                 ConvergenceFlight& cruise) {
-  const int n = substeps > 0 ? substeps : resolve_substeps(develop(genome, species), SimOptions{});
+  const int n = substeps > 0 ? substeps : automatic_substeps(genome, species, how);
   const double cost = 1 << level;  // a second at 2n sub-steps costs two at n
   if (level > 0 && !rule.cruise_convergence) {
     evaluation = fly_for_convergence(genome, species, rule.seconds, n << level, how);

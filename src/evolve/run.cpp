@@ -42,6 +42,7 @@ Json new_config_file(const EvolutionConfig& c, int threads, const Evaluator& eva
           {"generations", c.generations},
           {"eval_seconds", c.eval.fitness.eval_seconds},
           {"substeps", c.eval.substeps == 0 ? Json("auto") : Json(c.eval.substeps)},
+          {"integrator", enum_name(kIntegratorNames, c.eval.integrator)},
           {"seed", c.seed},
           {"threads", threads},
           {"evaluator", evaluator.describe()},

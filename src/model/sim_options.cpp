@@ -44,34 +44,49 @@ bool boolean(FieldReader& r, const Json& obj, const std::string& key) {
 
 }  // namespace
 
-void put_step_fields(Json& j, int substeps, Servo servo) {
-  // Written only when not the first runs' values, so that a flight at one sub-step with the
-  // Euler servo is stored exactly as before sub-steps existed; a file without the keys was
-  // flown (or evolved) that way.
-  if (substeps != 1) j["substeps"] = substeps == 0 ? Json("auto") : Json(substeps);
-  if (servo != Servo::kEuler) j["servo"] = enum_name(kServoNames, servo);
+StepTerms step_terms(Integrator integrator) {
+  StepTerms t;
+  if (integrator != Integrator::kExplicit) {
+    t.erp = 1.0;
+    t.midstep_forces = integrator == Integrator::kMidpoint;
+  }
+  return t;
 }
 
-void read_step_fields(FieldReader& r, const Json& j, int& substeps, Servo& servo) {
-  substeps = 1;
-  servo = Servo::kEuler;
-  if (!j.is_object()) return;
+void put_step_fields(Json& j, const StepFields& f) {
+  // Written only when not the first runs' values, so that a flight at one sub-step with the
+  // Euler servo and the explicit step is stored exactly as before these existed; a file
+  // without a key was flown (or evolved) that way.
+  if (f.substeps != 1) j["substeps"] = f.substeps == 0 ? Json("auto") : Json(f.substeps);
+  if (f.servo != Servo::kEuler) j["servo"] = enum_name(kServoNames, f.servo);
+  if (f.integrator != Integrator::kExplicit) {
+    j["integrator"] = enum_name(kIntegratorNames, f.integrator);
+  }
+}
+
+StepFields read_step_fields(FieldReader& r, const Json& j) {
+  StepFields f{1, Servo::kEuler, Integrator::kExplicit};
+  if (!j.is_object()) return f;
   if (j.contains("substeps")) {
     const Json& v = j["substeps"];
     const bool whole = v.is_number_integer() || v.is_number_unsigned();
     const long long n = whole ? v.get<long long>() : 0;
     if (v.is_string() && v.get<std::string>() == "auto") {
-      substeps = 0;
+      f.substeps = 0;
     } else if (whole && n >= 1 && n <= kMaxSubsteps) {
-      substeps = static_cast<int>(n);
+      f.substeps = static_cast<int>(n);
     } else {
       r.problem("substeps",
                 "expected \"auto\" or a whole number from 1 to " + std::to_string(kMaxSubsteps));
     }
   }
   if (j.contains("servo")) {
-    if (auto s = r.choice(j, "", "servo", kServoNames)) servo = *s;
+    if (auto s = r.choice(j, "", "servo", kServoNames)) f.servo = *s;
   }
+  if (j.contains("integrator")) {
+    if (auto s = r.choice(j, "", "integrator", kIntegratorNames)) f.integrator = *s;
+  }
+  return f;
 }
 
 Json sim_options_to_json(const SimOptions& o) {
@@ -96,7 +111,14 @@ Json sim_options_to_json(const SimOptions& o) {
   }
   j["impulses"] = imps;
   j["max_speed"] = o.max_speed;
-  put_step_fields(j, o.substeps, o.servo);
+  put_step_fields(j, {o.substeps, o.servo, o.integrator});
+  if (o.terms) {
+    j["terms"] = {{"midstep_forces", o.terms->midstep_forces},
+                  {"erp", o.terms->erp},
+                  {"finite_rotation", o.terms->finite_rotation},
+                  {"project_joints", o.terms->project_joints},
+                  {"gyroscopic", o.terms->gyroscopic}};
+  }
   if (o.hold_aero) j["hold_aero"] = true;
   if (o.hold_motors) j["hold_motors"] = true;
   return j;
@@ -137,7 +159,19 @@ SimOptions sim_options_from_json(const Json& j, const std::string& source) {
     }
   }
   o.max_speed = r.number_in(j, "", "max_speed", {0.0, 1e12}).value_or(1000.0);
-  read_step_fields(r, j, o.substeps, o.servo);
+  const StepFields step = read_step_fields(r, j);
+  o.substeps = step.substeps;
+  o.servo = step.servo;
+  o.integrator = step.integrator;
+  if (const Json* t = j.is_object() && j.contains("terms") ? r.object(j, "", "terms") : nullptr) {
+    StepTerms terms;
+    terms.midstep_forces = boolean(r, *t, "midstep_forces");
+    terms.erp = r.number_in(*t, "terms", "erp", {0.0, 1.0}).value_or(0.2);
+    terms.finite_rotation = boolean(r, *t, "finite_rotation");
+    terms.project_joints = boolean(r, *t, "project_joints");
+    terms.gyroscopic = boolean(r, *t, "gyroscopic");
+    o.terms = terms;
+  }
   for (const char* key : {"hold_aero", "hold_motors"}) {
     if (j.is_object() && j.contains(key)) {
       (std::string(key) == "hold_aero" ? o.hold_aero : o.hold_motors) = boolean(r, j, key);

@@ -25,11 +25,56 @@ enum class Servo {
   kEuler,  ///< The first runs': the angle error at the step's start times the gain.
 };
 
+/// How a physics sub-step treats what ODE's first-order step leaves to us: the aerodynamic
+/// forces and the joints' error correction (docs/RESULTS.md, "The step's error budget").
+enum class Integrator {
+  /// Ours, the default since the cost issue: joint errors corrected in full each step (ERP 1),
+  /// everything else as the explicit step.
+  kCorrected,
+  /// The corrected step with forces extrapolated to mid-step as well: the closest to the fine
+  /// flight in cruise at one or two sub-steps, but slower to converge in a tumble (the
+  /// extrapolation of a fast-changing force overshoots; docs/RESULTS.md).
+  kMidpoint,
+  /// Issue 10's (every run and flight before the cost issue): forces from the sub-step's
+  /// start state, ODE's default joint correction (ERP 0.2), ODE's linearised rotation.
+  kExplicit,
+};
+
+/// The terms an integrator sets. The error-budget study (bench/probe_substeps) sets them one
+/// at a time; everything else takes them from the integrator (step_terms).
+struct StepTerms {
+  /// Aerodynamic forces extrapolated to the sub-step's middle, 1.5 f(n) - 0.5 f(n-1), where
+  /// the explicit step applies f(n) from its start: an error of order h removed, no extra
+  /// ODE step.
+  bool midstep_forces = false;
+  /// ODE's world error reduction parameter: the fraction of a joint's position error
+  /// corrected per step. Each step's rotation moves a joint apart by O(h^2), and the
+  /// correction velocity it takes to close it is O(h).
+  double erp = 0.2;
+  /// ODE's finite rotation mode on every body: the orientation turns by |omega| h exactly
+  /// instead of along the tangent of the quaternion (the study's: it changes no flight's
+  /// error measurably, docs/RESULTS.md).
+  bool finite_rotation = false;
+  /// After each ODE step, move every segment (parent first) so that its joint's anchor meets
+  /// its parent's again: the O(h^2) drift removed from positions, not corrected by velocity.
+  bool project_joints = false;
+  /// ODE's gyroscopic term (on in ODE 0.16, as the first runs flew): off for the study only.
+  bool gyroscopic = true;
+
+  bool operator==(const StepTerms&) const = default;
+};
+
+/// The terms of `integrator`.
+StepTerms step_terms(Integrator integrator);
+
 /// Names in files and options.
 inline constexpr EnumName<Stepper> kStepperNames[] = {{Stepper::kWorldStep, "world"},
                                                       {Stepper::kQuickStep, "quick"}};
 inline constexpr EnumName<Servo> kServoNames[] = {{Servo::kExact, "exact"},
                                                   {Servo::kEuler, "euler"}};
+inline constexpr EnumName<Integrator> kIntegratorNames[] = {{Integrator::kCorrected, "corrected"},
+                                                            {Integrator::kMidpoint, "midpoint"},
+                                                            {Integrator::kExplicit, "explicit"}};
 
 /// An external torque or force on the central body during a range of steps.
 struct Impulse {
@@ -65,6 +110,11 @@ struct SimOptions {
   /// 1..kMaxSubsteps a fixed count. Recordings keep one frame per species step whatever it is.
   int substeps = 0;
   Servo servo = Servo::kExact;
+  Integrator integrator = Integrator::kCorrected;
+  /// For the error-budget study only: terms that replace the integrator's.
+  std::optional<StepTerms> terms;
+  /// The terms this flight is stepped with: `terms` when set, else the integrator's.
+  StepTerms resolved_terms() const { return terms.value_or(step_terms(integrator)); }
   /// For the convergence study only (bench/probe_substeps, docs/RESULTS.md): keep the
   /// aerodynamic forces, or the motor commands, of a recorded step's first sub-step for all of
   /// its sub-steps, to see which explicit term the coarse step gets wrong.
@@ -80,10 +130,19 @@ Json sim_options_to_json(const SimOptions& options);
 /// Options from JSON written by sim_options_to_json; throws InputError naming `source`.
 SimOptions sim_options_from_json(const Json& json, const std::string& source);
 
-/// The "substeps" ("auto" for 0) and "servo" members of an options object, shared by flight
-/// and evaluation options: written only when not 1 and euler, read back as those when absent.
-void put_step_fields(Json& j, int substeps, Servo servo);
-void read_step_fields(FieldReader& r, const Json& j, int& substeps, Servo& servo);
+/// How a flight is stepped: the members of flight and evaluation options that say so.
+struct StepFields {
+  int substeps = 0;  ///< 0: the automatic rule.
+  Servo servo = Servo::kExact;
+  Integrator integrator = Integrator::kCorrected;
+};
+
+/// The "substeps" ("auto" for 0), "servo" and "integrator" members of an options object,
+/// shared by flight and evaluation options. Read back as 1, euler and explicit when absent, so
+/// a file made before a member existed reads as it was made; each is written only when not
+/// that value, so such a flight's file keeps the bytes it had.
+void put_step_fields(Json& j, const StepFields& f);
+StepFields read_step_fields(FieldReader& r, const Json& j);
 
 /// Parses "torque|force:STEP:COUNT:X,Y,Z[:world|body]" (the --impulse option).
 Impulse parse_impulse(const std::string& text);

@@ -4,8 +4,28 @@
 #include <cmath>
 
 namespace flyer {
+namespace {
 
-SubstepNeeds substep_needs(const CreatureModel& model, double speed) {
+// The corrected and midpoint steps' bounds, from the calibration in docs/RESULTS.md.
+constexpr double kJointTurnRad = 0.1;
+constexpr int kBlowUpDoublings = 3;
+
+}  // namespace
+
+SubstepRule substep_rule(Integrator integrator) {
+  SubstepRule r;
+  if (integrator != Integrator::kExplicit) {
+    r.max_joint_turn_rad = kJointTurnRad;
+    r.blow_up_doublings = kBlowUpDoublings;
+  }
+  return r;
+}
+
+SubstepNeeds substep_needs(const CreatureModel& model, Integrator integrator, double speed) {
+  return substep_needs(model, substep_rule(integrator), speed);
+}
+
+SubstepNeeds substep_needs(const CreatureModel& model, const SubstepRule& rule, double speed) {
   SubstepNeeds out;
   const double dt = model.species.time_step_s;
   out.steps_per_wingbeat = model.genome.cycle_period / dt;
@@ -35,11 +55,11 @@ SubstepNeeds substep_needs(const CreatureModel& model, double speed) {
   }
   out.max_joint_rate_rad_s = rate * model.species.joint_range_rad / model.genome.cycle_period;
   double n = 1.0;
-  n = std::max(n, std::ceil(kMinPhysicsStepsPerWingbeat / out.steps_per_wingbeat - 1e-9));
+  n = std::max(n, std::ceil(rule.min_steps_per_wingbeat / out.steps_per_wingbeat - 1e-9));
   if (std::isfinite(tau) && tau > 0.0) {
-    n = std::max(n, std::ceil(dt / (kMaxStepPerTimeConstant * tau) - 1e-9));
+    n = std::max(n, std::ceil(dt / (rule.max_step_per_time_constant * tau) - 1e-9));
   }
-  n = std::max(n, std::ceil(out.max_joint_rate_rad_s * dt / kMaxJointTurnPerStep - 1e-9));
+  n = std::max(n, std::ceil(out.max_joint_rate_rad_s * dt / rule.max_joint_turn_rad - 1e-9));
   out.substeps = static_cast<int>(std::min<double>(n, kMaxSubsteps));
   return out;
 }
@@ -47,7 +67,7 @@ SubstepNeeds substep_needs(const CreatureModel& model, double speed) {
 int resolve_substeps(const CreatureModel& model, const SimOptions& options) {
   if (options.substeps > 0) return options.substeps;
   if (!model.viable) return 1;
-  return substep_needs(model, options.start_speed.value_or(-1.0)).substeps;
+  return substep_needs(model, options.integrator, options.start_speed.value_or(-1.0)).substeps;
 }
 
 }  // namespace flyer

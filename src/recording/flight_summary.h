@@ -37,6 +37,8 @@ struct FlightSummary {
   double distance_m = 0.0;        ///< Forward distance covered (m).
   bool clapped = false;           ///< The wings crossed the plane of symmetry at some step.
   int substeps = 1;               ///< Physics sub-steps per recorded step it was flown with.
+  /// Ended in a sub-step (FlightState::blew_up); in memory only, files say it in `detail`.
+  bool blew_up = false;
 };
 
 /// The summary as JSON (the object `flyer simulate --json` prints).

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "model/substeps.h"
+
 namespace flyer {
 
 void record_frame(const CreatureModel& model, const FlightState& s, FlightRecording& r) {
@@ -53,6 +55,7 @@ void FlightTally::add(const FlightState& state, const StepSample& sample) {
 FlightSummary FlightTally::summary(const FlightState& state) const {
   FlightSummary s = start_;
   s.end_reason = state.end_reason();
+  s.blew_up = state.blew_up();
   if (state.ended()) s.detail = state.end_detail();
   s.steps = state.step();
   s.flight_time_s = state.step() * state.dt();
@@ -64,8 +67,11 @@ FlightSummary FlightTally::summary(const FlightState& state) const {
   return s;
 }
 
-FlightSummary simulate_flight(const CreatureModel& model, const SimOptions& options,
-                              FlightRecording* recording, const StepObserver& observer) {
+namespace {
+
+// One flight at options' sub-steps; `blew_up` says whether it ended in a sub-step.
+FlightSummary fly_once(const CreatureModel& model, const SimOptions& options,
+                       FlightRecording* recording, const StepObserver& observer, bool& blew_up) {
   FlightState state(model, options);
   FlightTally tally(model, state);
   const bool flying = state.body_count() > 0;
@@ -107,7 +113,27 @@ FlightSummary simulate_flight(const CreatureModel& model, const SimOptions& opti
         recording->events.begin(), recording->events.end(),
         [](const RecordedEvent& a, const RecordedEvent& b) { return a.step < b.step; });
   }
+  blew_up = summary.blew_up;
   return summary;
+}
+
+}  // namespace
+
+FlightSummary simulate_flight(const CreatureModel& model, const SimOptions& options,
+                              FlightRecording* recording, const StepObserver& observer) {
+  SimOptions o = options;
+  int doublings = 0;
+  if (options.substeps == 0 && model.viable) {
+    o.substeps = resolve_substeps(model, options);
+    doublings = substep_rule(options.integrator).blow_up_doublings;
+  }
+  for (;;) {
+    bool blew_up = false;
+    const FlightSummary s = fly_once(model, o, recording, observer, blew_up);
+    if (!blew_up || doublings == 0 || 2 * o.substeps > kMaxSubsteps) return s;
+    o.substeps *= 2;  // again from the launch: the recording and the observer start over
+    --doublings;
+  }
 }
 
 }  // namespace flyer

@@ -31,12 +31,17 @@ class FlightTally {
 };
 
 /// Called after every step with the state, what the step produced and the tally so far;
-/// returning false stops the flight there (the fitness's early termination).
+/// returning false stops the flight there (the fitness's early termination). A flight flown
+/// again from its launch (see simulate_flight) calls it from step 1 again: an observer that
+/// adds up starts over when state.step() is 1.
 using StepObserver = std::function<bool(const FlightState&, const StepSample&, const FlightTally&)>;
 
 /// Flies `model` under `options` until the flight ends. If `recording` is not null it receives
 /// the launch frame and one frame per step. Never throws for a creature that cannot fly: its
-/// summary says `nonviable` or `crashed`.
+/// summary says `nonviable` or `crashed`. At the automatic sub-steps (options.substeps 0), a
+/// flight that blows up (FlightState::blew_up) is flown again from its launch at twice the
+/// count, as often as its integrator's rule says (SubstepRule::blow_up_doublings); the
+/// summary and the recording say the count of the flight kept.
 FlightSummary simulate_flight(const CreatureModel& model, const SimOptions& options,
                               FlightRecording* recording = nullptr,
                               const StepObserver& observer = nullptr);

@@ -61,7 +61,9 @@ Vec3 triangle_force(const BodyKinematics& body, const std::array<Vec3, 3>& v, co
 }  // namespace
 
 FlightState::FlightState(const CreatureModel& model, const SimOptions& options)
-    : dt_(model.species.time_step_s), substeps_(resolve_substeps(model, options)) {
+    : dt_(model.species.time_step_s),
+      substeps_(resolve_substeps(model, options)),
+      terms_(options.resolved_terms()) {
   total_steps_ = std::max(0, options.step_count(dt_));
   dof_angles_.assign(model.dofs.size(), 0.0);
   dof_torques_.assign(model.dofs.size(), 0.0);
@@ -86,6 +88,8 @@ FlightState::FlightState(const CreatureModel& model, const SimOptions& options)
   ode_ = std::make_unique<OdeWorld>(model, options, Vec3(0, 0, altitude), Vec3(speed, 0, 0));
   forces_.assign(model.bodies.size(), Vec3::Zero());
   torques_.assign(model.bodies.size(), Vec3::Zero());
+  previous_forces_.assign(model.bodies.size(), Vec3::Zero());
+  previous_torques_.assign(model.bodies.size(), Vec3::Zero());
   read_bodies();
   update_observations();
   body_omega_ = bodies_[0].angular_velocity;
@@ -109,6 +113,11 @@ void FlightState::update_observations() {
   }
   com_ = c / total;
   com_velocity_ = v / total;
+}
+
+void FlightState::blow_up(std::string detail) {
+  blew_up_ = true;
+  end(EndReason::kNonviable, std::move(detail));
 }
 
 void FlightState::end(EndReason reason, std::string detail) {
@@ -148,10 +157,29 @@ bool FlightState::substep(const CreatureModel& model, const SimOptions& options,
     }
   }
 
-  // Aerodynamics, SPEC section 6, from the state read after the last sub-step.
+  // Aerodynamics, SPEC section 6, from the state read after the last sub-step. The explicit
+  // step applies them as they are, a force lagging its step by h/2; the midpoint step
+  // extrapolates each body's force and torque to mid-step from the last sub-step's (the
+  // flight's first sub-step has none and applies its own).
   bool ok = true;
   const BodyKinematics& body = bodies_[0];
-  if (k == 0 || !options.hold_aero) compute_aero(model, options, ok);
+  if (k == 0 || !options.hold_aero) {
+    compute_aero(model, options, ok);
+    if (terms_.midstep_forces) {
+      const bool first = !has_previous_forces_;
+      for (std::size_t i = 0; i < forces_.size(); ++i) {
+        const Vec3 f = forces_[i], t = torques_[i];
+        if (!first) {
+          forces_[i] = 1.5 * f - 0.5 * previous_forces_[i];
+          torques_[i] = 1.5 * t - 0.5 * previous_torques_[i];
+          substep_aero_[i] = forces_[i];
+        }
+        previous_forces_[i] = f;
+        previous_torques_[i] = t;
+      }
+      has_previous_forces_ = true;
+    }
+  }
   for (std::size_t i = 0; i < aero_forces_.size(); ++i) {
     aero_forces_[i] = k == 0 ? substep_aero_[i] : Vec3(aero_forces_[i] + substep_aero_[i]);
   }
@@ -166,8 +194,7 @@ bool FlightState::substep(const CreatureModel& model, const SimOptions& options,
   }
 
   if (!ok) {
-    end(EndReason::kNonviable,
-        "a force became non-finite or too large in step " + std::to_string(step_ + 1));
+    blow_up("a force became non-finite or too large in step " + std::to_string(step_ + 1));
     return false;
   }
   for (int i = 0; i < ode.body_count(); ++i) {
@@ -179,7 +206,7 @@ bool FlightState::substep(const CreatureModel& model, const SimOptions& options,
     ode.step(h);
   } catch (const OdeFailure& e) {
     // The world is in an unknown state: drop it, keep the last good observations.
-    end(EndReason::kNonviable, std::string(e.what()) + " in step " + std::to_string(step_ + 1));
+    blow_up(std::string(e.what()) + " in step " + std::to_string(step_ + 1));
     ode_.reset();
     return false;
   }
@@ -190,15 +217,15 @@ bool FlightState::substep(const CreatureModel& model, const SimOptions& options,
     if (!(b.position.allFinite() && b.orientation.coeffs().allFinite() && b.velocity.allFinite() &&
           b.angular_velocity.allFinite())) {
       step_ += 1;
-      end(EndReason::kNonviable, "the state became non-finite at step " + std::to_string(step_));
+      blow_up("the state became non-finite at step " + std::to_string(step_));
       return false;
     }
     fastest = std::max(fastest, b.velocity.squaredNorm());
   }
   if (fastest > options.max_speed * options.max_speed) {
     step_ += 1;
-    end(EndReason::kNonviable, "a body exceeded " + format_number(options.max_speed) +
-                                   " m/s at step " + std::to_string(step_));
+    blow_up("a body exceeded " + format_number(options.max_speed) + " m/s at step " +
+            std::to_string(step_));
     return false;
   }
   for (std::size_t i = 0; i < model.dofs.size(); ++i) {

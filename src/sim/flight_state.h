@@ -60,12 +60,18 @@ class FlightState {
   double time() const { return step_ * dt_; }
   /// The recorded step (s): the species' step, one frame of a recording.
   double dt() const { return dt_; }
+  /// How each sub-step is integrated (SimOptions::resolved_terms).
+  const StepTerms& terms() const { return terms_; }
   /// Physics sub-steps per recorded step (resolved: never 0) and the physics step dt / n (s).
   int substeps() const { return substeps_; }
   double physics_dt() const { return dt_ / substeps_; }
   bool ended() const { return ended_; }
   EndReason end_reason() const { return end_reason_; }
   const std::string& end_detail() const { return end_detail_; }
+  /// The flight ended in a sub-step: its state became unusable (non-finite, a body past
+  /// max_speed, ODE's solver failing, a force out of bounds). A step too coarse for the
+  /// motion does this; so can a creature that tumbles at any step.
+  bool blew_up() const { return blew_up_; }
 
   int body_count() const { return static_cast<int>(bodies_.size()); }
   /// The state of every body after the last step (empty for a creature that never flew).
@@ -90,21 +96,27 @@ class FlightState {
   bool substep(const CreatureModel& model, const SimOptions& options, int k);
   void compute_aero(const CreatureModel& model, const SimOptions& options, bool& ok);
   void end(EndReason reason, std::string detail);
+  void blow_up(std::string detail);  // end as non-viable, in a sub-step
 
   std::unique_ptr<OdeWorld> ode_;
   double dt_;
   int substeps_ = 1;
+  StepTerms terms_;
   int step_ = 0;
   int total_steps_ = 0;
   bool ended_ = false;
+  bool blew_up_ = false;
   EndReason end_reason_ = EndReason::kCompleted;
   std::string end_detail_;
   Vec3 com_ = Vec3::Zero();
   Vec3 com_velocity_ = Vec3::Zero();
   Vec3 body_omega_ = Vec3::Zero();
   std::vector<BodyKinematics> bodies_;
-  std::vector<Vec3> forces_;   // per body, this step's external force (N) ...
-  std::vector<Vec3> torques_;  // ... and torque about its centre of mass (N m)
+  std::vector<Vec3> forces_;           // per body, this step's external force (N) ...
+  std::vector<Vec3> torques_;          // ... and torque about its centre of mass (N m)
+  std::vector<Vec3> previous_forces_;  // the last sub-step's, as computed (midstep_forces)
+  std::vector<Vec3> previous_torques_;
+  bool has_previous_forces_ = false;
   std::vector<double> masses_;
   std::vector<double> dof_angles_;
   std::vector<double> dof_torques_;

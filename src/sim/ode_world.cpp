@@ -82,6 +82,10 @@ OdeWorld::OdeWorld(const CreatureModel& model, const SimOptions& options, const 
   dWorldSetGravity(world_, 0, 0, options.gravity ? -kGravity : 0.0);
   dWorldSetQuickStepNumIterations(world_, options.quick_iterations);
   dWorldSetAutoDisableFlag(world_, 0);
+  // Before the joints: their stops take the world's ERP when created.
+  const StepTerms terms = options.resolved_terms();
+  dWorldSetERP(world_, terms.erp);
+  project_joints_ = terms.project_joints;
 
   // A banked launch turns the whole neutral pose about the forward axis through the origin;
   // a level one (the default) places it as developed, bit for bit.
@@ -104,6 +108,8 @@ OdeWorld::OdeWorld(const CreatureModel& model, const SimOptions& options, const 
       dBodySetQuaternion(id, q);
     }
     dBodySetLinearVel(id, velocity.x(), velocity.y(), velocity.z());
+    if (terms.finite_rotation) dBodySetFiniteRotationMode(id, 1);
+    if (!terms.gyroscopic) dBodySetGyroscopicMode(id, 0);
     bodies_.push_back(id);
   }
 
@@ -249,6 +255,20 @@ void OdeWorld::step(double dt) {
   } catch (const OdeFailure&) {
     broken_ = true;
     throw;
+  }
+  if (!project_joints_) return;
+  for (std::size_t i = 0; i < joints_.size(); ++i) {
+    dVector3 a1, a2;  // the anchor as the segment (body 1) and as its parent (body 2) see it
+    if (model_.joints[i].type == JointType::kBoth) {
+      dJointGetUniversalAnchor(joints_[i], a1);
+      dJointGetUniversalAnchor2(joints_[i], a2);
+    } else {
+      dJointGetHingeAnchor(joints_[i], a1);
+      dJointGetHingeAnchor2(joints_[i], a2);
+    }
+    const dBodyID child = bodies_[model_.joints[i].child];
+    const dReal* p = dBodyGetPosition(child);
+    dBodySetPosition(child, p[0] + a2[0] - a1[0], p[1] + a2[1] - a1[1], p[2] + a2[2] - a1[2]);
   }
 }
 

@@ -59,6 +59,7 @@ class OdeWorld {
   const CreatureModel& model_;
   Stepper stepper_;
   bool broken_ = false;
+  bool project_joints_ = false;
   dWorldID world_ = nullptr;
   dThreadingImplementationID threading_ = nullptr;
   std::vector<dBodyID> bodies_;

@@ -3,9 +3,10 @@
 source "$(dirname "$0")/lib.sh"
 
 # The shipped H1 of the first runs flies 45 s only at the bare species step: at one sub-step
-# (and the first runs' Euler servo) it is a coarse-step artefact, not converged (exit 3).
+# (and the first runs' Euler servo and explicit step) it is a coarse-step artefact, not
+# converged (exit 3).
 expect_status 3 "$FLYER" converge "$GENOMES/coarse_step_H1.json" --substeps 1 --servo euler \
-  --seconds 45
+  --integrator explicit --seconds 45
 grep -q "NOT converged at 1 sub-steps" out.txt || fail "no verdict: $(cat out.txt)"
 grep -q "ends completed vs crashed" out.txt || fail "no reason: $(cat out.txt)"
 # With the default sub-steps the same genome converges (it crashes, the same way each time).
@@ -63,6 +64,29 @@ for bad in 0 -1 abc 1001 2.5 ""; do
 done
 [ -z "$(ls -d run_* 2>/dev/null)" ] || fail "evolve left a run directory for bad --substeps"
 expect_one_line_error "$FLYER" converge "$CREATURES/medium/M1.json" --servo midpoint
+
+# --integrator: corrected (the default), midpoint or explicit (issue 10's), named in what is
+# written.
+expect_one_line_error "$FLYER" converge "$CREATURES/medium/M1.json" --integrator rk4
+grep -q -- "--integrator" err.txt || fail "the message does not name --integrator: $(cat err.txt)"
+expect_one_line_error "$FLYER" simulate "$CREATURES/medium/M1.json" --integrator exact
+expect_one_line_error "$FLYER" evolve --species medium --population 25 --generations 1 \
+  --integrator euler --out run_bad_integrator
+[ ! -e run_bad_integrator ] || fail "evolve left a run directory for a bad --integrator"
+for i in corrected midpoint explicit; do
+  expect_status 0 "$FLYER" simulate "$CREATURES/medium/M1.json" --seconds 3 --integrator $i \
+    --json --out m1_$i.rec
+  [ "$(json_get out.txt 'j["integrator"]')" = "$i" ] || fail "--json does not name $i: $(cat out.txt)"
+  expect_status 0 "$FLYER" simulate "$CREATURES/medium/M1.json" --seconds 3 --integrator $i
+  contains out.txt "$i sub-steps each"
+done
+cmp -s m1_corrected.rec m1_explicit.rec && fail "corrected and explicit flew the same bytes"
+cmp -s m1_corrected.rec m1_midpoint.rec && fail "corrected and midpoint flew the same bytes"
+# A recording says which it was flown with; flying again from it is refused like any flight option.
+expect_one_line_error "$FLYER" render m1_corrected.rec --still s.png --integrator explicit
+expect_status 0 "$FLYER" converge "$CREATURES/medium/M1.json" --seconds 5 --integrator explicit \
+  --json
+[ "$(json_get out.txt 'j[0]["integrator"]')" = explicit ] || fail "converge --json: $(cat out.txt)"
 
 # disturb flies its two flights at the sub-steps asked for.
 for n in 1 2; do

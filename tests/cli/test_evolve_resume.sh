@@ -49,6 +49,32 @@ cmp -s ref.stats kept.stats || fail "a run kept as config and checkpoint resumed
 cmp -s ref.state kept.state || fail "a run kept as config and checkpoint resumed to another population"
 [ -s kept/best/gen_0008.json ] && [ -s kept/hall_of_fame.json ] || fail "kept/: best/ or hall of fame not made again"
 
+# The config names the run's integrator. A run made before the integrator existed was flown
+# explicit, and its config (like an explicit run's) has no "integrator" in run.eval: such a run
+# resumes explicit, to the bits of an uninterrupted explicit run, not a corrected one.
+[ "$(json_get ref/config.json 'j["run"]["eval"]["integrator"]')" = corrected ] ||
+  fail "config.json does not name the corrected integrator"
+[ "$(json_get ref/checkpoint.json 'j["config"]["eval"]["integrator"]')" = corrected ] ||
+  fail "checkpoint.json does not name the corrected integrator"
+short=(--species medium --population 25 --eval-seconds 2 --seed 7 --threads 2)
+expect_status 0 "$FLYER" evolve "${short[@]}" --generations 3 --integrator explicit --out explicit
+expect_status 0 "$FLYER" evolve "${short[@]}" --generations 3 --out corrected
+expect_status 0 "$FLYER" evolve "${short[@]}" --generations 1 --integrator explicit --out old
+$PY - <<'PY' || fail "could not make old/ a run from before the integrator"
+import json
+for name in ["old/config.json", "old/checkpoint.json"]:
+    j = json.load(open(name))
+    ev = (j["run"] if "run" in j else j["config"])["eval"]
+    assert "integrator" not in ev, name + " names the explicit integrator"
+    j.pop("integrator", None)  # the summary line old configs lack too
+    json.dump(j, open(name, "w"), indent=2)
+PY
+expect_status 0 "$FLYER" evolve --resume old --generations 3 --threads 2
+for d in explicit corrected old; do digest $d; done
+cmp -s explicit.state old.state || fail "a run without an integrator did not resume explicit"
+cmp -s explicit.stats old.stats || fail "a run without an integrator resumed to other stats"
+cmp -s explicit.state corrected.state && fail "explicit and corrected runs bred the same population"
+
 # Extending a finished run continues it.
 expect_status 0 "$FLYER" evolve --resume run --generations 9 --threads 2
 [ "$(wc -l <run/stats.csv)" -eq 11 ] || fail "resume --generations 9 did not add a row"

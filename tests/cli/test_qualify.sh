@@ -1,11 +1,11 @@
 # flyer qualify: the shipping rule (45 s converged; 120 s converged, completed, >= 0.8 V_mp;
 # wings in range) on real flights. The first runs' M1 (kept in tests/data) glides down from
-# 10 m and crashes at 49.9 s, so it fails the 120 s flight, and only that; over a shorter rule
+# 10 m and crashes at 50.0 s, so it fails the 120 s flight, and only that; over a shorter rule
 # it qualifies.
 source "$(dirname "$0")/lib.sh"
 M1="$GENOMES/first_runs_M1.json"
 expect_status 3 "$FLYER" qualify "$M1" --threads 2
-contains out.txt "M1 (medium): does NOT qualify (120 s flight ends crashed at 49.9 s)"
+contains out.txt "M1 (medium): does NOT qualify (120 s flight ends crashed at 50.0 s)"
 expect_status 0 "$FLYER" qualify "$M1" --seconds 5 --cruise-seconds 10 --threads 2 --json
 [ "$(json_get out.txt 'j[0]["qualifies"]')" = True ] || fail "M1 over 10 s: $(cat out.txt)"
 [ "$(json_get out.txt 'len(j[0]["cruise"]["flights"])')" = 2 ] || fail "expected 2 flights (n, 2n)"
