@@ -1,7 +1,9 @@
 // The cost of converged flights (docs/PERFORMANCE.md, "Converged flights"): a run's final
-// population evaluated for 45 s (no early termination) at the bare species step with the Euler
-// servo, and at the default (the exact servo and the automatic sub-steps); evaluations per
-// second, mean sub-steps and mean flight time of each, as one JSON line.
+// population evaluated for 45 s (no early termination) three ways, in one run: *bare* (one
+// sub-step, the Euler servo, the explicit step: the first runs' physics), *explicit* (issue
+// 10's default: the exact servo, the explicit step at its automatic sub-steps) and *default*
+// (the corrected step at its automatic sub-steps). Evaluations per second, mean sub-steps and
+// mean flight time of each, as one JSON line.
 //   bench_substeps RUN_DIR THREADS
 #include <algorithm>
 #include <chrono>
@@ -23,18 +25,27 @@ int main(int argc, char** argv) {
   const EvolutionState run = read_checkpoint(argv[1]);
   ThreadPoolEvaluator pool(std::atoi(argv[2]));
   std::vector<EvalTask> tasks;
-  double substeps = 0.0;
-  for (const Individual& i : run.cells) {
-    tasks.push_back({i.genome});
-    substeps += resolve_substeps(develop(i.genome, run.config.species), SimOptions{});
-  }
-  std::printf("{\"species\": \"%s\", \"threads\": %s, \"creatures\": %zu, \"mean_substeps\": %.2f",
-              run.config.species.name.c_str(), argv[2], tasks.size(), substeps / tasks.size());
-  for (const bool bare : {true, false}) {
+  for (const Individual& i : run.cells) tasks.push_back({i.genome});
+  std::printf("{\"species\": \"%s\", \"threads\": %s, \"creatures\": %zu",
+              run.config.species.name.c_str(), argv[2], tasks.size());
+  struct Way {
+    const char* name;
+    int substeps;
+    Servo servo;
+    Integrator integrator;
+  };
+  for (const Way& w : {Way{"bare", 1, Servo::kEuler, Integrator::kExplicit},
+                       Way{"explicit", 0, Servo::kExact, Integrator::kExplicit},
+                       Way{"default", 0, Servo::kExact, Integrator::kCorrected}}) {
     EvalOptions o = run.config.eval;
     o.fitness.eval_seconds = 45.0;
-    o.substeps = bare ? 1 : 0;
-    o.servo = bare ? Servo::kEuler : Servo::kExact;
+    o.substeps = w.substeps;
+    o.servo = w.servo;
+    o.integrator = w.integrator;
+    double substeps = 0.0;
+    for (const EvalTask& t : tasks) {
+      substeps += w.substeps > 0 ? w.substeps : automatic_substeps(t.genome, run.config.species, o);
+    }
     double best = 1e300, flight = 0.0;
     for (int pass = 0; pass < 2; ++pass) {  // the best of two: other work only slows a pass
       const auto t0 = std::chrono::steady_clock::now();
@@ -44,8 +55,10 @@ int main(int argc, char** argv) {
       flight = 0.0;
       for (const EvalResult& r : results) flight += r.flight_time_s;
     }
-    std::printf(", \"%s_evals_per_s\": %.3f, \"%s_mean_flight_s\": %.2f", bare ? "bare" : "default",
-                tasks.size() / best, bare ? "bare" : "default", flight / tasks.size());
+    std::printf(
+        ", \"%s_mean_substeps\": %.2f, \"%s_evals_per_s\": %.3f, \"%s_mean_flight_s\": %.2f",
+        w.name, substeps / tasks.size(), w.name, tasks.size() / best, w.name,
+        flight / tasks.size());
   }
   std::printf("}\n");
   return 0;
