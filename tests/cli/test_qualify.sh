@@ -27,9 +27,17 @@ expect_status 3 "$FLYER" qualify "$M1" --seconds 5 --cruise-seconds 10 --min-spe
 contains out.txt "10 s flight at"
 contains out.txt "V_mp (< 1.5))"
 # A creature whose body tumbles (tests/data: the heavy run's id 19992, which climbs converged
-# at 0.95 V_mp) fails by its tilt alone; M1 stays near upright; --max-tilt sets the bound.
-expect_status 3 "$FLYER" qualify "$GENOMES/tumbling_heavy.json" --seconds 5 --cruise-seconds 10
+# at 0.95 V_mp with the explicit step it was bred with) fails by its tilt alone; M1 stays near
+# upright; --max-tilt sets the bound. At the corrected default's 15 sub-steps the tumble does
+# not converge either (docs/RESULTS.md, "The automatic rule, calibrated"); at 30 it does.
+expect_status 3 "$FLYER" qualify "$GENOMES/tumbling_heavy.json" --seconds 5 --cruise-seconds 10 \
+  --integrator explicit
 contains out.txt "tumbling_heavy (heavy): does NOT qualify (10 s flight tumbles (tilted 180 deg from upright, > 90))"
+expect_status 3 "$FLYER" qualify "$GENOMES/tumbling_heavy.json" --seconds 5 --cruise-seconds 10 \
+  --substeps 30
+contains out.txt "tumbling_heavy (heavy): does NOT qualify (10 s flight tumbles (tilted 180 deg from upright, > 90))"
+expect_status 3 "$FLYER" qualify "$GENOMES/tumbling_heavy.json" --seconds 5 --cruise-seconds 10
+contains out.txt "5 s flight not converged"
 expect_status 0 "$FLYER" qualify "$M1" --seconds 5 --cruise-seconds 10 --json
 $PY -c "import json; t = json.load(open('out.txt'))[0]['max_tilt_deg']; assert 0 < t < 20, t" ||
   fail "M1's tilt: $(cat out.txt)"
