@@ -38,7 +38,8 @@ Evolution.TheBestNeverDecreasesWithDistinctNeighbourPicks:\
 Evolution.GenerationDrawsHalfThePopulationAsChildren:Checkpoint.*:EvolutionRun.*:\
 BestCreatures.FittestFirstAndDistinctDesigns:Shipped/*:\
 Disturbance.ATinyRollGrowsIntoACrashOnM1AndDiesAwayOnH1:\
-Evaluation.ABankedLaunchShowsTheSpiralThatALevelOneHides")
+Evaluation.ABankedLaunchShowsTheSpiralThatALevelOneHides:\
+Integrator.CorrectedAndMidpointAtTwoSubstepsAreCloserToTheFineFlightThanExplicit")
 gtest_discover_tests(flyer_tests TEST_FILTER "-${FLYER_SLOW_TESTS}" PROPERTIES LABELS unit
                      DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(flyer_tests TEST_FILTER "${FLYER_SLOW_TESTS}" PROPERTIES LABELS slow COST 15
