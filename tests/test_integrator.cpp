@@ -82,6 +82,15 @@ TEST(Integrator, StudyTermsRoundTripThroughTheRecordingsOptions) {
   Json bad = sim_options_to_json(o);
   bad["terms"]["erp"] = 1.5;
   EXPECT_THROW(sim_options_from_json(bad, "t"), InputError);
+  // A terms object missing a term is refused, naming it, rather than read as false.
+  Json partial = sim_options_to_json(o);
+  partial["terms"].erase("gyroscopic");
+  try {
+    sim_options_from_json(partial, "t");
+    ADD_FAILURE() << "a terms object without gyroscopic was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("terms.gyroscopic"), std::string::npos) << e.what();
+  }
 }
 
 FlightSummary fly(const CreatureModel& m, double seconds, int substeps, Integrator integrator) {

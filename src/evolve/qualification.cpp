@@ -27,7 +27,9 @@ struct Flown {
 
 // One creature's flights at `substeps` (0: the automatic rule) << `level`: the cruise, and the
 // evaluation read off its beginning unless it is the longer; at level 1 without the rule's
-// cruise_convergence, the evaluation alone. Returns the flights flown and their cost.
+// cruise_convergence, the evaluation alone. Returns the flights flown and their cost. The
+// rule's count is flown as it is, never doubled on a blow-up as simulate_flight would: a
+// creature that blows up at it does not qualify.
 Flown fly_level(const Genome& genome, const Species& species, const QualificationRule& rule,
                 int substeps, const EvalOptions& how, int level, ConvergenceFlight& evaluation,
                 ConvergenceFlight& cruise) {

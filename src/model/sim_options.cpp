@@ -35,10 +35,11 @@ Vec3 vec_from(FieldReader& r, const Json& obj, const std::string& path, const st
   return out;
 }
 
-bool boolean(FieldReader& r, const Json& obj, const std::string& key) {
-  const Json* v = r.member(obj, "", key);
+bool boolean(FieldReader& r, const Json& obj, const std::string& key,
+             const std::string& path = "") {
+  const Json* v = r.member(obj, path, key);
   if (v == nullptr) return false;
-  if (!v->is_boolean()) r.problem(key, "expected true or false");
+  if (!v->is_boolean()) r.problem(join_path(path, key), "expected true or false");
   return v->is_boolean() && v->get<bool>();
 }
 
@@ -165,11 +166,11 @@ SimOptions sim_options_from_json(const Json& j, const std::string& source) {
   o.integrator = step.integrator;
   if (const Json* t = j.is_object() && j.contains("terms") ? r.object(j, "", "terms") : nullptr) {
     StepTerms terms;
-    terms.midstep_forces = boolean(r, *t, "midstep_forces");
+    terms.midstep_forces = boolean(r, *t, "midstep_forces", "terms");
     terms.erp = r.number_in(*t, "terms", "erp", {0.0, 1.0}).value_or(0.2);
-    terms.finite_rotation = boolean(r, *t, "finite_rotation");
-    terms.project_joints = boolean(r, *t, "project_joints");
-    terms.gyroscopic = boolean(r, *t, "gyroscopic");
+    terms.finite_rotation = boolean(r, *t, "finite_rotation", "terms");
+    terms.project_joints = boolean(r, *t, "project_joints", "terms");
+    terms.gyroscopic = boolean(r, *t, "gyroscopic", "terms");
     o.terms = terms;
   }
   for (const char* key : {"hold_aero", "hold_motors"}) {
