@@ -22,8 +22,31 @@
 namespace flyer::cli {
 
 CreatureModel load_creature(const std::filesystem::path& genome_path) {
+  if (is_recording_file(genome_path)) {
+    throw InputError(genome_path.string() +
+                     ": is a flight recording, not a genome: give the genome (.json) it was "
+                     "flown from");
+  }
   const Genome genome = read_genome_file(genome_path);
   return develop(genome, load_species(genome.species));
+}
+
+void require_flight(const SimOptions& sim, const CreatureModel& model) {
+  const double dt = model.species.time_step_s;
+  if (sim.seconds < dt) {
+    throw InputError("--seconds: " + format_number(sim.seconds) +
+                     " s is shorter than one step of " + model.species.name + ", " +
+                     format_number(dt) + " s");
+  }
+  const int steps = sim.step_count(dt);
+  for (const Impulse& imp : sim.impulses) {
+    if (imp.start_step >= steps) {
+      throw InputError("--impulse: it starts at step " + std::to_string(imp.start_step) + " (" +
+                       format_number(imp.start_step * dt) + " s), after the flight's " +
+                       std::to_string(steps) + " steps (" + format_number(sim.seconds) +
+                       " s): it cannot act");
+    }
+  }
 }
 
 bool is_recording_file(const std::filesystem::path& path) {
@@ -46,6 +69,7 @@ FlightRecording recording_or_simulation(const std::string& path, const Args& arg
   const CreatureModel model = load_creature(path);
   SimOptions sim = sim_options_from(args);
   sim.seconds = seconds;
+  require_flight(sim, model);
   FlightRecording recording;
   simulate_flight(model, sim, &recording);
   if (recording.frame_count() == 0) {
@@ -176,7 +200,10 @@ std::vector<Opt> creature_pick_options(int max_top, bool rule_seconds) {
   for (Opt& o : qualification_rule_options()) {
     if (rule_seconds || std::string(o.name) != "seconds") rule.push_back(o);
   }
-  for (Opt& o : rule) o.group = "With --qualified";
+  for (Opt& o : rule) {
+    o.group = "With --qualified";
+    o.acts = "qualified";
+  }
   out.insert(out.end(), rule.begin(), rule.end());
   return out;
 }
@@ -185,6 +212,8 @@ CreaturePick creature_pick_from(const Args& args) {
   CreaturePick pick;
   pick.top = static_cast<int>(args.integer("top"));
   pick.qualified = args.flag("qualified");
+  args.act_in(pick.qualified ? std::vector<std::string>{"qualified"} : std::vector<std::string>{},
+              {"qualified"});
   pick.candidates = static_cast<int>(args.integer("candidates"));
   pick.rule = qualification_rule_from(args);
   pick.threads = convergence_threads_from(args);
@@ -236,13 +265,14 @@ Opt quiet_option() {
 
 std::vector<Opt> movie_options(bool automatic) {
   std::vector<Opt> opts = {
-      automatic ? text_opt("playback", "auto",
-                           "Playback speed, 0.01 to 10 (0.1: ten times slower than real time), or "
-                           "auto: for each creature one that shows its wingbeat")
-                : real_opt("playback", "1", 0.01, 10,
-                           "Playback speed (0.1: ten times slower than real time); the movie "
-                           "lasts --seconds / playback"),
-      flag_opt("no-shadow", "No shadow of the creature on the ground")};
+      acts_in(automatic ? text_opt("playback", "auto",
+                                   "Playback speed, 0.01 to 10 (0.1: ten times slower than real "
+                                   "time), or auto: for each creature one that shows its wingbeat")
+                        : real_opt("playback", "1", 0.01, 10,
+                                   "Playback speed (0.1: ten times slower than real time); the "
+                                   "movie lasts --seconds / playback"),
+              "movie"),
+      acts_in(flag_opt("no-shadow", "No shadow of the creature on the ground"), "movie,still")};
   for (Opt& o : opts) o.group = "Movie";
   return opts;
 }
@@ -305,7 +335,19 @@ std::vector<std::filesystem::path> run_directories(const Args& r) {
   return runs;
 }
 
-void require_writable_parent(const std::filesystem::path& path, const std::string& option) {
+void require_writable_parent(const std::filesystem::path& path, const std::string& option,
+                             const char* extension) {
+  if (path == "-") {
+    throw InputError(option + ": - (standard output) is not offered for this output; name a file");
+  }
+  if (extension != nullptr) {
+    std::string ext = path.extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (ext != extension) {
+      throw InputError(option + ": " + path.string() + ": the file is written as " +
+                       (extension + 1) + "; name it *" + extension);
+    }
+  }
   std::filesystem::path dir = path.parent_path();
   if (dir.empty()) dir = ".";
   std::error_code ec;
@@ -320,6 +362,14 @@ void require_writable_parent(const std::filesystem::path& path, const std::strin
   if (std::filesystem::is_directory(path, ec)) {
     throw InputError(option + ": " + path.string() + " is a directory, expected a file name");
   }
+  refuse_input_as_output(path, option + ":");
+}
+
+void note_renderer(const char* command, const std::string& renderer) {
+  static bool said = false;
+  if (said || renderer.empty()) return;
+  said = true;
+  std::fprintf(stderr, "flyer %s: renderer: %s\n", command, renderer.c_str());
 }
 
 void write_output(const std::string& path, const std::string& text) {

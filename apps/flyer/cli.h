@@ -33,6 +33,11 @@ const std::vector<Command>& commands();
 /// Reads a genome file and develops it with its species.
 CreatureModel load_creature(const std::filesystem::path& genome_path);
 
+/// Refuses a flight that cannot do what was asked: shorter than one species step ("--seconds:
+/// 0.001 s is shorter than one step of medium, 0.01 s"), which records nothing, or with an
+/// --impulse that starts after its end.
+void require_flight(const SimOptions& sim, const CreatureModel& model);
+
 /// True if `path` starts with the recording magic (else it is taken for a genome).
 bool is_recording_file(const std::filesystem::path& path);
 
@@ -109,11 +114,18 @@ Servo parse_servo(const std::string& text);
 Opt integrator_option();
 Integrator parse_integrator(const std::string& text);
 
+/// Says which OpenGL renderer drew (llvmpipe, say) on stderr, once per process: it is a
+/// diagnostic, and standard output holds only what the command made.
+void note_renderer(const char* command, const std::string& renderer);
+
 /// Writes `text` to `path` atomically, or to standard output when `path` is "-".
 void write_output(const std::string& path, const std::string& text);
 
-/// The directory that will hold `path` exists and is writable; otherwise InputError.
-void require_writable_parent(const std::filesystem::path& path, const std::string& option);
+/// The directory that will hold `path` exists and is writable, `path` is no input of the
+/// command, is not "-" (callers that offer standard output test for it first) and, when
+/// `extension` is given (".png"), ends with it; otherwise InputError naming `option`.
+void require_writable_parent(const std::filesystem::path& path, const std::string& option,
+                             const char* extension = nullptr);
 
 /// The run directories of a command that takes them as --runs DIR... and/or as positionals
 /// (figures, report); with none given, InputError "--runs: required (...)".

@@ -37,11 +37,20 @@ int run_converge(int argc, char** argv) {
   const auto& genomes = in.genomes;
   const auto& species = in.species;
   const int substeps = substeps_from(r);
+  const int flights = static_cast<int>(r.integer("flights"));
+  // The finest flight takes 2^(flights-1) times the count: it too stays within the most.
+  const int factor = 1 << (flights - 1);
+  if (substeps * factor > kMaxSubsteps) {
+    throw InputError("--substeps: " + std::to_string(substeps) + " is over " +
+                     std::to_string(kMaxSubsteps / factor) + ": converge flies " +
+                     std::to_string(factor) + " times it, and " + std::to_string(kMaxSubsteps) +
+                     " is the most");
+  }
   const double seconds = r.real("seconds");
   const int threads = convergence_threads_from(r);
   const EvalOptions how = convergence_eval_options_from(r);
-  const std::vector<ConvergenceCheck> checks = check_convergence(
-      genomes, species, seconds, substeps, threads, how, static_cast<int>(r.integer("flights")));
+  const std::vector<ConvergenceCheck> checks =
+      check_convergence(genomes, species, seconds, substeps, threads, how, flights);
 
   bool all = true;
   Json out = Json::array();

@@ -6,6 +6,7 @@
 #include "commands.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/json_fields.h"
 #include "experiments/disturbance.h"
 #include "model/development.h"
 #include "progress.h"
@@ -58,11 +59,13 @@ OptionTable disturb_options() {
             real_opt("settle", "2", 0, 1e4, "Seconds of steady flight before the impulse"),
             int_opt("after-steps", "2000", 10, 1e7, "Steps recorded after the impulse"),
             flag_opt("no-render", "Skip the MP4 and the images"),
-            int_opt("width", "960", 16, 8192, "Movie width"),
-            int_opt("height", "540", 16, 8192, "Movie height"),
+            acts_in(int_opt("width", "960", 16, 8192, "Movie width"), "movie"),
+            acts_in(int_opt("height", "540", 16, 8192, "Movie height"), "movie"),
             required(text_opt("out", nullptr, "Output folder"), "a folder for the results"),
             substeps_option(), quiet_option()})
-      .add(movie_options(false));
+      .add(movie_options(false))
+      .mode("movie", "the movie and images (without --no-render)")
+      .mode("still", "the movie and images (without --no-render)");
   return table;
 }
 
@@ -71,6 +74,8 @@ int run_disturb(int argc, char** argv) {
   const Args r = table.parse(argc, argv);
   const auto args = r.positionals(1, 1, "GENOME (a genome file)");
   r.require("out");
+  r.act_in(r.flag("no-render") ? std::vector<std::string>{}
+                               : std::vector<std::string>{"movie", "still"});
   if (r.given("pitch") == r.given("roll"))
     throw InputError("give exactly one of --pitch up|down and --roll");
   DisturbanceSpec base;
@@ -95,12 +100,44 @@ int run_disturb(int argc, char** argv) {
   const int height = static_cast<int>(r.integer("height"));
   const std::filesystem::path dir = r.text("out");
   std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
+  // As every command's output: the folder's parent must exist; DIR itself may (a rerun).
+  if (!std::filesystem::is_directory(dir, ec)) require_writable_parent(dir, "--out");
+  const CreatureModel model = load_creature(args[0]);
+  const bool created = !std::filesystem::exists(dir, ec);
+  std::filesystem::create_directory(dir, ec);
   if (ec || !std::filesystem::is_directory(dir))
     throw InputError("--out: cannot create " + dir.string());
+  // A failed run leaves nothing behind: the folder it made goes with it.
+  struct RemoveUnlessKept {
+    std::filesystem::path dir;
+    bool armed;
+    ~RemoveUnlessKept() {
+      std::error_code ignored;
+      if (armed) std::filesystem::remove_all(dir, ignored);
+    }
+  } cleanup{dir, created};
 
-  const CreatureModel model = load_creature(args[0]);
+  // A rerun into the folder keeps the runs it does not fly again, and metrics.json lists them.
   Json all = Json::array();
+  if (std::filesystem::is_regular_file(dir / "metrics.json", ec)) {
+    try {
+      const Json before = parse_json(read_file(dir / "metrics.json"), "metrics.json");
+      for (const Json& m : before.is_array() ? before : Json::array()) {
+        if (m.is_object() && m.contains("folder") && m["folder"].is_string() &&
+            std::filesystem::is_directory(dir / m["folder"].get<std::string>(), ec)) {
+          all.push_back(m);
+        }
+      }
+    } catch (const InputError&) {
+      // unreadable: it is written anew from the runs of this call
+    }
+  }
+  auto keep_only_new = [&all](const std::string& folder) {
+    Json kept = Json::array();
+    for (const Json& m : all)
+      if (m["folder"] != folder) kept.push_back(m);
+    all = kept;
+  };
   Progress progress(r.flag("quiet"));
   int done = 0;
   for (double torque : torques) {
@@ -144,6 +181,7 @@ int run_disturb(int argc, char** argv) {
       write_png(sub / "sequence.png", render_filmstrip(res.disturbed, fo),
                 filmstrip_provenance(res.disturbed, fo));
     }
+    keep_only_new(name);
     all.push_back(m);
     std::printf("%s: peak %.2f deg, back within 10%% %s, altitude lost %.3f m, %s%s%s\n",
                 name.c_str(), m["peak_deviation_deg"].get<double>(),
@@ -155,6 +193,7 @@ int run_disturb(int argc, char** argv) {
                 m.contains("path") ? m["path"].get<std::string>().c_str() : "");
   }
   write_file_atomically(dir / "metrics.json", all.dump(2) + "\n");
+  cleanup.armed = false;
   std::printf("results in %s\n", dir.c_str());
   return 0;
 }

@@ -37,9 +37,9 @@ int run_export(int argc, char** argv) {
   const std::string csv = r.given("csv") ? r.text("csv") : "";
   const std::string npz = r.given("npz") ? r.text("npz") : "";
   if (!csv.empty() && csv != "-") require_writable_parent(csv, "--csv");
-  if (!npz.empty()) require_writable_parent(npz, "--npz");
+  if (!npz.empty()) require_writable_parent(npz, "--npz", ".npz");
   const std::string gltf = r.given("gltf") ? r.text("gltf") : "";
-  if (!gltf.empty()) require_writable_parent(gltf, "--gltf");
+  if (!gltf.empty()) require_writable_parent(gltf, "--gltf", ".glb");
   const std::string viewer = r.given("viewer") ? r.text("viewer") : "";
   if (!viewer.empty()) require_writable_parent(viewer, "--viewer");
   const FlightRecording recording = read_recording_file(args[0]);

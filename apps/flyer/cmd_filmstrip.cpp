@@ -17,10 +17,10 @@ OptionTable filmstrip_options() {
       "(the article's Figures 24-26): every N recorded steps, or with --playback the consecutive "
       "frames of the movie at that playback (every X / F seconds, each at its exact time).");
   table
-      .add({int_opt("every", "10", 1, 1e7, "Recorded steps between images"),
+      .add({acts_in(int_opt("every", "10", 1, 1e7, "Recorded steps between images"), "steps"),
             real_opt("playback", nullptr, 0.01, 10,
                      "Instead of --every: the frames of the movie at this playback speed"),
-            int_opt("fps", "30", 1, 240, "Frames per second of that movie"),
+            acts_in(int_opt("fps", "30", 1, 240, "Frames per second of that movie"), "playback"),
             int_opt("count", "8", 1, 1000, "Images"),
             int_opt("start", "0", 0, 1e9, "First recorded step"),
             int_opt("columns", "0", 0, 1000, "Images per row (default: one row)"),
@@ -29,9 +29,12 @@ OptionTable filmstrip_options() {
             in_group(int_opt("size", nullptr, 16, 4096, "Deprecated: use --width and --height"),
                      "Deprecated"),
             text_opt("camera", "side", "side, chase, top, front or fixed"),
-            real_opt("seconds", "10", 1e-6, 1e5, "Seconds to simulate when given a genome"),
+            acts_in(real_opt("seconds", "10", 1e-6, 1e5, "Seconds to simulate when given a genome"),
+                    "genome"),
             required(text_opt("out", nullptr, "PNG to write"), "the PNG to write")})
-      .add(flight_options());
+      .add(flight_options())
+      .mode("steps", "images every N recorded steps (without --playback)")
+      .mode("playback", "--playback");
   return table;
 }
 
@@ -40,13 +43,15 @@ int run_filmstrip(int argc, char** argv) {
   const Args r = table.parse(argc, argv);
   const auto args = r.positionals(1, 1, "FLIGHT.rec or GENOME.json");
   const std::string out = r.text("out");
-  require_writable_parent(out, "--out");
+  require_writable_parent(out, "--out", ".png");
   FilmstripOptions o;
   o.every = static_cast<int>(r.integer("every"));
   if (r.given("playback")) {
     if (r.given("every")) throw InputError("--playback: give --every or --playback, not both");
     o.interval_s = r.real("playback") / static_cast<double>(r.integer("fps"));
   }
+  r.act_in({r.given("playback") ? "playback" : "steps",
+            is_recording_file(args[0]) ? "recording" : "genome"});
   o.count = static_cast<int>(r.integer("count"));
   o.start = static_cast<int>(r.integer("start"));
   o.columns = static_cast<int>(r.integer("columns"));
@@ -67,14 +72,14 @@ int run_filmstrip(int argc, char** argv) {
   std::string renderer;
   const Image strip = render_filmstrip(rec, o, &renderer);
   write_png(out, strip, filmstrip_provenance(rec, o));
+  note_renderer("filmstrip", renderer);
   if (o.interval_s > 0.0) {
-    std::printf("renderer: %s\n%s: %d images every %.4g s (playback %g at %d fps), %dx%d\n",
-                renderer.c_str(), out.c_str(), o.count, o.interval_s, r.real("playback"),
-                static_cast<int>(r.integer("fps")), strip.width, strip.height);
-  } else {
-    std::printf("renderer: %s\n%s: %d images every %d steps (%.3f s), %dx%d\n", renderer.c_str(),
-                out.c_str(), o.count, o.every, o.every * rec.time_step_s, strip.width,
+    std::printf("%s: %d images every %.4g s (playback %g at %d fps), %dx%d\n", out.c_str(), o.count,
+                o.interval_s, r.real("playback"), static_cast<int>(r.integer("fps")), strip.width,
                 strip.height);
+  } else {
+    std::printf("%s: %d images every %d steps (%.3f s), %dx%d\n", out.c_str(), o.count, o.every,
+                o.every * rec.time_step_s, strip.width, strip.height);
   }
   return 0;
 }

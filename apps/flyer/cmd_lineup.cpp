@@ -24,7 +24,7 @@ int run_lineup(int argc, char** argv) {
   const Args r = table.parse(argc, argv);
   const auto args = r.positionals(1, 100, "GENOME... (genome files)");
   const std::string out = r.text("out");
-  require_writable_parent(out, "--out");
+  require_writable_parent(out, "--out", ".png");
   LineupOptions o;
   o.width = static_cast<int>(r.integer("width"));
   o.height = static_cast<int>(r.integer("height"));
@@ -36,7 +36,8 @@ int run_lineup(int argc, char** argv) {
   }
   std::string renderer;
   write_png(out, render_lineup(creatures, o, &renderer));
-  std::printf("renderer: %s\n%s: %zu creatures\n", renderer.c_str(), out.c_str(), creatures.size());
+  note_renderer("lineup", renderer);
+  std::printf("%s: %zu creatures\n", out.c_str(), creatures.size());
   return 0;
 }
 

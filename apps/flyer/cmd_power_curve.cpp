@@ -14,15 +14,18 @@ OptionTable power_curve_options() {
                     "(GENOME | --mass M --half-span B --frontal-area S) [--json] [--csv OUT]",
                     "Pennycuick's power curve (SPEC section 8): V_mp, V_mc and P(V).");
   const char* without = "without GENOME (with --mass, --half-span, --frontal-area)";
-  table.add({required(real_opt("mass", nullptr, 1e-9, 1e6, "Mass (kg)"), without),
-             required(real_opt("half-span", nullptr, 1e-9, 1e4, "Half span b (m)"), without),
-             required(real_opt("frontal-area", nullptr, 1e-12, 1e4, "Body frontal area S_b (m^2)"),
-                      without),
-             flag_opt("json", "Print one JSON object"),
-             text_opt("csv", nullptr, "Write the curve to OUT ('-' for stdout)"),
-             int_opt("points", "200", 2, 1000000, "Points on the curve"),
-             real_opt("max-speed", nullptr, 1e-6, 1e6,
-                      "Largest speed on the curve (m/s); default 3 V_mp")});
+  table
+      .add({required(real_opt("mass", nullptr, 1e-9, 1e6, "Mass (kg)"), without),
+            required(real_opt("half-span", nullptr, 1e-9, 1e4, "Half span b (m)"), without),
+            required(real_opt("frontal-area", nullptr, 1e-12, 1e4, "Body frontal area S_b (m^2)"),
+                     without),
+            flag_opt("json", "Print one JSON object"),
+            text_opt("csv", nullptr, "Write the curve to OUT ('-' for stdout)"),
+            acts_in(int_opt("points", "200", 2, 1000000, "Points on the curve"), "csv"),
+            acts_in(real_opt("max-speed", nullptr, 1e-6, 1e6,
+                             "Largest speed on the curve (m/s); default 3 V_mp"),
+                    "csv")})
+      .mode("csv", "--csv");
   return table;
 }
 
@@ -30,6 +33,10 @@ int run_power_curve(int argc, char** argv) {
   const OptionTable table = power_curve_options();
   const Args result = table.parse(argc, argv);
   const auto args = result.positionals(0, 1, "GENOME or --mass/--half-span/--frontal-area");
+  result.act_in(result.given("csv") ? std::vector<std::string>{"csv"} : std::vector<std::string>{});
+  if (result.flag("json") && result.given("csv") && result.text("csv") == "-") {
+    throw InputError("--json and --csv -: both would go to standard output; give --csv a file");
+  }
   double m = 0, b = 0, sb = 0;
   const bool given =
       result.given("mass") || result.given("half-span") || result.given("frontal-area");

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -53,18 +54,27 @@ OptionTable render_options() {
       .add({text_opt("out", nullptr, "Movie to write: .mp4, .webm or .gif"),
             text_opt("frames", nullptr, "Folder for PNG frames frame_00000.png ..."),
             text_opt("still", nullptr, "Write one frame to this PNG"),
-            real_opt("at", "0", 0, 1e5, "Time of the still (s)"),
-            int_opt("fps", "30", 1, 240, "Frames per second"),
-            real_opt("seconds", nullptr, 1e-6, 1e5,
-                     "Seconds of flight shown; default: the whole recording (10 s simulated "
-                     "from a genome)"),
-            int_opt("crf", "23", 0, 51, "H.264 quality (0-51, lower is better)"),
-            text_opt("preset", "ultrafast",
-                     "libx264 preset (veryfast: half the file size, two thirds of the speed)")})
+            real_opt("at", "0", 0, 1e5, "Time of the still, and where the movie starts (s)"),
+            acts_in(int_opt("fps", "30", 1, 240, "Frames per second"), "movie"),
+            acts_in(real_opt("seconds", nullptr, 1e-6, 1e5,
+                             "Seconds of flight shown; default: the rest of the recording (10 s "
+                             "simulated from a genome)"),
+                    "movie,genome"),
+            acts_in(int_opt("crf", "23", 0, 51, "Quality (H.264 0-51, VP9 0-63; lower is better)"),
+                    "mp4,webm"),
+            acts_in(text_opt("preset", "ultrafast",
+                             "libx264 preset (veryfast: half the file size, two thirds of the "
+                             "speed)"),
+                    "mp4")})
       .add(picture_options())
       .add(movie_options(false))
       .add(flight_options())
-      .alias("render-threads", "threads");
+      .alias("render-threads", "threads")
+      .mode("movie", "a movie or frames (--out or --frames)")
+      .mode("still", "a still (--still)")
+      .mode("genome", "a genome, which is simulated first")
+      .mode("mp4", "an MP4 (--out *.mp4)")
+      .mode("webm", "a WebM (--out *.webm)");
   return table;
 }
 
@@ -78,6 +88,13 @@ int run_render(int argc, char** argv) {
   if (out.empty() && frames.empty() && still.empty()) {
     throw InputError("nothing to write: give --out MOVIE.mp4, --frames DIR or --still OUT.png");
   }
+  std::vector<std::string> modes;
+  if (!out.empty() || !frames.empty()) modes.push_back("movie");
+  if (!still.empty()) modes.push_back("still");
+  if (!is_recording_file(args[0])) modes.push_back("genome");
+  if (!out.empty() && movie_format(out) == MovieFormat::kMp4) modes.push_back("mp4");
+  if (!out.empty() && movie_format(out) == MovieFormat::kWebm) modes.push_back("webm");
+  r.act_in(modes);
   RenderOptions o;
   o.width = static_cast<int>(r.integer("width"));
   o.height = static_cast<int>(r.integer("height"));
@@ -87,12 +104,13 @@ int run_render(int argc, char** argv) {
   o.hud = !r.flag("no-hud");
   o.mp4.crf = static_cast<int>(r.integer("crf"));
   o.mp4.preset = r.text("preset");
+  check_x264_preset(o.mp4.preset);
   if (r.given("threads")) o.threads = static_cast<int>(r.integer("threads"));
   movie_options_from(r, o);
   const double seconds = r.given("seconds") ? r.real("seconds") : 0.0;
   if (!out.empty()) movie_format(out);  // an unknown extension is refused before any work
   for (const auto& [path, option] : {std::pair{out, "--out"}, std::pair{still, "--still"}}) {
-    if (!path.empty()) require_writable_parent(path, option);
+    if (!path.empty()) require_writable_parent(path, option, path == still ? ".png" : nullptr);
   }
   if (!frames.empty()) {
     const std::filesystem::path fp(frames);
@@ -100,30 +118,35 @@ int run_render(int argc, char** argv) {
   }
 
   const bool from_genome = !is_recording_file(args[0]);
-  const FlightRecording rec =
-      recording_or_simulation(args[0], r, from_genome ? (seconds > 0 ? seconds : 10.0) : 0.0);
+  const bool movie = !out.empty() || !frames.empty();
+  const double at = r.real("at");
+  // From a genome a movie's --seconds count from --at: the flight is simulated that far.
+  const double simulated = seconds > 0 ? seconds + (movie ? at : 0.0) : std::max(10.0, at);
+  const FlightRecording rec = recording_or_simulation(args[0], r, from_genome ? simulated : 0.0);
   o.seconds = seconds;
+  o.start_s = movie ? at : 0.0;
+  if (movie && !out.empty()) {
+    o.width = even(o.width, "width");
+    o.height = even(o.height, "height");
+  }
+  const int total = movie ? movie_frames(rec, o) : 0;  // its --at and --seconds, before any work
   Progress progress;
   if (!still.empty()) {
     RenderOptions so = o;
+    so.start_s = 0.0;
     so.aa = anti_aliasing_from_name(r.given("aa") ? r.text("aa") : "msaa");
     std::string renderer;
-    const Image img = render_still(rec, so, r.real("at"), &renderer);
-    write_png(still, img, still_provenance(rec, so, r.real("at")));
-    std::printf("renderer: %s\n%s: %dx%d still at t = %.3f s\n", renderer.c_str(), still.c_str(),
-                img.width, img.height, r.real("at"));
+    const Image img = render_still(rec, so, at, &renderer);
+    write_png(still, img, still_provenance(rec, so, at));
+    note_renderer("render", renderer);
+    std::printf("%s: %dx%d still at t = %.3f s\n", still.c_str(), img.width, img.height, at);
   }
-  if (!out.empty() || !frames.empty()) {
+  if (movie) {
     o.aa = anti_aliasing_from_name(r.given("aa") ? r.text("aa") : "fxaa");
-    if (!out.empty()) {
-      o.width = even(o.width, "width");
-      o.height = even(o.height, "height");
-    }
-    const int total = movie_frames(rec, o);
     warn_about_wingbeat("render", rec, o);
     const RenderResult res = render_movie(rec, o, out, frames, frame_progress(progress));
     progress.finish();
-    std::printf("renderer: %s\n", res.gl_renderer.c_str());
+    note_renderer("render", res.gl_renderer);
     if (!out.empty()) {
       std::printf("%s: %d frames, %dx%d, %d fps, %.2f s of flight at playback %g (%.2f s)\n",
                   out.c_str(), res.frames, o.width, o.height, o.fps,

@@ -32,8 +32,12 @@ int run_simulate(int argc, char** argv) {
   const std::string csv = result.given("csv") ? result.text("csv") : "";
   if (!out.empty()) require_writable_parent(out, "--out");
   if (!csv.empty() && csv != "-") require_writable_parent(csv, "--csv");
+  if (csv == "-" && result.flag("json")) {
+    throw InputError("--json and --csv -: both would go to standard output; give --csv a file");
+  }
 
   const CreatureModel model = load_creature(args[0]);
+  require_flight(sim, model);
   FlightRecording recording;
   const bool record = !out.empty() || !csv.empty();
   const FlightSummary summary = simulate_flight(model, sim, record ? &recording : nullptr);
@@ -51,19 +55,27 @@ int run_simulate(int argc, char** argv) {
     if (!csv.empty()) j["csv"] = csv;
     std::cout << j.dump(2) << "\n";
   } else {
-    std::printf("%s: %s after %.3f s of %.3f s (%d steps, %d %s sub-steps each)%s%s\n",
-                model.genome.name.empty() ? args[0].c_str() : model.genome.name.c_str(),
-                end_reason_name(summary.end_reason), summary.flight_time_s, sim.seconds,
-                summary.steps, summary.substeps, enum_name(kIntegratorNames, sim.integrator),
-                summary.detail.empty() ? "" : ": ", summary.detail.c_str());
-    std::printf("  mean forward speed %.3f m/s (V_mp %.3f m/s, ratio %.3f)\n",
-                summary.mean_speed_m_s, summary.v_mp_m_s,
-                summary.v_mp_m_s > 0 ? summary.mean_speed_m_s / summary.v_mp_m_s : 0.0);
-    std::printf("  altitude %.3f m -> %.3f m (lowest %.3f m), %.2f m flown forward\n",
-                summary.altitude_start_m, summary.altitude_end_m, summary.altitude_min_m,
-                summary.distance_m);
-    if (!out.empty()) std::printf("  recording: %s\n", out.c_str());
-    if (!csv.empty()) std::printf("  trajectories: %s\n", csv.c_str());
+    // Standard output holds only the data asked for: with --csv - the summary goes to stderr.
+    std::FILE* say = csv == "-" ? stderr : stdout;
+    std::fprintf(say, "%s: %s after %.3f s of %.3f s (%d steps, %d %s sub-steps each)%s%s\n",
+                 model.genome.name.empty() ? args[0].c_str() : model.genome.name.c_str(),
+                 end_reason_name(summary.end_reason), summary.flight_time_s, sim.seconds,
+                 summary.steps, summary.substeps, enum_name(kIntegratorNames, sim.integrator),
+                 summary.detail.empty() ? "" : ": ", summary.detail.c_str());
+    std::fprintf(say, "  mean forward speed %.3f m/s (V_mp %.3f m/s, ratio %.3f)\n",
+                 summary.mean_speed_m_s, summary.v_mp_m_s,
+                 summary.v_mp_m_s > 0 ? summary.mean_speed_m_s / summary.v_mp_m_s : 0.0);
+    if (summary.end_reason == EndReason::kNonviable) {
+      // A non-viable state has no altitude to report: its last step is not physics.
+      std::fprintf(say, "  altitude %.3f m at launch (lowest %.3f m before it went non-viable)\n",
+                   summary.altitude_start_m, summary.altitude_min_m);
+    } else {
+      std::fprintf(say, "  altitude %.3f m -> %.3f m (lowest %.3f m), %.2f m flown forward\n",
+                   summary.altitude_start_m, summary.altitude_end_m, summary.altitude_min_m,
+                   summary.distance_m);
+    }
+    if (!out.empty()) std::fprintf(say, "  recording: %s\n", out.c_str());
+    if (!csv.empty() && csv != "-") std::fprintf(say, "  trajectories: %s\n", csv.c_str());
   }
   return 0;
 }

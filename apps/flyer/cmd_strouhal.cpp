@@ -16,7 +16,8 @@ OptionTable strouhal_options() {
                     "the mean forward speed, over steady cruise.");
   table
       .add({real_opt("skip", "3", 0, 1e5, "Seconds of launch transient to leave out"),
-            real_opt("seconds", "45", 1e-3, 1e5, "Seconds to simulate when given a genome"),
+            acts_in(real_opt("seconds", "45", 1e-3, 1e5, "Seconds to simulate when given a genome"),
+                    "genome"),
             flag_opt("json", "Print one JSON object")})
       .add(flight_options());
   return table;
@@ -28,6 +29,7 @@ int run_strouhal(int argc, char** argv) {
   const auto args = r.positionals(1, 1, "FLIGHT.rec or GENOME.json");
   const double skip = r.real("skip");
   const double seconds = r.real("seconds");
+  r.act_in({is_recording_file(args[0]) ? "recording" : "genome"});
   const FlightRecording rec = recording_or_simulation(args[0], r, seconds);
   const StrouhalResult s = strouhal_number(rec, skip);
   if (r.flag("json")) {

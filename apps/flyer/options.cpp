@@ -3,6 +3,8 @@
 // Repeated options hold commas of their own (--impulse torque:1:1:0,10,0): never split values.
 // cxxopts is seen by this file alone (it is slow to compile and its errors become InputError).
 #define CXXOPTS_VECTOR_DELIMITER '\0'
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cxxopts.hpp>
@@ -10,6 +12,7 @@
 #include <stdexcept>
 
 #include "cli.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/json_fields.h"
 
@@ -42,6 +45,11 @@ Opt required(Opt o, const char* what) {
 
 Opt in_group(Opt o, const char* group) {
   o.group = group;
+  return o;
+}
+
+Opt acts_in(Opt o, const char* modes) {
+  o.acts = modes;
   return o;
 }
 
@@ -87,7 +95,9 @@ double number(const Opt& o, const std::string& text) {
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used == 0 || used != text.size() || !std::isfinite(v)) {
+  // std::stod also reads hexadecimal ("0x10" as 16) and "inf": a person means neither.
+  const bool hex = text.find_first_of("xXpP") != std::string::npos;
+  if (hex || used == 0 || used != text.size() || !std::isfinite(v)) {
     throw InputError(name + ": \"" + text + "\" is not " +
                      (o.kind == Opt::Kind::kInt ? "a whole number" : "a number"));
   }
@@ -102,20 +112,94 @@ double number(const Opt& o, const std::string& text) {
   return v;
 }
 
+// "movie,still" -> {"movie", "still"}; nullptr -> {}.
+std::vector<std::string> split_modes(const char* acts) {
+  std::vector<std::string> modes;
+  if (acts == nullptr) return modes;
+  std::string m;
+  for (const char* c = acts;; ++c) {
+    if (*c == ',' || *c == '\0') {
+      if (!m.empty()) modes.push_back(m);
+      m.clear();
+      if (*c == '\0') break;
+    } else {
+      m += *c;
+    }
+  }
+  return modes;
+}
+
+// Edit distance (insertions, deletions, substitutions), for "did you mean".
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
 }  // namespace
 
 OptionTable::OptionTable(std::string command, std::string usage, std::string description)
-    : command_(std::move(command)),
-      usage_(std::move(usage)),
-      description_(std::move(description)) {}
+    : command_(std::move(command)), usage_(std::move(usage)), description_(std::move(description)) {
+  // The modes of the shared option groups; a table may say more exactly what they are.
+  modes_ = {{"movie", "a movie"},
+            {"still", "a still"},
+            {"genome", "a genome, which is simulated first"},
+            {"recording", "a recording"},
+            {"qualified", "--qualified"}};
+}
 
 OptionTable& OptionTable::add(const std::vector<Opt>& opts) {
   for (const Opt& o : opts) opts_.push_back(o);
   return *this;
 }
 
+void OptionTable::refuse_unknown_options(int argc, char** argv) const {
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--") break;
+    const bool long_form = arg.size() > 2 && arg[0] == '-' && arg[1] == '-';
+    // "-5" and "-" are values; "-x" is an option spelled the short way, which we do not offer.
+    const bool short_form = !long_form && arg.size() > 1 && arg[0] == '-' &&
+                            std::isalpha(static_cast<unsigned char>(arg[1])) && arg != "-h";
+    if (!long_form && !short_form) continue;
+    const std::string name = arg.substr(long_form ? 2 : 1, arg.find('=') - (long_form ? 2 : 1));
+    if (long_form &&
+        (name == "help" || aliases_.count(name) ||
+         std::any_of(opts_.begin(), opts_.end(), [&](const Opt& o) { return name == o.name; }))) {
+      continue;
+    }
+    std::string best;
+    std::size_t best_distance = std::max<std::size_t>(2, name.size() / 3) + 1;
+    for (const Opt& o : opts_) {
+      const std::size_t d = edit_distance(name, o.name);
+      const bool prefix = std::string(o.name).rfind(name, 0) == 0;
+      if (prefix ? best_distance > 0 : d < best_distance) {
+        best = o.name;
+        best_distance = prefix ? 0 : d;
+      }
+    }
+    throw InputError((long_form ? arg.substr(0, arg.find('=')) : "-" + name) + ": unknown option" +
+                     (best.empty() ? "" : "; did you mean --" + best + "?") + " (see flyer " +
+                     command_ + " --help)");
+  }
+}
+
 OptionTable& OptionTable::alias(const char* old_name, const char* name) {
   aliases_[old_name] = name;
+  return *this;
+}
+
+OptionTable& OptionTable::mode(const char* name, const char* what) {
+  modes_[name] = what;
   return *this;
 }
 
@@ -138,15 +222,20 @@ Args OptionTable::parse(int argc, char** argv) const {
     }
   };
   Args args;
+  args.modes_ = modes_;
   for (const Opt& o : opts_) {
     add(o, o.name, o.help, o.group);
     args.opts_[o.name] = o;
+    for (const std::string& m : split_modes(o.acts)) {
+      if (!modes_.count(m)) throw std::logic_error("--" + std::string(o.name) + ": no mode " + m);
+    }
   }
   for (const auto& [old_name, name] : aliases_) {
     const auto it = args.opts_.find(name);
     if (it == args.opts_.end()) throw std::logic_error("alias of an unknown option --" + name);
     add(it->second, old_name, "Deprecated: use --" + name, "Deprecated");
   }
+  refuse_unknown_options(argc, argv);
   const cxxopts::ParseResult r = parse_or_help(options, command_, argc, argv);
   auto take = [&](const Opt& o, const std::string& as) {
     if (o.kind == Opt::Kind::kFlag) {
@@ -159,6 +248,14 @@ Args OptionTable::parse(int argc, char** argv) const {
     }
     args.given_.insert(o.name);
   };
+  for (const auto& kv : r.arguments()) {
+    const std::string& key = kv.key();
+    const std::string name = aliases_.count(key) ? aliases_.at(key) : key;
+    if (args.opts_.count(name) && std::find(args.given_order_.begin(), args.given_order_.end(),
+                                            name) == args.given_order_.end()) {
+      args.given_order_.push_back(name);
+    }
+  }
   for (const Opt& o : opts_) {
     if (r.count(o.name)) {
       take(o, o.name);
@@ -182,6 +279,8 @@ Args OptionTable::parse(int argc, char** argv) const {
     if (o.kind == Opt::Kind::kInt || o.kind == Opt::Kind::kReal) number(o, values.front());
   }
   args.positionals_ = r.unmatched();
+  // Every file a command is given is an input of it, which no output may replace.
+  for (const auto& p : args.positionals_) declare_input(p);
   return args;
 }
 
@@ -219,6 +318,32 @@ std::vector<std::string> Args::list(const std::string& name) const {
 
 void Args::require(const std::string& name) const {
   if (!given(name)) missing(opts_.at(name));
+}
+
+void Args::act_in(const std::vector<std::string>& active,
+                  const std::vector<std::string>& decided) const {
+  auto in = [](const std::vector<std::string>& list, const std::string& m) {
+    return std::find(list.begin(), list.end(), m) != list.end();
+  };
+  for (const std::string& name : given_order_) {
+    const Opt& o = opts_.at(name);
+    const std::vector<std::string> modes = split_modes(o.acts);
+    if (modes.empty()) continue;
+    if (!decided.empty() && std::none_of(modes.begin(), modes.end(),
+                                         [&](const std::string& m) { return in(decided, m); })) {
+      continue;
+    }
+    bool acts = false;
+    std::string where;
+    for (const std::string& m : modes) {
+      acts = acts || in(active, m);
+      const auto it = modes_.find(m);
+      const std::string what = it == modes_.end() ? m : it->second;
+      if (where.find(what) == std::string::npos) where += (where.empty() ? "" : " or ") + what;
+    }
+    if (!acts)
+      throw InputError("--" + name + ": acts only with " + where + ", so it cannot act here");
+  }
 }
 
 void Args::forbid(const std::vector<std::string>& names, const std::string& why) const {

@@ -21,6 +21,10 @@ struct Opt {
   double lo = 0.0, hi = 0.0;       ///< Inclusive range of a number (both 0: any finite value).
   const char* required = nullptr;  ///< What it names, for "--NAME: required (...)".
   const char* group = "";          ///< --help section.
+  /// The modes it acts in, comma-separated ("movie,still"); nullptr: every mode. A command
+  /// names the modes a call is in (Args::act_in), and an option given outside its modes is
+  /// refused, so an option that cannot act is never accepted in silence.
+  const char* acts = nullptr;
 };
 
 /// Builders, so a table reads as one line per option.
@@ -33,6 +37,8 @@ Opt list_opt(const char* name, const char* help);
 Opt required(Opt o, const char* what);
 /// The same option in --help section `group`.
 Opt in_group(Opt o, const char* group);
+/// The same option, acting only in `modes` (comma-separated mode names of its table).
+Opt acts_in(Opt o, const char* modes);
 
 /// Parsed options: values by name, defaults filled in, ranges already checked.
 class Args {
@@ -52,6 +58,12 @@ class Args {
   void require(const std::string& name) const;
   /// Throws "--NAME: not allowed ..." for each of `names` that is given.
   void forbid(const std::vector<std::string>& names, const std::string& why) const;
+  /// The call is in the modes `active` (names from OptionTable::mode) and in none of the other
+  /// modes of `decided` (empty: of the table): throws "--NAME: acts only with WHAT" for the
+  /// first given option whose modes are decided and all inactive. Shared option groups decide
+  /// their own modes (creature_pick_from: "qualified").
+  void act_in(const std::vector<std::string>& active,
+              const std::vector<std::string>& decided = {}) const;
 
  private:
   friend class OptionTable;
@@ -59,6 +71,8 @@ class Args {
   std::map<std::string, std::vector<std::string>> values_;  ///< given or defaulted
   std::set<std::string> given_;
   std::map<std::string, Opt> opts_;
+  std::map<std::string, std::string> modes_;  ///< mode -> what it means
+  std::vector<std::string> given_order_;      ///< as on the command line, for the messages
   std::vector<std::string> positionals_;
 };
 
@@ -69,13 +83,20 @@ class OptionTable {
   OptionTable& add(const std::vector<Opt>& opts);
   /// `old_name` is accepted as `name` for one release, with a note on stderr.
   OptionTable& alias(const char* old_name, const char* name);
+  /// A mode of the command (`what`: "a movie (--out or --frames)"), for Opt::acts.
+  OptionTable& mode(const char* name, const char* what);
   /// Parses argv. --help prints the help and throws HelpShown; a bad value is InputError.
   Args parse(int argc, char** argv) const;
 
  private:
+  /// InputError "--secnds: unknown option; did you mean --seconds?" for an option not in the
+  /// table.
+  void refuse_unknown_options(int argc, char** argv) const;
+
   std::string command_, usage_, description_;
   std::vector<Opt> opts_;
   std::map<std::string, std::string> aliases_;  ///< old name -> name
+  std::map<std::string, std::string> modes_;    ///< mode -> what it means
 };
 
 }  // namespace flyer::cli

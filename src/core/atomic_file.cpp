@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -10,7 +11,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <mutex>
 #include <sstream>
+#include <vector>
 
 #include "core/error.h"
 
@@ -36,7 +39,42 @@ int sync_path(const std::filesystem::path& path, bool folder) {
   return err;
 }
 
+struct DeclaredInput {
+  dev_t device;
+  ino_t inode;
+  std::string path;
+};
+
+std::mutex& inputs_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+std::vector<DeclaredInput>& declared_inputs() {
+  static std::vector<DeclaredInput> inputs;
+  return inputs;
+}
+
 }  // namespace
+
+void declare_input(const std::filesystem::path& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return;
+  const std::lock_guard<std::mutex> lock(inputs_mutex());
+  declared_inputs().push_back({st.st_dev, st.st_ino, path.string()});
+}
+
+void refuse_input_as_output(const std::filesystem::path& path, const std::string& what) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return;  // nothing there yet: nothing to lose
+  const std::lock_guard<std::mutex> lock(inputs_mutex());
+  for (const DeclaredInput& in : declared_inputs()) {
+    if (in.device == st.st_dev && in.inode == st.st_ino) {
+      throw InputError((what.empty() ? "" : what + " ") + path.string() + ": is the input " +
+                       in.path + "; an output may not replace an input");
+    }
+  }
+}
 
 int remove_stale_temporaries(const std::filesystem::path& dir) {
   int removed = 0;
@@ -68,7 +106,9 @@ void sync_directory(const std::filesystem::path& dir) {
 }
 
 PendingFile::PendingFile(std::filesystem::path path)
-    : path_(std::move(path)), temp_(temp_sibling(path_)) {}
+    : path_(std::move(path)), temp_(temp_sibling(path_)) {
+  refuse_input_as_output(path_);
+}
 
 PendingFile::~PendingFile() {
   if (!committed_) {
@@ -112,6 +152,7 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
 }
 
 bool write_file_if_changed(const std::filesystem::path& path, std::string_view contents) {
+  refuse_input_as_output(path);
   std::error_code ec;
   if (std::filesystem::is_regular_file(path, ec) &&
       std::filesystem::file_size(path, ec) == contents.size() && !ec) {

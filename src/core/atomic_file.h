@@ -24,6 +24,16 @@ void sync_directory(const std::filesystem::path& dir);
 /// how many it removed. Jobs that restart in a folder (batch renders, resumed runs) call it.
 int remove_stale_temporaries(const std::filesystem::path& dir);
 
+/// Declares `path` an input of this process (a genome, a recording the user named): from now on
+/// no output may be written onto it. Only existing regular files count; the file itself is
+/// kept (device and inode), so a path through `..`, a symlink or a hard link is the same input.
+void declare_input(const std::filesystem::path& path);
+
+/// Throws InputError "OUT: is the input IN; an output may not replace an input" when `path` is
+/// a declared input (`what`, e.g. "--out", is put in front when given). Every writer below
+/// calls it before it writes.
+void refuse_input_as_output(const std::filesystem::path& path, const std::string& what = "");
+
 /// Reads a whole file; throws InputError naming the path when it cannot be read.
 std::string read_file(const std::filesystem::path& path);
 

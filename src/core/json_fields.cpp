@@ -1,5 +1,6 @@
 #include "core/json_fields.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -24,8 +25,20 @@ std::string join_path(const std::string& path, const std::string& key) {
 }
 
 std::string format_number(double x) {
-  // nlohmann writes doubles in shortest round-trip form.
-  return Json(x).dump();
+  // nlohmann writes doubles in shortest round-trip form, with C's exponent ("1e-09"): the
+  // exponent is written as a person writes it ("1e-9", "1e5").
+  std::string text = Json(x).dump();
+  const std::size_t e = text.find_first_of("eE");
+  if (e == std::string::npos) {
+    if (text.size() > 2 && text.compare(text.size() - 2, 2, ".0") == 0)
+      text.resize(text.size() - 2);
+    return text;
+  }
+  std::string exponent = text.substr(e + 1);
+  const bool negative = !exponent.empty() && exponent[0] == '-';
+  if (!exponent.empty() && (exponent[0] == '-' || exponent[0] == '+')) exponent.erase(0, 1);
+  exponent.erase(0, std::min(exponent.find_first_not_of('0'), exponent.size() - 1));
+  return text.substr(0, e) + "e" + (negative ? "-" : "") + exponent;
 }
 
 void FieldReader::problem(const std::string& path, const std::string& what) {

@@ -275,6 +275,12 @@ FlightRecording decode_recording(const std::string& in, const std::string& sourc
   auto fail = [&](const std::string& why) -> FlightRecording {
     throw InputError(source + ": " + why);
   };
+  if (const std::size_t first = in.find_first_not_of(" \t\r\n");
+      first != std::string::npos && in[first] == '{') {
+    return fail(
+        "is a JSON file (a genome?), not a flight recording: flyer simulate GENOME --out "
+        "FLIGHT.rec records one");
+  }
   if (in.size() < kHeaderBytes + kChecksumBytes) {
     return fail("truncated or not a flyer recording (" + std::to_string(in.size()) +
                 " bytes, a recording has at least " +

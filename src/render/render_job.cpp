@@ -20,18 +20,25 @@ int movie_frames(const FlightRecording& r, const RenderOptions& o) {
     throw InputError("--playback: " + format_number(o.playback) + " is not between 0.01 and 10");
   }
   const double duration = r.time.back();
-  const double seconds = o.seconds > 0.0 ? o.seconds : duration;
-  if (seconds > duration + 1e-9) {
+  if (o.start_s < 0.0 || o.start_s >= duration) {
     char buf[160];
-    std::snprintf(buf, sizeof buf, "--seconds: %.3f s is past the end of the recording (%.3f s)",
-                  seconds, duration);
+    std::snprintf(buf, sizeof buf, "--at: %.3f s is not within the recording (0 to %.3f s)",
+                  o.start_s, duration);
+    throw InputError(buf);
+  }
+  const double seconds = o.seconds > 0.0 ? o.seconds : duration - o.start_s;
+  if (o.start_s + seconds > duration + 1e-9) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  "--seconds: %.3f s from %.3f s is past the end of the recording (%.3f s)",
+                  seconds, o.start_s, duration);
     throw InputError(buf);
   }
   return std::max(1, static_cast<int>(std::lround(seconds / o.playback * o.fps)));
 }
 
 double movie_frame_time(const RenderOptions& o, int frame) {
-  return frame * o.playback / o.fps;
+  return o.start_s + frame * o.playback / o.fps;
 }
 
 double aliasing_limit_hz(int fps) {
@@ -139,10 +146,22 @@ RenderResult render_movie(const FlightRecording& r, const RenderOptions& o,
   const FlightSampler flight(r);
   const auto ghost = ghost_sampler(r, o);
   CameraRig rig(o.camera, r.morphometrics.half_span_m, r.com_at(0));
+  // A movie that starts late finds the camera where the whole movie's is at its start: the
+  // rig follows the flight from 0 at the frame spacing up to there.
+  const double spacing = o.playback / o.fps;
+  double followed = 0.0;
+  int warm = 0;
+  for (; warm * spacing < o.start_s - 1e-12; ++warm) {
+    followed = warm * spacing;
+    const FlightSample at = flight.at(followed);
+    rig.update(at.com, at.com_velocity, warm == 0 ? 0.0 : spacing);
+  }
   const SceneOptions so = scene_options(o);
   for (int i = 0; i < total && !output.failed(); ++i) {
     const double t = movie_frame_time(o, i);
-    const CameraPose pose = follow(rig, flight.at(t), o, i);
+    const FlightSample at = flight.at(t);
+    const CameraPose pose =
+        rig.update(at.com, at.com_velocity, i == 0 ? (warm == 0 ? 0.0 : t - followed) : spacing);
     std::shared_ptr<Image> img = output.frame();
     renderer.render(frame_scene(flight, ghost.get(), t, pose, so), *img, output.bottom_up());
     output.push(img);

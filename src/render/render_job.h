@@ -20,7 +20,9 @@ struct RenderOptions {
   int width = 1280;
   int height = 720;
   int fps = 30;
-  double seconds = 0.0;  ///< Length of flight shown (s); 0: the whole recording.
+  double start_s = 0.0;  ///< Flight time of the first frame (s); the camera is where the whole
+                         ///< movie's would be then.
+  double seconds = 0.0;  ///< Length of flight shown (s); 0: the rest of the recording.
   /// Playback speed: flight seconds per movie second (0.1: ten times slower than real time).
   /// The movie lasts seconds / playback; each frame shows the flight at its exact time.
   double playback = 1.0;

@@ -33,9 +33,12 @@ std::string look(const RenderOptions& o) {
 
 Provenance render_provenance(const FlightRecording& r, const RenderOptions& o) {
   char buf[160];
-  std::snprintf(buf, sizeof buf, "%dx%d, %d fps, %s camera, %g s of flight, playback %g, ", o.width,
-                o.height, o.fps, camera_mode_name(o.camera),
-                o.seconds > 0 ? o.seconds : (r.time.empty() ? 0.0 : r.time.back()), o.playback);
+  const double rest = (r.time.empty() ? 0.0 : r.time.back()) - o.start_s;
+  char from[48] = "";
+  if (o.start_s > 0) std::snprintf(from, sizeof from, " from %g s", o.start_s);
+  std::snprintf(buf, sizeof buf, "%dx%d, %d fps, %s camera, %g s of flight%s, playback %g, ",
+                o.width, o.height, o.fps, camera_mode_name(o.camera),
+                o.seconds > 0 ? o.seconds : rest, from, o.playback);
   return tags(r, buf + look(o));
 }
 

@@ -9,7 +9,7 @@ probe() {  # probe FILE ENTRY: one ffprobe value of the video stream
 
 # From a genome: simulate, then an MP4 exactly S x F frames long.
 expect_status 0 "$FLYER" render "$FLAPPER" --seconds 2 --fps 25 --width 320 --height 240 --out m.mp4
-contains out.txt "renderer: llvmpipe"
+contains err.txt "renderer: llvmpipe"
 [ "$(probe m.mp4 codec_name)" = h264 ] || fail "codec: $(probe m.mp4 codec_name)"
 [ "$(probe m.mp4 pix_fmt)" = yuv420p ] || fail "pix_fmt: $(probe m.mp4 pix_fmt)"
 [ "$(probe m.mp4 width)x$(probe m.mp4 height)" = 320x240 ] || fail "size"

@@ -43,6 +43,19 @@ MovieFormat movie_format(const std::filesystem::path& path, const std::string& o
   throw InputError(option + ": " + path.string() + ": expected a .mp4, .webm or .gif file");
 }
 
+void check_x264_preset(const std::string& preset, const std::string& option) {
+  // x264's x264_preset_names, fastest first.
+  static const char* const kPresets[] = {"ultrafast", "superfast", "veryfast", "faster",
+                                         "fast",      "medium",    "slow",     "slower",
+                                         "veryslow",  "placebo"};
+  std::string list;
+  for (const char* p : kPresets) {
+    if (preset == p) return;
+    list += (list.empty() ? "" : ", ") + std::string(p);
+  }
+  throw InputError(option + ": \"" + preset + "\" is not a libx264 preset (" + list + ")");
+}
+
 struct MovieWriter::Av {
   AVFormatContext* format = nullptr;
   AVCodecContext* codec = nullptr;

@@ -18,6 +18,10 @@ enum class MovieFormat { kMp4, kWebm, kGif };
 /// option `option` for another.
 MovieFormat movie_format(const std::filesystem::path& path, const std::string& option = "--out");
 
+/// Checks a libx264 speed preset (ultrafast ... placebo, as x264 names them); InputError
+/// naming `option` and the presets for another, so a typo is the user's error, not the encoder's.
+void check_x264_preset(const std::string& preset, const std::string& option = "--preset");
+
 /// Encoder settings.
 struct MovieOptions {
   int fps = 30;
