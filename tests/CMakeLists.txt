@@ -121,7 +121,7 @@ add_executable(soak_random_genomes soak/random_genomes.cpp)
 target_link_libraries(soak_random_genomes PRIVATE flyer_evolve)
 target_compile_options(soak_random_genomes PRIVATE ${FLYER_WARNINGS})
 add_test(NAME soak.random_genomes COMMAND soak_random_genomes 20 1)
-foreach(entry kill_resume:5 batch_kill:2 faults:0)
+foreach(entry kill_resume:5 batch_kill:2 faults:0 interrupt:4)
   string(REPLACE ":" ";" parts ${entry})
   list(GET parts 0 script)
   list(GET parts 1 count)
@@ -129,5 +129,5 @@ foreach(entry kill_resume:5 batch_kill:2 faults:0)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/soak/${script}.sh $<TARGET_FILE:flyer>
                    ${PROJECT_SOURCE_DIR} ${count})
 endforeach()
-set_tests_properties(soak.random_genomes soak.kill_resume soak.batch_kill soak.faults
+set_tests_properties(soak.random_genomes soak.kill_resume soak.batch_kill soak.faults soak.interrupt
                      PROPERTIES LABELS soak TIMEOUT ${FLYER_SOAK_TIMEOUT} COST 30)

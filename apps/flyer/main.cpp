@@ -6,6 +6,7 @@
 
 #include "cli.h"
 #include "core/error.h"
+#include "core/interrupt.h"
 #include "core/version.h"
 
 namespace {
@@ -29,6 +30,7 @@ void print_error(const std::string& command, const std::string& message) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  flyer::remove_temporaries_on_interrupt();
   if (argc < 2) {
     usage(std::cerr);
     return 2;

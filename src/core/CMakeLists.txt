@@ -1,9 +1,10 @@
 # flyer_core: the basics every target uses: vectors and quaternions, errors, JSON fields,
-# atomic files, hashing, ranges. No ODE, no GL, no libav.
+# atomic files and their clean-up on Ctrl-C, hashing, ranges. No ODE, no GL, no libav.
 add_library(flyer_core STATIC
   atomic_file.cpp
   csv.cpp
   format.cpp
+  interrupt.cpp
   json_fields.cpp
   version.cpp
 )

@@ -108,6 +108,7 @@ void sync_directory(const std::filesystem::path& dir) {
 PendingFile::PendingFile(std::filesystem::path path)
     : path_(std::move(path)), temp_(temp_sibling(path_)) {
   refuse_input_as_output(path_);
+  guard_ = InterruptGuard(temp_, false);
 }
 
 PendingFile::~PendingFile() {
@@ -130,6 +131,7 @@ void PendingFile::commit() {
                      ": cannot move the finished file into place: " + ec.message());
   }
   committed_ = true;
+  guard_.release();
   sync_directory(path_.parent_path());
 }
 

@@ -5,6 +5,8 @@
 #include <string>
 #include <string_view>
 
+#include "core/interrupt.h"
+
 namespace flyer {
 
 /// Writes `contents` to `path` through a temporary file in the same directory, then renames it
@@ -38,7 +40,8 @@ void refuse_input_as_output(const std::filesystem::path& path, const std::string
 std::string read_file(const std::filesystem::path& path);
 
 /// A temporary sibling of `path` for a writer that streams its output (MP4 encoders, large
-/// recordings): call commit() to rename it onto `path`; destruction without commit removes it.
+/// recordings): call commit() to rename it onto `path`; destruction without commit removes it,
+/// and so does SIGINT or SIGTERM (remove_temporaries_on_interrupt).
 class PendingFile {
  public:
   explicit PendingFile(std::filesystem::path path);
@@ -57,6 +60,7 @@ class PendingFile {
  private:
   std::filesystem::path path_;
   std::filesystem::path temp_;
+  InterruptGuard guard_;  ///< Ctrl-C removes the temporary too.
   bool committed_ = false;
 };
 

@@ -35,6 +35,7 @@ MovieOutput::MovieOutput(const std::filesystem::path& movie,
     if (ec) {
       throw InputError("--frames: cannot create " + frames_dir.string() + ": " + ec.message());
     }
+    frames_guard_ = InterruptGuard(frames_tmp_, true);
   }
   if (!movie.empty()) {
     MovieOptions m = o.mp4;
@@ -112,6 +113,7 @@ void MovieOutput::finish(RenderResult& result) {
     std::filesystem::rename(frames_tmp_, frames_dir_, ec);
     if (ec) throw InputError("--frames: cannot move the frames into " + frames_dir_.string());
     keep_frames_ = true;
+    frames_guard_.release();
     sync_directory(frames_dir_.parent_path());
   }
 }

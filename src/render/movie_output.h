@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "core/interrupt.h"
 #include "render/frame_queue.h"
 #include "render/render_job.h"
 
@@ -39,6 +40,7 @@ class MovieOutput {
 
  private:
   std::filesystem::path movie_, frames_dir_, frames_tmp_;
+  InterruptGuard frames_guard_;  ///< Ctrl-C removes the frames' temporary folder.
   bool keep_frames_ = false;
   bool bottom_up_ = true;
   FramePool pool_{4};

@@ -1,0 +1,72 @@
+# interrupt.sh FLYER ROOT [TRIES]: a render and an export interrupted (SIGINT, SIGTERM) at a
+# random moment exit 130 or 143 and leave no temporary file or folder, and an existing output
+# they would have replaced is as it was. Each kind of interruption must land at least once
+# before the command finishes, else the test fails: a pass that interrupted nothing proves
+# nothing.
+source "$(cd "$(dirname "$0")/../cli" && pwd)/lib.sh"
+tries="${3:-4}"
+export LP_NUM_THREADS=1
+expect_status 0 "$FLYER" simulate "$CREATURES/medium/flapper.json" --seconds 30 --out R.rec
+echo "an earlier movie" >existing.mp4
+echo "an earlier model" >existing.glb
+cp existing.mp4 keep.mp4
+cp existing.glb keep.glb
+
+# interrupt SIGNAL SECONDS CMD...: starts CMD, sends SIGNAL after SECONDS, sets $status.
+interrupt() {
+  local sig="$1" after="$2"
+  shift 2
+  # With job control on, the background command does not start with SIGINT ignored, as a
+  # script's background jobs otherwise do.
+  set -m
+  "$@" >/dev/null 2>err.txt &
+  local pid=$!
+  set +m
+  sleep "$after"
+  kill "-$sig" "$pid" 2>/dev/null
+  wait "$pid"
+  status=$?
+}
+
+# check WHAT: nothing temporary is left and the earlier outputs are untouched.
+check_clean() {
+  local left
+  left=$(find . -name '.*.tmp.*' | head -n 5)
+  [ -z "$left" ] || fail "$1: temporaries left: $left"
+  cmp -s existing.mp4 keep.mp4 || fail "$1: existing.mp4 changed"
+  cmp -s existing.glb keep.glb || fail "$1: existing.glb changed"
+  [ ! -e frames ] || fail "$1: the frames folder appeared though the render was interrupted"
+}
+
+landed_int=0
+landed_term=0
+for ((k = 1; k <= tries; k++)); do
+  delay=$($PY -c "import random; random.seed($k); print(round(random.uniform(0.3, 2.0), 3))")
+  interrupt INT "$delay" "$FLYER" render R.rec --out existing.mp4 --frames frames --width 320 --height 240
+  echo "render, SIGINT after $delay s: exit $status"
+  if [ "$status" -eq 130 ]; then
+    landed_int=$((landed_int + 1))
+    check_clean "render SIGINT $k"
+  elif [ "$status" -eq 0 ]; then
+    rm -rf frames && cp keep.mp4 existing.mp4 # it finished first: nothing interrupted
+  else
+    fail "render SIGINT $k: exit $status ($(cat err.txt))"
+  fi
+done
+for ((k = 1; k <= tries; k++)); do
+  # The export takes a fraction of a second: the delays shrink until the signal lands.
+  delay=$($PY -c "print(round(0.2 / $k, 3))")
+  interrupt TERM "$delay" "$FLYER" export R.rec --gltf existing.glb --npz x.npz
+  echo "export, SIGTERM after $delay s: exit $status"
+  if [ "$status" -eq 143 ]; then
+    landed_term=$((landed_term + 1))
+    check_clean "export SIGTERM $k"
+  elif [ "$status" -eq 0 ]; then
+    cp keep.glb existing.glb
+  else
+    fail "export SIGTERM $k: exit $status ($(cat err.txt))"
+  fi
+done
+[ "$landed_int" -ge 1 ] || fail "no SIGINT landed during a render"
+[ "$landed_term" -ge 1 ] || fail "no SIGTERM landed during an export"
+echo "interrupt: $landed_int SIGINTs and $landed_term SIGTERMs landed, nothing left behind"
