@@ -20,10 +20,10 @@ for species in small medium heavy; do
 done
 runs=("$work/small" "$work/medium" "$work/heavy")
 seconds() { local t0 t1; t0=$(date +%s.%N); "$@" >/dev/null 2>&1; t1=$(date +%s.%N); echo "$t1 - $t0" | bc; }
-first=$(seconds "$flyer" report --runs "${runs[@]}" --out "$work/rep" --top 4 --jobs 2)
+first=$(seconds "$flyer" report --runs "${runs[@]}" --out "$work/rep" --top 4 --threads 2)
 rm -rf "$work/rep"/*.html "$work/rep/charts"
-pages=$(seconds "$flyer" report --runs "${runs[@]}" --out "$work/rep" --top 4 --jobs 2)
-again=$(seconds "$flyer" report --runs "${runs[@]}" --out "$work/rep" --top 4 --jobs 2)
+pages=$(seconds "$flyer" report --runs "${runs[@]}" --out "$work/rep" --top 4 --threads 2)
+again=$(seconds "$flyer" report --runs "${runs[@]}" --out "$work/rep" --top 4 --threads 2)
 size=$(du -sb "$work/rep" | cut -f1)
 media=$(du -sb "$work/rep/media" | cut -f1)
 creatures=$(ls "$work/rep"/creature-*.html | wc -l)

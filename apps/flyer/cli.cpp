@@ -95,8 +95,7 @@ std::vector<Opt> flight_options() {
                "torque|force:STEP:COUNT:X,Y,Z[:body|world] on the central body (repeatable)"),
       real_opt("altitude", nullptr, 1e-9, 1e6, "Launch altitude (m); default eq. (14)"),
       real_opt("speed", nullptr, -1000.0, 1000.0, "Launch speed (m/s); default V_mp"),
-      real_opt("bank", "0", -90, 90,
-               "Launch bank (degrees, right wing down; the velocity stays level); default 0"),
+      launch_bank_option(),
       substeps_option(),
       servo_option(),
       integrator_option()};
@@ -143,9 +142,13 @@ std::vector<Opt> convergence_test_options() {
 }
 
 Opt launch_bank_option() {
-  return real_opt("launch-bank", "0", -90, 90,
-                  "Launch banked by this angle (degrees, right wing down; ours): a lateral mode "
-                  "then grows from it rather than from round-off. 0: level, the article's");
+  // One name everywhere a creature is launched; simulate, render, filmstrip and strouhal
+  // called it --bank before.
+  return renamed_from(real_opt("launch-bank", "0", -90, 90,
+                               "Launch banked by this angle (degrees, right wing down; the "
+                               "velocity stays level): a lateral mode then grows from it rather "
+                               "than from round-off. 0: level, the article's"),
+                      "bank");
 }
 
 EvalOptions convergence_eval_options_from(const Args& args) {
@@ -323,7 +326,7 @@ SimOptions sim_options_from(const Args& args) {
   for (const auto& text : args.list("impulse")) o.impulses.push_back(parse_impulse(text));
   if (args.given("altitude")) o.start_altitude = args.real("altitude");
   if (args.given("speed")) o.start_speed = args.real("speed");
-  o.start_bank_deg = args.real("bank");
+  o.start_bank_deg = args.real("launch-bank");
   return o;
 }
 

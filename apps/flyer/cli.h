@@ -70,7 +70,8 @@ Opt substeps_option();
 /// --substeps of `args`: 0 for auto; InputError out of range.
 int substeps_from(const Args& args);
 
-/// --launch-bank DEG, as flyer evolve takes it (EvalOptions::launch_bank_deg).
+/// --launch-bank DEG (--bank before), for every command that launches a creature: evolve's
+/// EvalOptions::launch_bank_deg and the flight options' SimOptions::start_bank_deg.
 Opt launch_bank_option();
 /// The options of the commands that fly creatures at several sub-steps to test them (converge,
 /// qualify): --substeps, --threads, --servo, --launch and --launch-bank.

@@ -8,7 +8,7 @@
 namespace flyer::cli {
 
 OptionTable report_options() {
-  OptionTable table("report", "--runs DIR... --out REPORT_DIR [--top N] [--jobs J] [--seconds S]",
+  OptionTable table("report", "--runs DIR... --out REPORT_DIR [--top N] [--threads J] [--seconds S]",
                     "An offline HTML report of runs: index.html, a page per run (settings, "
                     "fitness charts, Tables 2 and 3) and per creature (movie, still, film strip, "
                     "power curve, Strouhal number, its flight in a 3D viewer). Opens from the "
@@ -17,7 +17,7 @@ OptionTable report_options() {
                       "one or more flyer evolve run directories"),
              required(text_opt("out", nullptr, "Folder for the report"), "a folder for the report"),
              int_opt("top", "4", 1, 20, "Best distinct creatures per run"),
-             int_opt("jobs", "1", 1, 64, "Creatures rendered at once"),
+             renamed_from(int_opt("threads", "1", 1, 64, "Creatures rendered at once"), "jobs"),
              real_opt("seconds", "10", 0.1, 45.0, "Flight shown in each movie (s)"),
              quiet_option()});
   return table;
@@ -31,7 +31,7 @@ int run_report(int argc, char** argv) {
   r.require("out");
   req.out = r.text("out");
   req.top = static_cast<int>(r.integer("top"));
-  req.jobs = static_cast<int>(r.integer("jobs"));
+  req.jobs = static_cast<int>(r.integer("threads"));
   req.seconds = r.real("seconds");
   Progress progress(r.flag("quiet"));
   req.progress = [&](const std::string& line) { progress.log("report: " + line); };

@@ -48,6 +48,11 @@ Opt in_group(Opt o, const char* group) {
   return o;
 }
 
+Opt renamed_from(Opt o, const char* old_name) {
+  o.old_name = old_name;
+  return o;
+}
+
 Opt acts_in(Opt o, const char* modes) {
   o.acts = modes;
   return o;
@@ -158,7 +163,10 @@ OptionTable::OptionTable(std::string command, std::string usage, std::string des
 }
 
 OptionTable& OptionTable::add(const std::vector<Opt>& opts) {
-  for (const Opt& o : opts) opts_.push_back(o);
+  for (const Opt& o : opts) {
+    opts_.push_back(o);
+    if (o.old_name != nullptr) alias(o.old_name, o.name);
+  }
   return *this;
 }
 

@@ -25,6 +25,9 @@ struct Opt {
   /// names the modes a call is in (Args::act_in), and an option given outside its modes is
   /// refused, so an option that cannot act is never accepted in silence.
   const char* acts = nullptr;
+  /// A spelling of the previous release, accepted with a note (OptionTable::alias), written
+  /// with the option so every table that adds it takes it.
+  const char* old_name = nullptr;
 };
 
 /// Builders, so a table reads as one line per option.
@@ -37,6 +40,8 @@ Opt list_opt(const char* name, const char* help);
 Opt required(Opt o, const char* what);
 /// The same option in --help section `group`.
 Opt in_group(Opt o, const char* group);
+/// The same option, also accepted as --`old_name` for one release.
+Opt renamed_from(Opt o, const char* old_name);
 /// The same option, acting only in `modes` (comma-separated mode names of its table).
 Opt acts_in(Opt o, const char* modes);
 

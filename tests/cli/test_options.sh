@@ -36,6 +36,15 @@ expect_one_line_error "$FLYER" render "$REC" --threads 1 --render-threads 1 --st
 # Film strips take --width and --height like every other picture; --size is the old spelling.
 expect_status 0 "$FLYER" filmstrip "$REC" --count 2 --size 40 --out a.png
 contains err.txt "--size is deprecated"
+# One name per idea: report's creatures at once are --threads (--jobs before), as batch-render's.
+expect_status 0 "$FLYER" report --help
+contains out.txt "--threads"
+! grep -- "--jobs" out.txt | grep -qv Deprecated || fail "report --help offers --jobs as a name of its own"
+# --launch-bank everywhere a creature is launched.
+for cmd in simulate render filmstrip strouhal converge qualify evolve; do
+  expect_status 0 "$FLYER" "$cmd" --help
+  contains out.txt "--launch-bank"
+done
 expect_status 0 "$FLYER" filmstrip "$REC" --count 2 --width 40 --height 40 --out b.png
 cmp -s a.png b.png || fail "--size 40 and --width 40 --height 40 differ"
 echo ok

@@ -10,7 +10,7 @@ expect_status 0 "$FLYER" evolve --species medium --population 25 --generations 2
   --seed 3 --threads 2 --out runA
 expect_status 0 "$FLYER" evolve --species small --population 25 --generations 1 --eval-seconds 5 \
   --seed 4 --threads 2 --out runB
-expect_status 0 "$FLYER" report --runs runA runB --out rep --top 1 --seconds 2 --jobs 2
+expect_status 0 "$FLYER" report --runs runA runB --out rep --top 1 --seconds 2 --threads 2
 contains out.txt "rep/index.html: 2 creatures (2 rendered, 0 up to date)"
 for f in index.html run-runA.html run-runB.html creature-runA-M1.html creature-runB-S1.html \
          three/three.min.js three/OrbitControls.js viewer.js report.css \
@@ -48,14 +48,14 @@ grep -q "<h2>Disturbances</h2>" rep/creature-runA-M1.html || fail "no disturbanc
   fail "runA-M1.converge.json: $(cat rep/media/runA-M1.converge.json)"
 # Re-running changes nothing: no file is written, none renders again.
 before=$(find rep -type f -printf '%p %T@\n' | sort | md5sum)
-expect_status 0 "$FLYER" report --runs runA runB --out rep --top 1 --seconds 2 --jobs 2
+expect_status 0 "$FLYER" report --runs runA runB --out rep --top 1 --seconds 2 --threads 2
 contains out.txt "0 rendered, 2 up to date), 0 files written"
 after=$(find rep -type f -printf '%p %T@\n' | sort | md5sum)
 [ "$before" = "$after" ] || fail "a re-run touched files"
 # One more generation of runA: its pages change, runB's do not.
 expect_status 0 "$FLYER" evolve --resume runA --generations 3
 cp rep/run-runB.html runB.before
-expect_status 0 "$FLYER" report --runs runA runB --out rep --top 1 --seconds 2 --jobs 2
+expect_status 0 "$FLYER" report --runs runA runB --out rep --top 1 --seconds 2 --threads 2
 cmp -s rep/run-runB.html runB.before || fail "runB's page changed though runB did not"
 
 # Bad input: one line, exit 2, nothing made.

@@ -27,9 +27,13 @@ expect_status 0 "$FLYER" simulate "$FLAPPER" --seconds 1 --no-gravity --wind 0,2
 check "abs($(json_get out.txt "j['altitude_start_m']") - 50) < 0.1" "--altitude"
 
 # A banked launch: the first row's roll is the bank (right wing down positive).
+expect_status 0 "$FLYER" simulate "$FLAPPER" --seconds 0.1 --launch-bank 7.5 --csv -
+check "abs(float([r for r in __import__('csv').DictReader(open('out.txt'))][0]['roll_deg']) - 7.5) < 1e-6" "--launch-bank"
+expect_one_line_error "$FLYER" simulate "$FLAPPER" --seconds 0.1 --launch-bank 95
+# --bank is the old spelling: it still works, with a note.
 expect_status 0 "$FLYER" simulate "$FLAPPER" --seconds 0.1 --bank 7.5 --csv -
 check "abs(float([r for r in __import__('csv').DictReader(open('out.txt'))][0]['roll_deg']) - 7.5) < 1e-6" "--bank"
-expect_one_line_error "$FLYER" simulate "$FLAPPER" --seconds 0.1 --bank 95
+contains err.txt "--bank is deprecated and goes in the next release: use --launch-bank"
 
 # A crash is a result, not an error.
 expect_status 0 "$FLYER" simulate "$CREATURES/medium/glider.json" --seconds 30 --json
