@@ -8,7 +8,8 @@
 namespace flyer::cli {
 
 OptionTable report_options() {
-  OptionTable table("report", "--runs DIR... --out REPORT_DIR [--top N] [--threads J] [--seconds S]",
+  OptionTable table("report",
+                    "--runs DIR... --out REPORT_DIR [--top N] [--threads J] [--seconds S]",
                     "An offline HTML report of runs: index.html, a page per run (settings, "
                     "fitness charts, Tables 2 and 3) and per creature (movie, still, film strip, "
                     "power curve, Strouhal number, its flight in a 3D viewer). Opens from the "
