@@ -80,7 +80,7 @@ FlightRecording recording_or_simulation(const std::string& path, const Args& arg
 
 Opt substeps_option() {
   return text_opt("substeps", "auto",
-                  "Physics sub-steps per species step: auto (the converged default) or 1 to 1000 "
+                  "Physics sub-steps per species step: auto (the converged rule) or 1 to 1000 "
                   "(1 is the bare species step)");
 }
 
@@ -93,8 +93,8 @@ std::vector<Opt> flight_options() {
       text_opt("wind", nullptr, "Constant wind X,Y,Z (m/s)"),
       list_opt("impulse",
                "torque|force:STEP:COUNT:X,Y,Z[:body|world] on the central body (repeatable)"),
-      real_opt("altitude", nullptr, 1e-9, 1e6, "Launch altitude (m); default eq. (14)"),
-      real_opt("speed", nullptr, -1000.0, 1000.0, "Launch speed (m/s); default V_mp"),
+      real_opt("altitude", nullptr, 1e-9, 1e6, "Launch altitude (m) (default: eq. (14))"),
+      real_opt("speed", nullptr, -1000.0, 1000.0, "Launch speed (m/s) (default: V_mp)"),
       launch_bank_option(),
       substeps_option(),
       servo_option(),
@@ -109,7 +109,7 @@ int substeps_from(const Args& args) {
 
 Opt servo_option() {
   return text_opt("servo", "exact",
-                  "Joint servo integration: exact (the default) or euler (the first runs', for "
+                  "Joint servo integration: exact, or euler (the first runs', for "
                   "comparison)");
 }
 
@@ -119,7 +119,7 @@ Servo parse_servo(const std::string& text) {
 
 Opt integrator_option() {
   return text_opt("integrator", "corrected",
-                  "Physics sub-step: corrected (the default: joint errors corrected in full each "
+                  "Physics sub-step: corrected (joint errors corrected in full each "
                   "step), midpoint (corrected, with forces extrapolated to mid-step) or explicit "
                   "(issue 10's, every run before it)");
 }
@@ -130,7 +130,7 @@ Integrator parse_integrator(const std::string& text) {
 
 std::vector<Opt> convergence_test_options() {
   return {text_opt("substeps", "auto",
-                   "Sub-steps of the flight under test: auto (the default rule) or 1 to 1000 "
+                   "Sub-steps of the flight under test: auto (the automatic rule) or 1 to 1000 "
                    "(1: the bare species step)"),
           int_opt("threads", nullptr, 1, 4096, "Flights at once (default: all cores)"),
           servo_option(),
@@ -273,7 +273,7 @@ std::vector<Opt> movie_options(bool automatic) {
                                    "time), or auto: for each creature one that shows its wingbeat")
                         : real_opt("playback", "1", 0.01, 10,
                                    "Playback speed (0.1: ten times slower than real time); the "
-                                   "movie lasts --seconds / playback"),
+                                   "movie lasts the flight it shows / playback"),
               "movie"),
       acts_in(flag_opt("no-shadow", "No shadow of the creature on the ground"), "movie,still")};
   for (Opt& o : opts) o.group = "Movie";

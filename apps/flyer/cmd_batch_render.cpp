@@ -26,7 +26,7 @@ std::pair<int, int> parse_shard(const std::string& text) {
 OptionTable batch_render_options() {
   OptionTable table(
       "batch-render",
-      "--runs RUN_DIR... --top N --out DIR [--threads J] [--shard K/N]\n  or: flyer batch-render "
+      "--runs RUN_DIR... [--top N] --out DIR [--threads J] [--shard K/N]\n  or: flyer batch-render "
       "--merge-index DIR",
       "For the best N distinct creatures of every run: an MP4, a still and a film strip each, all "
       "with the same camera, lighting and size, rendered in parallel; outputs already up to date "

@@ -121,7 +121,7 @@ OptionTable evolve_options() {
       {required(text_opt("species", nullptr, "small, medium, heavy or a species file"),
                 "small, medium or heavy"),
        int_opt("population", nullptr, 25, 1000000, "Individuals (default: the grid's cells, 400)"),
-       text_opt("grid", nullptr, "Grid WxH, wrapping at the edges (default 20x20)"),
+       text_opt("grid", nullptr, "Grid WxH, wrapping at the edges (default: 20x20)"),
        required(int_opt("generations", nullptr, 1, 1000000,
                         "Breeding generations after the initial population (total, with --resume)"),
                 "the breeding generations"),
@@ -137,16 +137,15 @@ OptionTable evolve_options() {
            "Eq. (12)'s mean over all T_eval steps (evaluation) or the flown steps only (flown, "
            "the SPEC's choice; see docs/RESULTS.md)"),
        text_opt("stepper", "world", "ODE stepper: world or quick"),
-       text_opt("substeps", "auto",
-                "Physics sub-steps per species step: auto (the converged default) or 1 to 1000"),
+       substeps_option(),
        servo_option(),
        integrator_option(),
        text_opt("neighbour-picks", "distinct",
-                "A mating's three neighbour picks: distinct cells (the default) or independent "
+                "A mating's three neighbour picks: distinct cells, or independent "
                 "(the first runs', where the best could be replaced by its own child)"),
        text_opt("early-reference", "percentile",
                 "Early termination compares against early-ratio times: percentile (of the "
-                "previous generation's creatures without a morphological penalty; the default) or "
+                "previous generation's creatures without a morphological penalty), or "
                 "least (its least fitness, the SPEC's words, negative once a creature is "
                 "penalised)"),
        real_opt("early-percentile", "0.5", 0, 1,

@@ -12,7 +12,7 @@ namespace flyer::cli {
 OptionTable filmstrip_options() {
   OptionTable table(
       "filmstrip",
-      "(FLIGHT.rec | GENOME.json) (--every N | --playback X [--fps F]) --count K --out STRIP.png",
+      "(FLIGHT.rec | GENOME.json) (--every N | --playback X [--fps F]) [--count K] --out STRIP.png",
       "Consecutive images of a flight side by side, the wingtip trajectory drawn over them "
       "(the article's Figures 24-26): every N recorded steps, or with --playback the consecutive "
       "frames of the movie at that playback (every X / F seconds, each at its exact time).");
@@ -23,7 +23,7 @@ OptionTable filmstrip_options() {
             acts_in(int_opt("fps", "30", 1, 240, "Frames per second of that movie"), "playback"),
             int_opt("count", "8", 1, 1000, "Images"),
             int_opt("start", "0", 0, 1e9, "First recorded step"),
-            int_opt("columns", "0", 0, 1000, "Images per row (default: one row)"),
+            int_opt("columns", "0", 0, 1000, "Images per row; 0: one row"),
             int_opt("width", "320", 16, 4096, "Width of each image (pixels)"),
             int_opt("height", "320", 16, 4096, "Height of each image (pixels)"),
             in_group(int_opt("size", nullptr, 16, 4096, "Deprecated: use --width and --height"),

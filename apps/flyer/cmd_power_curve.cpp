@@ -23,7 +23,7 @@ OptionTable power_curve_options() {
             text_opt("csv", nullptr, "Write the curve to OUT ('-' for stdout)"),
             acts_in(int_opt("points", "200", 2, 1000000, "Points on the curve"), "csv"),
             acts_in(real_opt("max-speed", nullptr, 1e-6, 1e6,
-                             "Largest speed on the curve (m/s); default 3 V_mp"),
+                             "Largest speed on the curve (m/s) (default: 3 V_mp)"),
                     "csv")})
       .mode("csv", "--csv");
   return table;

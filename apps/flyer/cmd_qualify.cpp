@@ -27,7 +27,7 @@ void print_flight(double seconds, const ConvergenceCheck& c) {
 OptionTable qualify_options() {
   OptionTable table(
       "qualify",
-      "GENOME... [--seconds S] [--cruise-seconds C] [--min-speed-ratio R] "
+      "GENOME... [--seconds S] [--cruise-seconds C] [--min-speed-ratio R] [--max-tilt DEG] "
       "[--converge-evaluation-only] [--json]",
       "Whether each creature meets the rule for shipping it: flown at its sub-steps and at twice "
       "them (flyer converge's verdict, without its third flight), its --seconds evaluation "

@@ -33,7 +33,7 @@ std::vector<Opt> picture_options() {
                "Length of the wingtip and centre-of-mass trails (s); 0 for none"),
       flag_opt("no-hud", "No text line"),
       text_opt("aa", nullptr,
-               "Anti-aliasing: fxaa (movies' default), msaa (stills' default) or none"),
+               "Anti-aliasing: fxaa, msaa or none (default: fxaa for movies, msaa for stills)"),
       int_opt("threads", nullptr, 1, 256, "Rasterizer threads (default: all cores)")};
   for (Opt& o : opts) o.group = "Picture";
   return opts;

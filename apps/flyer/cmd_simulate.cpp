@@ -11,7 +11,7 @@ namespace flyer::cli {
 
 OptionTable simulate_options() {
   OptionTable table(
-      "simulate", "GENOME --seconds S [--out FLIGHT.rec] [--csv TRAJ.csv] [--json]",
+      "simulate", "GENOME [--seconds S] [--out FLIGHT.rec] [--csv TRAJ.csv] [--json]",
       "Simulates a creature's flight (SPEC section 7) and records it for rendering and analysis.");
   table
       .add({real_opt("seconds", "10", 1e-9, 1e5, "Simulated time (s)"),

@@ -45,6 +45,13 @@ int main(int argc, char** argv) {
     argc = 3;
     argv = help_argv;
   }
+  // flyer --help CMD is flyer CMD --help too.
+  if ((name == "-h" || name == "--help") && argc >= 3) {
+    help_argv[1] = argv[2];
+    name = argv[2];
+    argc = 3;
+    argv = help_argv;
+  }
   if (name == "-h" || name == "--help" || name == "help") {
     usage(std::cout);
     return 0;
@@ -67,7 +74,15 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  std::cerr << "flyer: unknown command \"" << name << "\"\n";
-  usage(std::cerr);
+  // One line, with the nearest command when there is one (as git says).
+  std::string nearest;
+  for (const auto& c : flyer::cli::commands()) {
+    const std::string n = c.name;
+    if (n.rfind(name, 0) == 0 || name.rfind(n, 0) == 0 || flyer::cli::edit_distance(name, n) <= 2)
+      nearest = n;
+  }
+  std::cerr << "flyer: unknown command \"" << name << "\""
+            << (nearest.empty() ? "" : "; did you mean " + nearest + "?")
+            << " (flyer --help lists them)\n";
   return 2;
 }

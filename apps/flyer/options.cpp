@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cxxopts.hpp>
 #include <iostream>
+#include <sstream>
 #include <stdexcept>
 
 #include "cli.h"
@@ -60,9 +61,23 @@ Opt acts_in(Opt o, const char* modes) {
 
 namespace {
 
+// Words of `text` in lines of at most `width` characters (cxxopts wraps only the options).
+std::string wrapped(const std::string& text, std::size_t width) {
+  std::string out, line, word;
+  std::istringstream words(text);
+  while (words >> word) {
+    if (!line.empty() && line.size() + 1 + word.size() > width) {
+      out += line + "\n";
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+  }
+  return out + line;
+}
+
 cxxopts::Options make_options(const std::string& name, const std::string& usage,
                               const std::string& description) {
-  cxxopts::Options options("flyer " + name, description);
+  cxxopts::Options options("flyer " + name, wrapped(description, 76));
   options.custom_help(usage);
   options.positional_help("");
   options.add_options()("h,help", "Show this help");
@@ -134,7 +149,8 @@ std::vector<std::string> split_modes(const char* acts) {
   return modes;
 }
 
-// Edit distance (insertions, deletions, substitutions), for "did you mean".
+}  // namespace
+
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
@@ -149,8 +165,6 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   }
   return row[b.size()];
 }
-
-}  // namespace
 
 OptionTable::OptionTable(std::string command, std::string usage, std::string description)
     : command_(std::move(command)), usage_(std::move(usage)), description_(std::move(description)) {
@@ -232,7 +246,7 @@ Args OptionTable::parse(int argc, char** argv) const {
   Args args;
   args.modes_ = modes_;
   for (const Opt& o : opts_) {
-    add(o, o.name, o.help, o.group);
+    add(o, o.name, std::string(o.help) + (o.required != nullptr ? " (required)" : ""), o.group);
     args.opts_[o.name] = o;
     for (const std::string& m : split_modes(o.acts)) {
       if (!modes_.count(m)) throw std::logic_error("--" + std::string(o.name) + ": no mode " + m);

@@ -81,6 +81,9 @@ class Args {
   std::vector<std::string> positionals_;
 };
 
+/// Edit distance (insertions, deletions, substitutions), for "did you mean".
+std::size_t edit_distance(const std::string& a, const std::string& b);
+
 class OptionTable {
  public:
   OptionTable(std::string command, std::string usage, std::string description);
