@@ -34,9 +34,6 @@ int run_power_curve(int argc, char** argv) {
   const Args result = table.parse(argc, argv);
   const auto args = result.positionals(0, 1, "GENOME or --mass/--half-span/--frontal-area");
   result.act_in(result.given("csv") ? std::vector<std::string>{"csv"} : std::vector<std::string>{});
-  if (result.flag("json") && result.given("csv") && result.text("csv") == "-") {
-    throw InputError("--json and --csv -: both would go to standard output; give --csv a file");
-  }
   double m = 0, b = 0, sb = 0;
   const bool given =
       result.given("mass") || result.given("half-span") || result.given("frontal-area");

@@ -32,9 +32,6 @@ int run_simulate(int argc, char** argv) {
   const std::string csv = result.given("csv") ? result.text("csv") : "";
   if (!out.empty()) require_writable_parent(out, "--out");
   if (!csv.empty() && csv != "-") require_writable_parent(csv, "--csv");
-  if (csv == "-" && result.flag("json")) {
-    throw InputError("--json and --csv -: both would go to standard output; give --csv a file");
-  }
 
   const CreatureModel model = load_creature(args[0]);
   require_flight(sim, model);

@@ -300,6 +300,23 @@ Args OptionTable::parse(int argc, char** argv) const {
     const Opt& o = args.opts_.at(name);
     if (o.kind == Opt::Kind::kInt || o.kind == Opt::Kind::kReal) number(o, values.front());
   }
+  // '-' is standard output where an option's help offers it, and is refused elsewhere; two
+  // data streams (or one and --json) cannot share it.
+  std::vector<std::string> to_stdout;
+  for (const std::string& name : args.given_order_) {
+    const Opt& o = args.opts_.at(name);
+    if (o.kind != Opt::Kind::kText || args.values_.at(name).front() != "-") continue;
+    if (std::string(o.help).find("'-'") == std::string::npos) {
+      throw InputError("--" + name +
+                       ": - (standard output) is not offered for this output; name a file");
+    }
+    to_stdout.push_back("--" + name + " -");
+  }
+  if (args.opts_.count("json") && args.given("json")) to_stdout.push_back("--json");
+  if (to_stdout.size() > 1) {
+    throw InputError(to_stdout[0] + " and " + to_stdout[1] +
+                     ": both would go to standard output; give a file instead of -");
+  }
   args.positionals_ = r.unmatched();
   // Every file a command is given is an input of it, which no output may replace.
   for (const auto& p : args.positionals_) declare_input(p);

@@ -38,8 +38,11 @@ head -n 1 out.txt | grep -q '^time_s,' || fail "the CSV on stdout does not start
 [ "$(wc -l <out.txt)" = 102 ] || fail "stdout: $(wc -l <out.txt) lines, expected 101 rows and a header"
 contains err.txt "completed after 1.000 s" # the summary went to stderr
 expect_one_line_error "$FLYER" simulate G.json --seconds 1 --csv - --json
-contains err.txt "--json and --csv -: both would go to standard output"
+contains err.txt "--csv - and --json: both would go to standard output"
 expect_one_line_error "$FLYER" power-curve G.json --csv - --json
+expect_one_line_error "$FLYER" evolve --species medium --generations 1 --out -
+contains err.txt "--out: - (standard output) is not offered for this output; name a file"
+[ ! -e ./- ] || fail "evolve --out - made a folder named -"
 expect_status 0 "$FLYER" render R.rec --still s.png --width 64 --height 64
 grep -q renderer out.txt && fail "the renderer's name is on stdout: $(cat out.txt)"
 contains err.txt "renderer: llvmpipe"
