@@ -30,6 +30,10 @@ struct Command {
 /// Every subcommand, in the order `flyer --help` lists them.
 const std::vector<Command>& commands();
 
+/// docs/COMMANDS.md: every command's reference, written from its option table
+/// (`flyer help --markdown`; cli.test_help fails when the committed file differs).
+std::string command_reference_markdown();
+
 /// Reads a genome file and develops it with its species.
 CreatureModel load_creature(const std::filesystem::path& genome_path);
 

@@ -36,4 +36,22 @@ const std::vector<Command>& commands() {
   return all;
 }
 
+std::string command_reference_markdown() {
+  std::string md =
+      "# flyer command reference\n\n"
+      "Written by `flyer help --markdown` from the option tables the program parses with, so "
+      "it cannot drift: `cli.test_help` fails when this file differs from what the program "
+      "writes. `flyer COMMAND --help` prints the same for one command.\n\n"
+      "Every command exits with 0 when done, 1 on an internal error, 2 on bad input (one line "
+      "on stderr names the file, the option or the field and what was expected), and `converge` "
+      "and `qualify` with 3 when a creature does not converge or qualify. SIGINT and SIGTERM "
+      "end a command with 130 and 143, its temporary files removed. An option given where it "
+      "cannot act is refused; `-` is standard output only where an option says so.\n\n";
+  for (const Command& c : commands())
+    md += "- [`" + std::string(c.name) + "`](#flyer-" + c.name + "): " + c.summary + "\n";
+  md += "\n";
+  for (const Command& c : commands()) md += c.options().markdown(c.summary);
+  return md;
+}
+
 }  // namespace flyer::cli

@@ -17,6 +17,7 @@ void usage(std::ostream& out) {
     out << "  " << c.name << std::string(16 - std::strlen(c.name), ' ') << c.summary << "\n";
   }
   out << "\nflyer help COMMAND (or flyer COMMAND --help) shows a command's options.\n"
+      << "flyer help --markdown writes every command's reference (docs/COMMANDS.md).\n"
       << "Exit status: 0 done, 1 internal error, 2 bad input (the message names it), 3 flyer\n"
       << "converge: a flight does not converge; flyer qualify: a creature does not qualify.\n";
 }
@@ -36,6 +37,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::string name = argv[1];
+  if (name == "help" && argc == 3 && std::strcmp(argv[2], "--markdown") == 0) {
+    std::cout << flyer::cli::command_reference_markdown();
+    return 0;
+  }
   // flyer help CMD is flyer CMD --help.
   char help_flag[] = "--help";
   char* help_argv[] = {nullptr, nullptr, help_flag, nullptr};

@@ -225,6 +225,52 @@ OptionTable& OptionTable::mode(const char* name, const char* what) {
   return *this;
 }
 
+std::string OptionTable::markdown(const std::string& summary) const {
+  auto cell = [](std::string text) {  // a table cell: no pipes, no line breaks
+    for (char& c : text)
+      if (c == '|' || c == '\n') c = c == '|' ? '/' : ' ';
+    return text;
+  };
+  std::string usage = usage_;  // a second form is "\n  or: flyer COMMAND ..."
+  for (std::size_t at = 0; (at = usage.find("\n  or: ", at)) != std::string::npos;) {
+    usage.replace(at, 7, "\n");
+  }
+  std::string lead = summary;
+  if (!lead.empty()) lead[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(lead[0])));
+  std::string md = "## flyer " + command_ + "\n\n" + lead + ".\n\n```\nflyer " + command_ + " " +
+                   usage + "\n```\n\n" + description_ + "\n\n";
+  if (opts_.empty()) return md + "No options.\n\n";
+  md += "| option | default | range | what it does |\n|---|---|---|---|\n";
+  for (const Opt& o : opts_) {
+    std::string name = "`--" + std::string(o.name) + "`";
+    if (o.kind != Opt::Kind::kFlag)
+      name += " " + std::string(o.kind == Opt::Kind::kList ? "V (repeatable)" : "V");
+    std::string def = o.def != nullptr ? "`" + std::string(o.def) + "`"
+                      : o.required     ? "required"
+                                       : "";
+    std::string range;
+    if ((o.kind == Opt::Kind::kInt || o.kind == Opt::Kind::kReal) && (o.lo != 0.0 || o.hi != 0.0)) {
+      range = format_number(o.lo) + " to " + format_number(o.hi);
+    }
+    std::string what = o.help;
+    if (o.required != nullptr) what += " (required: " + std::string(o.required) + ")";
+    for (const std::string& m : split_modes(o.acts)) {
+      const auto it = modes_.find(m);
+      what += (what.find(" Acts only with ") == std::string::npos ? ". Acts only with " : " or ") +
+              (it == modes_.end() ? m : it->second);
+    }
+    if (o.old_name != nullptr) what += ". Formerly `--" + std::string(o.old_name) + "`";
+    md += "| " + cell(name) + " | " + cell(def) + " | " + cell(range) + " | " + cell(what) + " |\n";
+  }
+  for (const auto& [old_name, name] : aliases_) {
+    bool written = false;
+    for (const Opt& o : opts_)
+      written = written || (o.old_name != nullptr && old_name == o.old_name);
+    if (!written) md += "| `--" + old_name + "` | | | Deprecated: use `--" + name + "` |\n";
+  }
+  return md + "\n";
+}
+
 Args OptionTable::parse(int argc, char** argv) const {
   cxxopts::Options options = make_options(command_, usage_, description_);
   auto add = [&](const Opt& o, const std::string& name, const std::string& help,

@@ -95,6 +95,9 @@ class OptionTable {
   OptionTable& mode(const char* name, const char* what);
   /// Parses argv. --help prints the help and throws HelpShown; a bad value is InputError.
   Args parse(int argc, char** argv) const;
+  /// The command's reference in Markdown, from the table itself: synopsis, description and
+  /// every option with its default, range, the modes it acts in and its old spelling.
+  std::string markdown(const std::string& summary) const;
 
  private:
   /// InputError "--secnds: unknown option; did you mean --seconds?" for an option not in the

@@ -1,7 +1,7 @@
 # Every command's help agrees with its option table (tests/cli/help_check.py): the synopsis
 # names only real options and shows an option as required exactly when it is, and each
-# default is printed once. Help texts are wrapped, `flyer --help CMD` is CMD's help, and an
-# unknown command is one line.
+# default is printed once. Help texts are wrapped, `flyer --help CMD` is CMD's help, an
+# unknown command is one line, and docs/COMMANDS.md is what `flyer help --markdown` writes.
 source "$(dirname "$0")/lib.sh"
 expect_status 0 "$FLYER" --help
 cmds=$(sed -n '/^commands:/,/^$/p' out.txt | awk 'NR > 1 && NF {print $1}')
@@ -17,6 +17,14 @@ for c in $cmds; do
   cmp -s out.txt "help_$c.txt" || fail "flyer --help $c is not flyer $c --help"
 done
 $PY "$ROOT/tests/cli/help_check.py" <list.txt || fail "the help texts disagree with the tables"
+
+# The committed command reference is what the program writes from the same tables.
+expect_status 0 "$FLYER" help --markdown
+cmp -s out.txt "$ROOT/docs/COMMANDS.md" || {
+  diff "$ROOT/docs/COMMANDS.md" out.txt | head -n 20
+  fail "docs/COMMANDS.md differs from flyer help --markdown: regenerate it (flyer help --markdown > docs/COMMANDS.md)"
+}
+for c in $cmds; do grep -q "^## flyer $c\$" out.txt || fail "the reference has no section for $c"; done
 
 expect_one_line_error "$FLYER" simulat
 contains err.txt 'unknown command "simulat"; did you mean simulate?'
