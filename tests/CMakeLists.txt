@@ -71,7 +71,10 @@ foreach(script ${FLYER_CLI_TESTS})
       set(cost ${CMAKE_MATCH_1})
     endif()
   endforeach()
-  set_tests_properties(cli.${name} PROPERTIES TIMEOUT ${FLYER_CLI_TIMEOUT} LABELS cli COST ${cost})
+  # A test that cannot run here exits 77 and says why: skipped, not passed (tools/test.sh
+  # then fails if this machine could have run it).
+  set_tests_properties(cli.${name} PROPERTIES TIMEOUT ${FLYER_CLI_TIMEOUT} LABELS cli COST ${cost}
+                                              SKIP_RETURN_CODE 77)
 endforeach()
 
 # Our sources follow the checked-in .clang-format (tools/bootstrap.sh installs clang-format).
@@ -130,4 +133,5 @@ foreach(entry kill_resume:5 batch_kill:2 faults:0 interrupt:4)
                    ${PROJECT_SOURCE_DIR} ${count})
 endforeach()
 set_tests_properties(soak.random_genomes soak.kill_resume soak.batch_kill soak.faults soak.interrupt
-                     PROPERTIES LABELS soak TIMEOUT ${FLYER_SOAK_TIMEOUT} COST 30)
+                     PROPERTIES LABELS soak TIMEOUT ${FLYER_SOAK_TIMEOUT} COST 30
+                                SKIP_RETURN_CODE 77)

@@ -296,7 +296,10 @@ TEST(Shadow, WithTheSunOverheadItLiesBelowTheCreatureAndDarkensTheGround) {
   EXPECT_LT(with, 0.85 * without);
   // Golden image with thresholds; without the shadow it no longer matches.
   const auto golden = std::filesystem::path(FLYER_GOLDEN_DIR) / "shadow_sun_overhead.png";
-  if (std::getenv("FLYER_UPDATE_GOLDEN") != nullptr) write_png(golden, lit);
+  if (std::getenv("FLYER_UPDATE_GOLDEN") != nullptr) {
+    write_png(golden, lit);  // the update mode compares nothing: it skips, never passes
+    GTEST_SKIP() << "wrote " << golden;
+  }
   const Image want = read_png(golden);
   EXPECT_TRUE(test::compare_images(lit, want).within(test::kGoldenTolerance));
   EXPECT_FALSE(test::compare_images(bare, want).within(test::kGoldenTolerance))

@@ -74,7 +74,25 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
 stage "building $build on $jobs cores"
 cmake --build "$build" -j "$jobs"
 stage "running every test"
-ctest --test-dir "$build" --output-on-failure -j "$jobs" "$@"
+ctest --test-dir "$build" --output-on-failure -j "$jobs" "$@" | tee "$build/ctest.log"
+
+# A test that cannot run here skips (exit 77) and says why; one that this machine could have
+# run must not skip. Each skipping test names the probe of what it needs.
+probe_for() {
+  case "$1" in
+    cli.test_durability) strace -f -qq -o /dev/null true ;;
+    soak.faults) d="$(mktemp -d)" && mount -t tmpfs -o size=64k tmpfs "$d" && umount "$d" && rmdir "$d" ;;
+    *) return 0 ;;  # a skip with no probe: nothing says it may skip
+  esac
+}
+skipped=$(sed -n 's/^[[:space:]]*[0-9]* - \([^ ]*\) (Skipped)$/\1/p' "$build/ctest.log")
+for t in $skipped; do
+  if probe_for "$t" >/dev/null 2>&1; then
+    echo "tools/test.sh: $t skipped, but this machine can run it" >&2
+    exit 1
+  fi
+  echo "tools/test.sh: $t skipped: this machine cannot run it (its probe fails)"
+done
 
 # The demo end to end with a 10-generation evolution instead of its 50 (39 s against 2 min 24 s
 # here, alone, 2026-12-17): every stage and output is checked; only the run is shorter. FLYER_DEMO_GENERATIONS

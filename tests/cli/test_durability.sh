@@ -6,7 +6,7 @@ source "$(dirname "$0")/lib.sh"
 command -v strace >/dev/null || fail "strace is missing (tools/bootstrap.sh installs it)"
 if ! strace -f -qq -o /dev/null true 2>/dev/null; then
   echo "test_durability: SKIPPED (strace cannot trace here: ptrace is not permitted)"
-  exit 0
+  exit 77 # CTest's SKIP_RETURN_CODE: reported as skipped, never as passed
 fi
 export LP_NUM_THREADS=2
 FLAPPER="$CREATURES/medium/flapper.json"

@@ -35,4 +35,6 @@ cmp -s ref.files b.files || { diff ref.files b.files; fail "the restarted render
 while read -r f; do
   cmp -s "ref/$f" "b/$f" || fail "$f differs from the uninterrupted render"
 done <ref.files
+# A pass that killed nothing tested nothing.
+[ "$landed" -ge 1 ] || fail "no kill landed: every render finished before its kill"
 echo "batch_kill: $landed kills landed, $(wc -l <ref.files) files equal to the uninterrupted render"

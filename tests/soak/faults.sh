@@ -8,7 +8,7 @@ FLAPPER="$CREATURES/medium/flapper.json"
 mkdir -p disk
 if ! mount -t tmpfs -o size=512k tmpfs disk 2>/dev/null; then
   echo "faults: SKIPPED (cannot mount a tmpfs here: needs root)"
-  exit 0
+  exit 77 # CTest's SKIP_RETURN_CODE: reported as skipped, never as passed
 fi
 trap 'umount "$WORK/disk" 2>/dev/null; rm -rf "$WORK"' EXIT
 

@@ -48,6 +48,8 @@ if [ -f run/config.json ]; then
 else
   expect_status 0 "$FLYER" evolve "${args[@]}" --out run
 fi
+# A pass that killed nothing tested nothing.
+[ "$landed" -ge 1 ] || fail "no kill landed: the run finished before the first kill"
 digest run
 cmp -s ref.stats run.stats || { diff ref.stats run.stats | head; fail "stats differ after $landed kills"; }
 cmp -s ref.state run.state || fail "population or hall of fame differ after $landed kills"

@@ -57,6 +57,18 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "%s genome %d: a flight with non-finite numbers\n", name, i);
         return 1;
       }
+      // What each end means: a completed flight flew every step, a crash ended early, and a
+      // non-viable flight says why.
+      const int steps = o.step_count(species.time_step_s);
+      const bool consistent = s.end_reason == EndReason::kCompleted   ? s.steps == steps
+                              : s.end_reason == EndReason::kCrashed   ? s.steps <= steps
+                              : s.end_reason == EndReason::kNonviable ? !s.detail.empty()
+                                                                      : false;
+      if (!consistent) {
+        std::fprintf(stderr, "%s genome %d: ended %s after %d of %d steps (%s)\n", name, i,
+                     end_reason_name(s.end_reason), s.steps, steps, s.detail.c_str());
+        return 1;
+      }
       ++ends[s.end_reason];
     }
     const double wall =
@@ -64,11 +76,6 @@ int main(int argc, char** argv) {
     std::printf("%-8s %8d %8ld %10d %8d %10d %8.1f\n", name, count, redrawn,
                 ends[EndReason::kCompleted], ends[EndReason::kCrashed], ends[EndReason::kNonviable],
                 wall);
-    if (ends[EndReason::kCompleted] + ends[EndReason::kCrashed] + ends[EndReason::kNonviable] !=
-        count) {
-      std::fprintf(stderr, "%s: a flight ended otherwise\n", name);
-      return 1;
-    }
   }
   return 0;
 }
