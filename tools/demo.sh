@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds flyer, then runs the main job end to end on a small default
-# (about two minutes on two cores): the shipped creatures simulated, a small medium-species
+# (about three minutes on two cores once built): the shipped creatures simulated, a small medium-species
 # population evolved, its best creature's flight rendered to an MP4, a still and a film strip,
 # its table row written, and the shipping rule tried on it and on the shipped M1. Everything
 # goes to out/demo/.
@@ -43,10 +43,12 @@ done
 echo "(gliders glide down from the eq. (14) launch height and reach the ground: end \"crashed\")"
 
 echo
-echo "== evolving 36 medium creatures for ${FLYER_DEMO_GENERATIONS:-50} generations (20 s evaluations)"
+# Seed 3's 50 generations breed a best that flies the whole 20 s evaluation, converged (16
+# sub-steps: flyer converge); at this size most seeds' bests still crash within 8-15 s.
+echo "== evolving 36 medium creatures for ${FLYER_DEMO_GENERATIONS:-50} generations (20 s evaluations; about 2.5 minutes)"
 rm -rf "$out/run"
 "$flyer" evolve --species medium --grid 6x6 --generations "${FLYER_DEMO_GENERATIONS:-50}" \
-  --eval-seconds 20 --seed 7 --out "$out/run" 2>"$out/evolve.log"
+  --eval-seconds 20 --seed 3 --out "$out/run" 2>"$out/evolve.log"
 "$flyer" best "$out/run" --top 1 --out "$out" --prefix best | tail -n 2
 
 echo
@@ -66,7 +68,7 @@ echo
 echo "== the shipping rule (flyer qualify): a 120 s flight at its sub-steps and twice them, its first 45 s the evaluation"
 echo "-- M1, from the article-setting medium run (docs/RESULTS.md):"
 "$flyer" qualify assets/creatures/medium/M1.json
-echo "-- the demo's best, bred in seconds:"
+echo "-- the demo's best, bred in minutes: it flies its 20 s evaluation, not the rule's 45 and 120 s:"
 "$flyer" qualify "$out/best1.json" || [ $? -eq 3 ]  # 3: it does not qualify, as expected
 
 echo

@@ -29,6 +29,11 @@ refused "$FLYER" render R.png --still R.png --width 64 --height 64
 refused "$FLYER" power-curve G.json --csv G.json
 refused "$FLYER" filmstrip R.png --count 1 --out R.png
 refused "$FLYER" lineup R.png --out R.png
+ln R.rec R.npz # a hard link with an export's extension
+refused "$FLYER" export R.rec --npz R.npz
+cp R.rec M.mp4 && md5sum M.mp4 >>before.md5 # a recording under a movie's name
+refused "$FLYER" montage M.mp4 --out M.mp4 --width 64 --height 64
+refused "$FLYER" table G.json --csv G.json
 [ -z "$(ls -A | grep '\.tmp\.')" ] || fail "temporary files left: $(ls -A)"
 
 # Standard output holds only the data asked for.
