@@ -20,6 +20,13 @@ namespace flyer::cli {
 
 namespace {
 
+// Seconds as a person writes them: 19.99, not 19.990000000000002.
+std::string seconds_text(double s) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f", s);
+  return text;
+}
+
 std::vector<double> parse_torques(const std::string& text) {
   std::vector<double> out;
   std::stringstream ss(text);
@@ -187,7 +194,7 @@ int run_disturb(int argc, char** argv) {
                 name.c_str(), m["peak_deviation_deg"].get<double>(),
                 m["return_within_10pct_s"].is_null()
                     ? "never"
-                    : (format_number(m["return_within_10pct_s"].get<double>()) + " s").c_str(),
+                    : (seconds_text(m["return_within_10pct_s"].get<double>()) + " s").c_str(),
                 m["altitude_lost_m"].get<double>(), m["crashed"].get<bool>() ? "crashed" : "flying",
                 m.contains("path") ? ", path " : "",
                 m.contains("path") ? m["path"].get<std::string>().c_str() : "");

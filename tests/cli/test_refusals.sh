@@ -78,6 +78,7 @@ expect_one_line_error "$FLYER" disturb nothere.json --roll --out D
 [ ! -e D ] || fail "a failed disturb left D"
 expect_status 0 "$FLYER" disturb "$G" --roll --torque 100,200 --no-render --after-steps 50 --out D --quiet
 expect_status 0 "$FLYER" disturb "$G" --roll --torque 200,300 --no-render --after-steps 50 --out D --quiet
+! grep -Eq '[0-9]\.[0-9]{5,}' out.txt || fail "disturb prints numbers no person writes: $(cat out.txt)"
 [ "$(json_get D/metrics.json "[m['folder'] for m in j]")" = "['roll_100Nm', 'roll_200Nm', 'roll_300Nm']" ] ||
   fail "metrics.json after a rerun: $(json_get D/metrics.json "[m['folder'] for m in j]")"
 echo ok
