@@ -12,7 +12,7 @@ namespace flyer::cli {
 OptionTable filmstrip_options() {
   OptionTable table(
       "filmstrip",
-      "(FLIGHT.rec | GENOME.json) (--every N | --playback X [--fps F]) [--count K] --out STRIP.png",
+      "(FLIGHT.rec | GENOME.json) [--every N | --playback X [--fps F]] [--count K] --out STRIP.png",
       "Consecutive images of a flight side by side, the wingtip trajectory drawn over them "
       "(the article's Figures 24-26): every N recorded steps, or with --playback the consecutive "
       "frames of the movie at that playback (every X / F seconds, each at its exact time).");

@@ -44,7 +44,7 @@ std::vector<Opt> picture_options() {
 OptionTable render_options() {
   OptionTable table(
       "render",
-      "(FLIGHT.rec | GENOME.json) [--out MOVIE.mp4] [--frames DIR] [--still OUT.png --at T] "
+      "(FLIGHT.rec | GENOME.json) [--out MOVIE.mp4] [--frames DIR] [--still OUT.png] [--at T] "
       "[--width W --height H --fps F --seconds S --playback X --camera C --trails SECONDS --no-hud "
       "--no-shadow]",
       "Renders a flight offline (OSMesa): a movie (--out: H.264 MP4, VP9 WebM or GIF by the "
