@@ -174,6 +174,9 @@ std::vector<Opt> qualification_rule_options() {
       real_opt("max-tilt", "90", 0.0, 180.0,
                "Largest tilt of the body from upright in the long flight (deg; past 90 "
                "it is on its back or nose past the vertical: tumbling, not cruising)"),
+      real_opt("banked-cruise", "0", 0.0, 90.0,
+               "Also fly the long flight launched banked this much (deg, right wing down; ours), "
+               "which must complete too; 0: not flown"),
       flag_opt("converge-evaluation-only",
                "Test convergence over the evaluation only: the long flight is flown at the "
                "sub-steps alone, not at twice them too (42% less flying at 120 and 45 s)")};
@@ -186,6 +189,7 @@ QualificationRule qualification_rule_from(const Args& args) {
   rule.min_speed_ratio = args.real("min-speed-ratio");
   rule.max_tilt_deg = args.real("max-tilt");
   rule.cruise_convergence = !args.flag("converge-evaluation-only");
+  rule.banked_cruise_deg = args.real("banked-cruise");
   return rule;
 }
 

@@ -7,6 +7,7 @@
 #include "evolve/qualification.h"
 #include "model/genome_io.h"
 #include "model/species.h"
+#include "recording/flight_summary.h"
 
 namespace flyer::cli {
 namespace {
@@ -28,7 +29,7 @@ OptionTable qualify_options() {
   OptionTable table(
       "qualify",
       "GENOME... [--seconds S] [--cruise-seconds C] [--min-speed-ratio R] [--max-tilt DEG] "
-      "[--converge-evaluation-only] [--json]",
+      "[--banked-cruise DEG] [--converge-evaluation-only] [--json]",
       "Whether each creature meets the rule for shipping it: flown at its sub-steps and at twice "
       "them (flyer converge's verdict, without its third flight), its --seconds evaluation "
       "converges; its "
@@ -36,7 +37,9 @@ OptionTable qualify_options() {
       "without crashing, at a mean speed of at "
       "least --min-speed-ratio times V_mp, its body never tilted more than --max-tilt from "
       "upright; and its wing loading and aspect ratio are inside the "
-      "species' ranges. Exit 0 when every creature qualifies, 3 when one does not.");
+      "species' ranges. With --banked-cruise DEG the --cruise-seconds flight is flown again "
+      "launched banked DEG at the sub-steps and must complete too. Exit 0 when every creature "
+      "qualifies, 3 when one does not.");
   table.add(convergence_test_options());
   table.add(qualification_rule_options());
   table.add({flag_opt("json", "Print one JSON array")});
@@ -74,6 +77,10 @@ int run_qualify(int argc, char** argv) {
                      {"cruise_convergence_tested", rule.cruise_convergence},
                      {"evaluation", convergence_check_json(q.evaluation)},
                      {"cruise", convergence_check_json(q.cruise)}});
+      if (q.banked_flown) {
+        out.back()["banked_cruise_deg"] = rule.banked_cruise_deg;
+        out.back()["banked"] = flight_summary_to_json(q.banked.flight);
+      }
       continue;
     }
     const std::string name = genomes[g].name.empty() ? args[g] : genomes[g].name;
@@ -87,6 +94,13 @@ int run_qualify(int argc, char** argv) {
     print_flight(rule.cruise_seconds, q.cruise);
     std::printf("  cruise at %.2f V_mp, tilted up to %.0f deg, morphological error %.4g\n",
                 q.speed_ratio, q.max_tilt_deg, q.morph_error);
+    if (q.banked_flown) {
+      const FlightSummary& b = q.banked.flight;
+      std::printf("  launched banked %g deg: %s %.1f s, %.2f V_mp, %.2f -> %.2f m\n",
+                  rule.banked_cruise_deg, end_reason_name(b.end_reason), b.flight_time_s,
+                  b.v_mp_m_s > 0 ? b.mean_speed_m_s / b.v_mp_m_s : 0.0, b.altitude_start_m,
+                  b.altitude_end_m);
+    }
   }
   if (r.flag("json")) std::cout << out.dump(2) << "\n";
   return all ? 0 : 3;

@@ -49,9 +49,17 @@ Flown fly_level(const Genome& genome, const Species& species, const Qualificatio
   return {2, cost * (rule.seconds + rule.cruise_seconds)};
 }
 
+// The cruise launched banked rule.banked_cruise_deg, at the sub-steps.
+ConvergenceFlight fly_banked(const Genome& genome, const Species& species,
+                             const QualificationRule& rule, int substeps, EvalOptions how) {
+  const int n = substeps > 0 ? substeps : automatic_substeps(genome, species, how);
+  how.launch_bank_deg = rule.banked_cruise_deg;
+  return fly_for_convergence(genome, species, rule.cruise_seconds, n, how);
+}
+
 Qualification verdict(const Genome& genome, const Species& species, const QualificationRule& rule,
                       const ConvergenceCheck& evaluation, const ConvergenceCheck& cruise,
-                      bool screened) {
+                      bool screened, const ConvergenceFlight* banked = nullptr) {
   const CreatureModel model = develop(genome, species);
   const Morphometrics& m = model.morphometrics;
   Qualification q;
@@ -64,6 +72,10 @@ Qualification verdict(const Genome& genome, const Species& species, const Qualif
   q.speed_ratio = m.v_mp_m_s > 0 ? q.cruise.flights[0].flight.mean_speed_m_s / m.v_mp_m_s : 0.0;
   q.max_tilt_deg = q.cruise.flights[0].max_tilt_deg;
   q.screened = screened;
+  if (banked != nullptr) {
+    q.banked = *banked;
+    q.banked_flown = true;
+  }
   q.failures = qualification_failures(q, species, rule);
   return q;
 }
@@ -100,6 +112,12 @@ std::vector<std::string> qualification_failures(const Qualification& q, const Sp
                   rule.cruise_seconds, q.max_tilt_deg, rule.max_tilt_deg);
     out.push_back(text);
   }
+  if (q.banked_flown && q.banked.flight.end_reason != EndReason::kCompleted) {
+    std::snprintf(text, sizeof text, "launched banked %g deg, the %g s flight ends %s at %.1f s",
+                  rule.banked_cruise_deg, rule.cruise_seconds,
+                  end_reason_name(q.banked.flight.end_reason), q.banked.flight.flight_time_s);
+    out.push_back(text);
+  }
   if (q.morph_error > 0) {
     std::snprintf(text, sizeof text,
                   "wings out of range (loading %.3f g/cm^2, range %g-%g; AR %.2f, range %g-%g)",
@@ -122,9 +140,14 @@ std::vector<Qualification> qualify(const std::vector<Genome>& genomes,
   // 2n (ahead of the screens still queued), its flight at n reused.
   std::vector<std::array<ConvergenceFlight, 2>> evaluation(genomes.size()), cruise(genomes.size());
   std::vector<bool> fine(genomes.size(), false);  // flown at 2n
+  // Level 2: the banked cruise, queued with the flight at 2n (after the screen, if any).
+  const bool banked = rule.banked_cruise_deg != 0.0;
+  std::vector<ConvergenceFlight> banked_flight(genomes.size());
+  std::vector<bool> banked_done(genomes.size(), false);
   std::vector<Flown> flown(genomes.size());
   std::deque<std::pair<std::size_t, int>> queue;
   for (std::size_t g = 0; g < genomes.size() && !screen; ++g) queue.push_back({g, 1});
+  for (std::size_t g = 0; g < genomes.size() && !screen && banked; ++g) queue.push_back({g, 2});
   for (std::size_t g = 0; g < genomes.size(); ++g) queue.push_back({g, 0});
   std::mutex mutex;
   std::condition_variable changed;
@@ -144,7 +167,12 @@ std::vector<Qualification> qualify(const std::vector<Genome>& genomes,
       std::exception_ptr failed;
       bool passes = false;
       try {
-        flights = fly_level(genomes[g], species[g], rule, substeps, how, level, e, c);
+        if (level == 2) {
+          c = fly_banked(genomes[g], species[g], rule, substeps, how);
+          flights = {1, rule.cruise_seconds};
+        } else {
+          flights = fly_level(genomes[g], species[g], rule, substeps, how, level, e, c);
+        }
         if (level == 0 && screen) {
           ConvergenceCheck e1, c1;
           e1.flights = {e};
@@ -159,12 +187,18 @@ std::vector<Qualification> qualify(const std::vector<Genome>& genomes,
       if (failed) {
         if (!error) error = failed;
       } else {
-        evaluation[g][level] = e;
-        cruise[g][level] = c;
+        if (level == 2) {
+          banked_flight[g] = c;
+          banked_done[g] = true;
+        } else {
+          evaluation[g][level] = e;
+          cruise[g][level] = c;
+        }
         if (level == 1) fine[g] = true;
         flown[g].flights += flights.flights;
         flown[g].cost_s += flights.cost_s;
         if (passes) queue.push_front({g, 1});
+        if (passes && banked) queue.push_front({g, 2});
       }
       changed.notify_all();
     }
@@ -181,7 +215,8 @@ std::vector<Qualification> qualify(const std::vector<Genome>& genomes,
     c.flights.assign(cruise[g].begin(), cruise[g].begin() + (fine_cruise ? 2 : 1));
     if (fine[g]) e.differences = convergence_differences(e.flights[0], e.flights[1]);
     if (fine_cruise) c.differences = convergence_differences(c.flights[0], c.flights[1]);
-    out[g] = verdict(genomes[g], species[g], rule, e, c, !fine[g]);
+    out[g] = verdict(genomes[g], species[g], rule, e, c, !fine[g],
+                     banked_done[g] ? &banked_flight[g] : nullptr);
     out[g].flights_flown = flown[g].flights;
     out[g].cost_s = flown[g].cost_s;
   }

@@ -23,13 +23,22 @@ struct QualificationRule {
   /// article-runs issue's conditions as written): 120 + 2 x 45 instead of 3 x 120 flight-seconds
   /// at the sub-steps, 42% less, the cost that keeps the small creatures' check in CI.
   bool cruise_convergence = true;
+  /// Ours (the robustness issue): the long flight flown again launched banked this much (deg,
+  /// right wing down) at the sub-steps, which must complete too: a creature that spirals into
+  /// the ground from a small bank is no flyer. 0: not flown (the default until the shipped
+  /// creatures pass it; today's M1-M4 and H2 spiral in from 2 degrees).
+  double banked_cruise_deg = 0.0;
 };
 
 /// One creature against the rule.
 struct Qualification {
   bool viable = false;
-  ConvergenceCheck evaluation;      ///< Over rule.seconds.
-  ConvergenceCheck cruise;          ///< Over rule.cruise_seconds.
+  ConvergenceCheck evaluation;  ///< Over rule.seconds.
+  ConvergenceCheck cruise;      ///< Over rule.cruise_seconds.
+  /// The cruise launched banked rule.banked_cruise_deg, at the sub-steps (flown when that is
+  /// not 0 and the creature is not screened out).
+  ConvergenceFlight banked;
+  bool banked_flown = false;
   double wing_loading_g_cm2 = 0.0;  ///< g/cm^2.
   double aspect_ratio = 0.0;
   double morph_error = 0.0;           ///< Relative deviation outside the loading and AR ranges.
