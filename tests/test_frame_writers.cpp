@@ -2,6 +2,9 @@
 
 #include <atomic>
 #include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
 
 #include "core/error.h"
 #include "render/frame_writers.h"
@@ -73,10 +76,22 @@ TEST(FrameWriters, AFailingPngWriterStopsTheProducerAndTheEncoderToo) {
   EXPECT_LE(encoded.load(), pushed);
 }
 
+// The message of the exception `error` rethrows ("" when none).
+std::string rethrown(FirstError& error) {
+  try {
+    error.rethrow();
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
 TEST(FirstError, KeepsTheFirstOfSeveralThreadsErrors) {
   FirstError error;
   EXPECT_FALSE(error.failed());
-  EXPECT_NO_THROW(error.rethrow());
+  EXPECT_EQ(rethrown(error), "");
+  error.set(std::make_exception_ptr(std::runtime_error("first")));
+  // Eight threads fail after it: the first error is the one kept, whatever their order.
   std::vector<std::thread> threads;
   for (int i = 0; i < 8; ++i) {
     threads.emplace_back(
@@ -84,7 +99,8 @@ TEST(FirstError, KeepsTheFirstOfSeveralThreadsErrors) {
   }
   for (auto& t : threads) t.join();
   EXPECT_TRUE(error.failed());
-  EXPECT_THROW(error.rethrow(), std::runtime_error);
+  EXPECT_EQ(rethrown(error), "first");
+  EXPECT_EQ(rethrown(error), "first");  // rethrowing does not consume it
 }
 
 }  // namespace

@@ -63,6 +63,22 @@ TEST_P(Golden, CameraMatchesGoldenImage) {
   EXPECT_TRUE(ok) << name << ": " << d.describe() << " (images saved in " << output_dir() << ")";
 }
 
+// The golden thresholds are tight enough to see a wrong picture: the central body raised by
+// 2 cm (a few pixels at this size, the camera fixed) fails them, the same flight passes.
+TEST(GoldenTolerance, ABodyMovedByTwoCentimetresFailsTheComparison) {
+  const FlightRecording r = golden_flight();
+  const RenderOptions o = small_options(CameraMode::kFixed);
+  const Image want = render_still(r, o, 0.55);
+  FlightRecording moved = r;
+  const std::size_t per_frame = 7 * static_cast<std::size_t>(r.body_count());
+  ASSERT_EQ(moved.poses.size(), per_frame * r.frame_count());
+  for (int f = 0; f < r.frame_count(); ++f) moved.poses[f * per_frame + 2] += 0.02f;  // body 0, z
+  const test::ImageComparison same = test::compare_images(render_still(r, o, 0.55), want);
+  EXPECT_TRUE(same.within(test::kGoldenTolerance)) << same.describe();
+  const test::ImageComparison d = test::compare_images(render_still(moved, o, 0.55), want);
+  EXPECT_FALSE(d.within(test::kGoldenTolerance)) << "a 2 cm move passes: " << d.describe();
+}
+
 INSTANTIATE_TEST_SUITE_P(AllCameras, Golden,
                          ::testing::Values(CameraMode::kChase, CameraMode::kSide, CameraMode::kTop,
                                            CameraMode::kFront, CameraMode::kFixed),

@@ -25,6 +25,45 @@ expect_status 0 "$FLYER" simulate "$FLAPPER" --seconds 1 --no-gravity --wind 0,2
   --impulse torque:10:10:0,-10,0 --impulse force:20:1:0,0,5:world --stepper quick \
   --altitude 50 --speed 8 --json
 check "abs($(json_get out.txt "j['altitude_start_m']") - 50) < 0.1" "--altitude"
+# Each option changes what it should, against the same flight without it (trajectory CSVs).
+base=(simulate "$FLAPPER" --seconds 1 --altitude 50)
+expect_status 0 "$FLYER" "${base[@]}" --csv base.csv
+opt_csv() { # opt_csv NAME OPTION...: the flight with the options, in NAME.csv
+  local name="$1"
+  shift
+  expect_status 0 "$FLYER" "${base[@]}" "$@" --csv "$name.csv"
+}
+opt_csv nograv --no-gravity
+opt_csv wind --wind 0,2,0
+opt_csv torque --impulse torque:10:10:0,-10,0
+opt_csv force --impulse force:20:1:0,0,50:world
+opt_csv quick --stepper quick
+opt_csv speed --speed 8
+$PY - <<'PY' || fail "an option of simulate did not change what it should"
+import csv
+def rows(name):
+    return list(csv.DictReader(open(name + ".csv")))
+b = rows("base")
+def at(rs, k, col):
+    return float(rs[k][col])
+# Gravity off: higher at the end. A side wind: the creature drifts sideways (y), the level
+# flight does not. A pitch torque from step 10: the pitch differs from step 11 on, not before.
+# An upward world force at step 20: the height differs from step 21 on, not before. The quick
+# stepper: another flight. The launch speed: the first row's speed.
+checks = {
+    "--no-gravity": at(rows("nograv"), -1, "com_z_m") > at(b, -1, "com_z_m") + 1.0,
+    "--wind": abs(at(rows("wind"), -1, "com_y_m")) > 0.05 and abs(at(b, -1, "com_y_m")) < 1e-6,
+    "--impulse torque": at(rows("torque"), 10, "pitch_deg") == at(b, 10, "pitch_deg")
+                        and abs(at(rows("torque"), 15, "pitch_deg") - at(b, 15, "pitch_deg")) > 0.1,
+    "--impulse force": at(rows("force"), 20, "com_z_m") == at(b, 20, "com_z_m")
+                       and at(rows("force"), 30, "com_z_m") > at(b, 30, "com_z_m"),
+    "--stepper quick": rows("quick") != b,
+    "--speed": abs(at(rows("speed"), 0, "speed_m_s") - 8) < 1e-6 and abs(at(b, 0, "speed_m_s") - 8) > 1,
+}
+bad = [k for k, ok in checks.items() if not ok]
+print("options that did not act:", bad) if bad else None
+raise SystemExit(1 if bad else 0)
+PY
 
 # A banked launch: the first row's roll is the bank (right wing down positive).
 expect_status 0 "$FLYER" simulate "$FLAPPER" --seconds 0.1 --launch-bank 7.5 --csv -
