@@ -31,7 +31,31 @@ def col(data, name):
 EXTENSIONS = ("png", "pdf")
 
 
+def drawn_points(fig):
+    """The data points each axes of `fig` draws: line vertices, scatter offsets, bars and
+    filled areas (what a chart of axes alone would not have)."""
+    counts = []
+    for ax in fig.axes:
+        n = sum(len(line.get_xdata()) for line in ax.get_lines())
+        n += sum(len(c.get_offsets()) for c in ax.collections if hasattr(c, "get_offsets"))
+        n += len(ax.patches)
+        counts.append(int(n))
+    return counts
+
+
+def record_drawn(out, name, fig):
+    """Adds the chart's drawn_points to FIG_DIR/data/drawn.json (read by the tests)."""
+    path = os.path.join(out, "data", "drawn.json")
+    drawn = json.load(open(path)) if os.path.exists(path) else {}
+    drawn[name] = drawn_points(fig)
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        json.dump(drawn, f, indent=1, sort_keys=True)
+    os.replace(tmp, path)
+
+
 def save(fig, out, name):
+    record_drawn(out, name, fig)
     for ext in EXTENSIONS:
         final = os.path.join(out, f"{name}.{ext}")
         tmp = os.path.join(out, f".{name}.tmp.{ext}")

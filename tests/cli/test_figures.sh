@@ -70,6 +70,18 @@ for fig, species, genome in (("fig24_heavy_sequence", "heavy", "H1"),
     assert gap >= 0.07, (fig, every, period, gap)
 PY
 [ -s figs/data/creatures.csv ] || fail "no data CSVs beside the figures"
+# Every chart holds data: tools/figures.py counts the points each of its axes draws (lines,
+# markers, bars, areas) into data/drawn.json; a chart of axes alone counts 0.
+$PY - figs/data/drawn.json <<'PY' || fail "a chart draws no data: $(cat figs/data/drawn.json)"
+import json, sys
+drawn = json.load(open(sys.argv[1]))
+charts = ["fig08_coefficients", "fig10_power_curve", "fig11_vobs_vmp", "fig14_fitness",
+          "fig15_errors", "fig17_controllers", "fig18_pitch_trajectories", "fig19_pitch_profiles",
+          "fig20_pitch_paths", "fig22_roll_paths", "fig23_strouhal"]
+assert sorted(drawn) == sorted(charts), sorted(drawn)
+empty = [(c, i) for c in charts for i, n in enumerate(drawn[c]) if n == 0]
+assert drawn and not empty, empty
+PY
 ls -a figs | grep -q '\.tmp\.' && fail "temporary files left in figs"
 
 # A given genome stands in for its species in every figure (and is the disturbances' subject);
