@@ -45,6 +45,32 @@ expect_status 0 "$FLYER" lineup "$CREATURES/small/flapper.json" "$CREATURES/medi
   "$CREATURES/heavy/flapper.json" --width 600 --height 240 --out lineup.png
 $PY -c "import struct; b=open('lineup.png','rb').read(24); assert struct.unpack('>II', b[16:24]) == (600, 240)" \
   || fail "lineup size"
+# The panels and creatures asked for: each of the strip's four panels holds the creature (its
+# membrane's tan) in another pose, between uniform 4-pixel gaps, and the line-up shows its three
+# creatures apart.
+/usr/bin/python3 - strip.png lineup.png <<'PY' || fail "the strip's panels or the line-up's creatures are not all there"
+import sys
+import matplotlib.image as mi
+import numpy as np
+def rgb(path):
+    return (mi.imread(path)[..., :3] * 255).astype(int)
+def membrane(a):
+    return (a[..., 0] - a[..., 2] > 60) & (a[..., 0] > a[..., 1])
+s = rgb(sys.argv[1])
+panels = [s[:, k * 104:k * 104 + 100] for k in range(4)]
+assert all(membrane(p).sum() > 20 for p in panels), [int(membrane(p).sum()) for p in panels]
+assert all(np.abs(panels[i] - panels[j]).sum() > 0 for i in range(4) for j in range(i + 1, 4))
+for k in range(3):
+    gap = s[:, k * 104 + 100:k * 104 + 104]
+    assert (gap == gap[0, 0]).all(), ("gap", k)
+# The line-up's creatures: the runs of columns holding membrane, apart by more than 8 pixels.
+cols = membrane(rgb(sys.argv[2])).any(axis=0)
+runs, last = 0, -100
+for x in np.flatnonzero(cols):
+    runs += x - last > 8
+    last = x
+assert runs == 3, ("creatures in the line-up", runs)
+PY
 expect_one_line_error "$FLYER" filmstrip "$REC" --every 50 --count 10 --out strip2.png
 [ -e strip2.png ] && fail "a failed strip left a file"
 
