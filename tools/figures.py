@@ -9,6 +9,7 @@ import glob
 import json
 import math
 import os
+import signal
 import sys
 
 import matplotlib
@@ -48,10 +49,14 @@ def record_drawn(out, name, fig):
     path = os.path.join(out, "data", "drawn.json")
     drawn = json.load(open(path)) if os.path.exists(path) else {}
     drawn[name] = drawn_points(fig)
-    tmp = path + ".tmp"
-    with open(tmp, "w") as f:
-        json.dump(drawn, f, indent=1, sort_keys=True)
-    os.replace(tmp, path)
+    tmp = os.path.join(out, "data", ".drawn.json.tmp")
+    try:
+        with open(tmp, "w") as f:
+            json.dump(drawn, f, indent=1, sort_keys=True)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
 
 
 def save(fig, out, name):
@@ -59,8 +64,12 @@ def save(fig, out, name):
     for ext in EXTENSIONS:
         final = os.path.join(out, f"{name}.{ext}")
         tmp = os.path.join(out, f".{name}.tmp.{ext}")
-        fig.savefig(tmp, dpi=150, bbox_inches="tight")
-        os.replace(tmp, final)
+        try:
+            fig.savefig(tmp, dpi=150, bbox_inches="tight")
+            os.replace(tmp, final)
+        finally:  # interrupted (SIGINT, SIGTERM) or failed: no partial file stays
+            if os.path.exists(tmp):
+                os.remove(tmp)
     plt.close(fig)
 
 
@@ -73,8 +82,12 @@ def image_pdf(out, name):
     ax.imshow(img)
     ax.axis("off")
     tmp = os.path.join(out, f".{name}.tmp.pdf")
-    fig.savefig(tmp, dpi=150)
-    os.replace(tmp, os.path.join(out, f"{name}.pdf"))
+    try:
+        fig.savefig(tmp, dpi=150)
+        os.replace(tmp, os.path.join(out, f"{name}.pdf"))
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
     plt.close(fig)
 
 
@@ -306,6 +319,8 @@ def fig23(out, data):
 
 
 def main():
+    # SIGTERM as SIGINT: the exception unwinds through save()'s clean-up.
+    signal.signal(signal.SIGTERM, lambda sig, frame: sys.exit(128 + sig))
     out = sys.argv[1]
     data = os.path.join(out, "data")
     charts = (fig08, fig10, fig11, fig14, fig15, fig17, fig18, fig19, fig20, fig22, fig23)

@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/syscall.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -26,6 +27,10 @@ struct Slot {
 };
 
 Slot g_slots[kSlots];
+
+// The children to pass a signal on to: 0 is a free slot.
+constexpr int kChildren = 16;
+std::atomic<pid_t> g_children[kChildren];
 
 // Removes the files of a flat folder, then the folder, with system calls alone
 // (async-signal-safe: getdents64 instead of opendir's allocation).
@@ -59,6 +64,15 @@ void remove_flat_folder(const char* path) {
 }
 
 void on_interrupt(int sig) {
+  // The helpers first: they end (and clean up after themselves) before their outputs go.
+  for (std::atomic<pid_t>& c : g_children) {
+    const pid_t pid = c.load(std::memory_order_acquire);
+    if (pid <= 0) continue;
+    ::kill(pid, sig);
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+  }
   for (Slot& s : g_slots) {
     if (s.state.load(std::memory_order_acquire) != kActive) continue;
     if (s.folder) {
@@ -116,6 +130,20 @@ InterruptGuard& InterruptGuard::operator=(InterruptGuard&& other) noexcept {
     other.slot_ = -1;
   }
   return *this;
+}
+
+InterruptChild::InterruptChild(pid_t pid) {
+  for (int i = 0; i < kChildren && pid > 0; ++i) {
+    pid_t expected = 0;
+    if (g_children[i].compare_exchange_strong(expected, pid)) {
+      slot_ = i;
+      return;
+    }
+  }
+}
+
+InterruptChild::~InterruptChild() {
+  if (slot_ >= 0) g_children[slot_].store(0, std::memory_order_release);
 }
 
 void InterruptGuard::release() {

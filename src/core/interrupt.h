@@ -2,6 +2,8 @@
 // that are open when SIGINT or SIGTERM arrives are removed before the process exits.
 #pragma once
 
+#include <sys/types.h>
+
 #include <filesystem>
 
 namespace flyer {
@@ -26,6 +28,20 @@ class InterruptGuard {
 
   /// Stops covering the path (it was renamed into place or removed).
   void release();
+
+ private:
+  int slot_ = -1;
+};
+
+/// A child process (a helper program this process runs and waits for) that SIGINT or SIGTERM
+/// is passed on to: the handler sends it the signal and waits for it to end before removing
+/// the temporaries and exiting, so no helper outlives the command and writes on.
+class InterruptChild {
+ public:
+  explicit InterruptChild(pid_t pid);
+  ~InterruptChild();
+  InterruptChild(const InterruptChild&) = delete;
+  InterruptChild& operator=(const InterruptChild&) = delete;
 
  private:
   int slot_ = -1;

@@ -8,6 +8,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/interrupt.h"
 #include "evolve/best_creatures.h"
 #include "evolve/checkpoint.h"
 #include "experiments/creature_table.h"
@@ -60,6 +61,7 @@ int run_program(const std::vector<std::string>& args, bool quiet) {
     ::execvp(argv[0], argv.data());
     ::_exit(127);
   }
+  const InterruptChild child(pid);  // Ctrl-C ends it too, and waits for it
   int status = 0;
   if (pid < 0 || ::waitpid(pid, &status, 0) < 0) return 127;
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128;

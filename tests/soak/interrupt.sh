@@ -67,6 +67,48 @@ for ((k = 1; k <= tries; k++)); do
     fail "export SIGTERM $k: exit $status ($(cat err.txt))"
   fi
 done
+# figures hands its charts to tools/figures.py: SIGTERM while it draws ends it too (no
+# orphaned Python writing on) and leaves no partial chart. The kills come within the last
+# seconds of an uninterrupted run, where the charts are drawn.
+landed_fig=0
+expect_status 0 "$FLYER" evolve --species medium --population 25 --generations 1 --eval-seconds 2 \
+  --seed 3 --threads 2 --quiet --out run
+start=$(date +%s.%N)
+expect_status 0 "$FLYER" figures --runs run --out figref --quiet
+took=$($PY -c "print($(date +%s.%N) - $start)")
+# our_python: the pids of tools/figures.py processes running in this test's folder.
+our_python() {
+  for p in $(pgrep -f tools/figures.py); do
+    [ "$(readlink "/proc/$p/cwd")" = "$WORK" ] && echo "$p"
+  done
+  return 0
+}
+in_python=0
+for ((k = 1; k <= tries; k++)); do
+  delay=$($PY -c "import random; random.seed($k); print(round(max(0.5, $took - random.uniform(0.5, 3.5)), 3))")
+  set -m
+  "$FLYER" figures --runs run --out figs --quiet >/dev/null 2>err.txt &
+  pid=$!
+  set +m
+  sleep "$delay"
+  [ -n "$(our_python)" ] && in_python=$((in_python + 1))
+  kill -TERM "$pid" 2>/dev/null
+  wait "$pid"
+  status=$?
+  echo "figures, SIGTERM after $delay of $took s: exit $status"
+  sleep 0.2
+  [ -z "$(our_python)" ] || fail "figures SIGTERM $k: tools/figures.py outlived flyer"
+  if [ "$status" -eq 143 ]; then
+    landed_fig=$((landed_fig + 1))
+    left=$(find figs -name '.*.tmp*' 2>/dev/null | head -n 3)
+    [ -z "$left" ] || fail "figures SIGTERM $k: partial files left: $left"
+  elif [ "$status" -ne 0 ]; then
+    fail "figures SIGTERM $k: exit $status ($(cat err.txt))"
+  fi
+  rm -rf figs
+done
+[ "$landed_fig" -ge 1 ] || fail "no SIGTERM landed during figures"
+[ "$in_python" -ge 1 ] || fail "no SIGTERM came while tools/figures.py drew"
 [ "$landed_int" -ge 1 ] || fail "no SIGINT landed during a render"
 [ "$landed_term" -ge 1 ] || fail "no SIGTERM landed during an export"
-echo "interrupt: $landed_int SIGINTs and $landed_term SIGTERMs landed, nothing left behind"
+echo "interrupt: $landed_int SIGINTs, $landed_term SIGTERMs and $landed_fig in figures ($in_python while it drew) landed, nothing left behind"
