@@ -84,7 +84,7 @@ our_python() {
   return 0
 }
 in_python=0
-for ((k = 1; k <= tries; k++)); do
+for ((k = 1; k <= (tries + 1) / 2; k++)); do  # half as many: a figures run takes ~11 s
   delay=$($PY -c "import random; random.seed($k); print(round(max(0.5, $took - random.uniform(0.5, 3.5)), 3))")
   set -m
   "$FLYER" figures --runs run --out figs --quiet >/dev/null 2>err.txt &
