@@ -56,6 +56,56 @@ digest killed
 cmp -s whole.stats killed.stats || fail "the resumed run's stats differ from the uninterrupted run's"
 cmp -s whole.state killed.state || fail "the resumed run's population or hall of fame differ"
 
+# rank_pid RANK OUT JOB: waits until the run into OUT has saved a generation, then prints the
+# pid of its rank RANK among the ranks of JOB (timeout -> mpirun -> ranks; empty if none).
+rank_pid() {
+  local found=""
+  for i in $(seq 1 150); do
+    for m in $(pgrep -P "$3" || true); do
+      for p in $(pgrep -P "$m" || true); do
+        if tr '\0' '\n' <"/proc/$p/environ" 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=$1"; then found=$p; fi
+      done
+    done
+    [ -n "$found" ] && [ -s "$2/stats.csv" ] && break
+    sleep 0.1
+  done
+  echo "$found"
+}
+# ranks_left OUT: how many processes of the run into OUT are still there.
+ranks_left() {
+  sleep 1
+  pgrep -f -- "--out $1" | wc -l
+}
+
+# A hung worker (stopped, SIGSTOP) ends the run after FLYER_MPI_TIMEOUT with one line saying
+# so, exit 1, and no process of the run is left.
+start=$(date +%s)
+FLYER_MPI_TIMEOUT=5 timeout 120 mpirun -np 3 "$FLYER" evolve "${long[@]}" --evaluator mpi --out hung \
+  >hung.log 2>&1 &
+job=$!
+victim=$(rank_pid 1 hung "$job")
+[ -n "$victim" ] || fail "found no worker to stop"
+kill -STOP "$victim"
+wait "$job"
+code=$?
+elapsed=$(( $(date +%s) - start ))
+[ "$code" -eq 1 ] || { cat hung.log; ps -o pid,stat,cmd -p "$victim"; fail "a hung worker: exit $code, expected 1"; }
+[ "$elapsed" -lt 60 ] || fail "a hung worker: the run took $elapsed s to give up"
+contains hung.log "MPI: no result from any worker for 5 s (a worker was lost?)"
+[ "$(ranks_left hung)" = 0 ] || fail "a hung worker: processes of the run are left"
+
+# The master killed: every worker ends within seconds, and mpirun says which rank died.
+timeout 120 mpirun -np 3 "$FLYER" evolve "${long[@]}" --evaluator mpi --out headless >headless.log 2>&1 &
+job=$!
+master=$(rank_pid 0 headless "$job")
+[ -n "$master" ] || fail "found no master to kill"
+kill -9 "$master"
+wait "$job"
+code=$?
+[ "$code" -ne 0 ] && [ "$code" -ne 124 ] || fail "the master killed: exit $code"
+contains headless.log "rank 0"
+[ "$(ranks_left headless)" = 0 ] || fail "the master killed: workers are left"
+
 # Bad input: MPI without mpirun.
 expect_one_line_error "$FLYER" evolve "${args[@]}" --evaluator mpi --out alone
 contains err.txt "mpirun"
