@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <ctime>
 #include <stdexcept>
@@ -45,6 +46,31 @@ std::string receive(int from, int tag, MPI_Status* status_out = nullptr) {
         "lost contact with rank " + std::to_string(status.MPI_SOURCE));
   if (status_out != nullptr) *status_out = status;
   return text;
+}
+
+// A send that gives up after `timeout` seconds: a message above the eager limit (a few KB)
+// waits for its receiver to match it, so a stopped worker would hang a plain MPI_Send.
+void send_within(const std::string& text, int to, int tag, double timeout) {
+  // The buffer must outlive a send that never completes: MPI may still read it while the
+  // run aborts, so a timed-out message is left allocated.
+  auto* buffer = new std::string(text);
+  MPI_Request request;
+  check(MPI_Isend(buffer->data(), static_cast<int>(buffer->size()), MPI_CHAR, to, tag,
+                  MPI_COMM_WORLD, &request),
+        "cannot send to rank " + std::to_string(to));
+  const auto deadline = Clock::now() + std::chrono::duration<double>(timeout);
+  for (int spin = 0;; spin = std::min(spin + 1, 1001)) {
+    int done = 0;
+    check(MPI_Test(&request, &done, MPI_STATUS_IGNORE),
+          "cannot send to rank " + std::to_string(to));
+    if (done) break;
+    if (Clock::now() > deadline) {
+      throw std::runtime_error("MPI: rank " + std::to_string(to) + " took no work for " +
+                               std::to_string(int(timeout)) + " s (a worker was lost?)");
+    }
+    if (spin > 1000) std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  delete buffer;
 }
 
 // Waits for a message with `tag` from anyone, for at most `timeout` seconds without news:
@@ -146,6 +172,7 @@ std::vector<EvalResult> MpiEvaluator::evaluate(const EvalContext& context,
   const double t_context = cpu_seconds();
   const std::string context_text = eval_context_to_json(context).dump();
   master_seconds_ += cpu_seconds() - t_context;
+  const double timeout = timeout_seconds();
   std::size_t next = 0, done = 0;
   int busy = 0;
   auto hand_out = [&](int worker) {
@@ -159,15 +186,14 @@ std::vector<EvalResult> MpiEvaluator::evaluate(const EvalContext& context,
     // The context (species and options) travels only when the worker lacks it: it is most
     // of a message, and the same for a whole run.
     const bool fresh = sent_context_[worker] != context_text;
-    send("{\"context\":" + (fresh ? context_text : std::string("null")) +
-             ",\"tasks\":" + batch.dump() + "}",
-         worker, kWork);
+    send_within("{\"context\":" + (fresh ? context_text : std::string("null")) +
+                    ",\"tasks\":" + batch.dump() + "}",
+                worker, kWork, timeout);
     if (fresh) sent_context_[worker] = context_text;
     ++busy;
     master_seconds_ += cpu_seconds() - t0;
   };
   for (int w = 1; w < session_.size(); ++w) hand_out(w);
-  const double timeout = timeout_seconds();
   while (busy > 0) {
     MPI_Status status;
     if (!wait_for(kResults, timeout, status)) {
@@ -190,9 +216,26 @@ std::vector<EvalResult> MpiEvaluator::evaluate(const EvalContext& context,
   return results;
 }
 
+namespace {
+
+// FLYER_MPI_FAULT="stop:RANK" or "fail:RANK" makes that worker stop itself (SIGSTOP) after
+// greeting the master, or fail its first batch: the tests' way to a hung or failing worker
+// at a known point.
+std::string injected_fault(int rank) {
+  const char* f = std::getenv("FLYER_MPI_FAULT");
+  if (f == nullptr) return "";
+  const std::string fault(f);
+  const std::size_t colon = fault.find(':');
+  if (colon == std::string::npos || fault.substr(colon + 1) != std::to_string(rank)) return "";
+  return fault.substr(0, colon);
+}
+
+}  // namespace
+
 int run_mpi_worker(MpiSession& session, int threads) {
-  (void)session;
   send(Json{{"threads", threads}, {"pid", static_cast<long long>(::getpid())}}.dump(), 0, kHello);
+  const std::string fault = injected_fault(session.rank());
+  if (fault == "stop") ::raise(SIGSTOP);
   ThreadPoolEvaluator pool(threads);
   bool have_context = false;
   EvalContext context;
@@ -214,6 +257,7 @@ int run_mpi_worker(MpiSession& session, int threads) {
       indices.push_back(t["index"].get<std::size_t>());
       tasks.push_back(eval_task_from_json(t["task"], context.species, "the master's task"));
     }
+    if (fault == "fail") throw std::runtime_error("injected fault (FLYER_MPI_FAULT)");
     const std::vector<EvalResult> results = pool.evaluate(context, tasks);
     Json reply = {{"results", Json::array()}};
     for (std::size_t k = 0; k < results.size(); ++k) {
