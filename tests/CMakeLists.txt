@@ -92,6 +92,16 @@ if(CLANG_FORMAT)
   set_tests_properties(SourcesAreClangFormatted PROPERTIES LABELS style)
 endif()
 
+# The docs describe the product, not how the work went (tools/docs_story.py's patterns).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  file(GLOB FLYER_DOCS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md)
+  add_test(NAME DocsTellTheProductNotTheWork
+           COMMAND ${Python3_EXECUTABLE} tools/docs_story.py README.md ${FLYER_DOCS}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(DocsTellTheProductNotTheWork PROPERTIES LABELS style)
+endif()
+
 # The shipped creatures flown at the default against their reference flights (the explicit
 # step at four times its sub-steps; docs/RESULTS.md, "The same flights"), 45 s and 120 s each,
 # by SPEC section 7's criterion. tests/reference_flights.cpp says how the data was made.
