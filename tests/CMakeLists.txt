@@ -31,12 +31,13 @@ target_compile_definitions(flyer_tests PRIVATE
   FLYER_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 include(GoogleTest)
 # Labels: unit (GoogleTest), slow (the GoogleTest tests over about 5 s in a Release build,
-# which CI's sanitizer pass skips: ctest -L unit), cli (end-to-end), style.
+# which CI's sanitizer pass skips: ctest -L unit), cli (end-to-end), style, and shipping: the
+# shipped creatures' full flights (the shipping rule and the reference flights, two cores for
+# about two minutes), which tools/test.sh runs once after the rest, the fast suite
+# (ctest -LE shipping). The fast suite holds their pins (cli.test_pins).
 set(FLYER_SLOW_TESTS
   "Evolution.SameSeedSameRunWithOneTwoAndFourThreads:Evolution.AShortRealRunImproves:\
-Evolution.TheBestNeverDecreasesWithDistinctNeighbourPicks:\
-Evolution.GenerationDrawsHalfThePopulationAsChildren:Checkpoint.*:EvolutionRun.*:\
-BestCreatures.FittestFirstAndDistinctDesigns:Shipped/*:\
+Checkpoint.RoundTripRestoresTheWholeState:BestCreatures.FittestFirstAndDistinctDesigns:Shipped/*:\
 Disturbance.ATinyRollGrowsIntoACrashOnM1AndDiesAwayOnH1:\
 Evaluation.ABankedLaunchShowsTheSpiralThatALevelOneHides:\
 Integrator.CorrectedAndMidpointAtTwoSubstepsAreCloserToTheFineFlightThanExplicit")
@@ -73,8 +74,12 @@ foreach(script ${FLYER_CLI_TESTS})
   endforeach()
   # A test that cannot run here exits 77 and says why: skipped, not passed (tools/test.sh
   # then fails if this machine could have run it).
-  set_tests_properties(cli.${name} PROPERTIES TIMEOUT ${FLYER_CLI_TIMEOUT} LABELS cli COST ${cost}
-                                              SKIP_RETURN_CODE 77)
+  set(labels cli)
+  if(name STREQUAL "test_shipped_qualify")
+    set(labels "cli;shipping")
+  endif()
+  set_tests_properties(cli.${name} PROPERTIES TIMEOUT ${FLYER_CLI_TIMEOUT} LABELS "${labels}"
+                                              COST ${cost} SKIP_RETURN_CODE 77)
 endforeach()
 
 # Our sources follow the checked-in .clang-format (tools/bootstrap.sh installs clang-format).
@@ -124,7 +129,7 @@ add_test(NAME shipped.same_flights_as_the_reference
          COMMAND reference_flights --compare tests/data/reference_flights.jsonl --threads 2
                  ${FLYER_KNOWN_ARGS} ${FLYER_SHIPPED_GENOMES}
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(shipped.same_flights_as_the_reference PROPERTIES LABELS cli COST 120
+set_tests_properties(shipped.same_flights_as_the_reference PROPERTIES LABELS "cli;shipping" COST 120
                      ENVIRONMENT FLYER_ASSETS=${PROJECT_SOURCE_DIR}/assets
                      TIMEOUT ${FLYER_CLI_TIMEOUT})
 

@@ -11,6 +11,7 @@
 #include "evolve/thread_pool_evaluator.h"
 #include "model/development.h"
 #include "model/species.h"
+#include "scored_evaluator.h"
 #include "test_helpers.h"
 
 namespace flyer {
@@ -29,11 +30,21 @@ EvolutionConfig small_run() {
   return c;
 }
 
-EvolutionState run(const EvolutionConfig& c, int threads) {
-  ThreadPoolEvaluator evaluator(threads);
+EvolutionState run(const EvolutionConfig& c, Evaluator& evaluator) {
   EvolutionState s = start_evolution(c, evaluator);
   while (s.generation < c.generations) run_generation(s, evaluator);
   return s;
+}
+
+EvolutionState run(const EvolutionConfig& c, int threads) {
+  ThreadPoolEvaluator evaluator(threads);
+  return run(c, evaluator);
+}
+
+// A run's bookkeeping without flights (tests/scored_evaluator.h).
+EvolutionState scored_run(const EvolutionConfig& c) {
+  test::ScoredEvaluator evaluator;
+  return run(c, evaluator);
 }
 
 TEST(Evolution, SameSeedSameRunWithOneTwoAndFourThreads) {
@@ -54,7 +65,7 @@ TEST(Evolution, SameSeedSameRunWithOneTwoAndFourThreads) {
 }
 
 TEST(Evolution, GenerationDrawsHalfThePopulationAsChildren) {
-  const EvolutionState s = run(small_run(), 2);
+  const EvolutionState s = scored_run(small_run());
   EXPECT_EQ(s.evaluations, 25 + 4 * 12);
   EXPECT_EQ(s.stats.back().generation_evaluations, 12);
   EXPECT_EQ(s.next_id, static_cast<std::uint64_t>(25 + 4 * 12));
@@ -117,8 +128,8 @@ TEST(Checkpoint, RoundTripRestoresTheWholeState) {
 
 TEST(Checkpoint, ResumedRunEqualsUninterrupted) {
   EvolutionConfig c = small_run();
-  const EvolutionState whole = run(c, 2);
-  ThreadPoolEvaluator evaluator(1);
+  const EvolutionState whole = scored_run(c);
+  test::ScoredEvaluator evaluator;
   EvolutionState part = start_evolution(c, evaluator);
   run_generation(part, evaluator);
   EvolutionState resumed = checkpoint_from_json(checkpoint_to_json(part), "cp");
@@ -127,7 +138,7 @@ TEST(Checkpoint, ResumedRunEqualsUninterrupted) {
 }
 
 TEST(Checkpoint, ForeignAndDamagedDocumentsAreRefused) {
-  const Json good = checkpoint_to_json(run(small_run(), 2));
+  const Json good = checkpoint_to_json(scored_run(small_run()));
   Json foreign = good;
   foreign["format"] = "flyer-genome";
   EXPECT_THROW(checkpoint_from_json(foreign, "x"), InputError);
@@ -395,26 +406,31 @@ TEST(Evolution, AShortRealRunImproves) {
 namespace flyer {
 namespace {
 
+// How many generations' best fell below the generation before.
+int generations_that_lost_the_best(EvolutionConfig c) {
+  test::ScoredEvaluator evaluator;
+  EvolutionState s = start_evolution(c, evaluator);
+  while (s.generation < c.generations) run_generation(s, evaluator);
+  int lost = 0;
+  for (std::size_t g = 1; g < s.stats.size(); ++g) {
+    lost += s.stats[g].best_fitness < s.stats[g - 1].best_fitness;
+  }
+  return lost;
+}
+
 TEST(Evolution, TheBestNeverDecreasesWithDistinctNeighbourPicks) {
   EvolutionConfig c;
   c.species = load_species("medium");
   c.width = c.height = 5;
-  c.generations = 40;
-  c.seed = 81;
+  c.generations = 300;
+  c.seed = 2;
   c.matings = 25;  // many matings per cell: the best is often among a mating's picks
-  c.eval.fitness.eval_seconds = 0.5;
-  // (The first runs' independent picks lose the best only when all three land on it, rare
-  // enough that this seed does not show it: Selection.TheBestNeighbourIsNeverReplacedByDistinct
-  // Picks is the test that fails with them.)
-  const EvolutionState s = [&] {
-    ThreadPoolEvaluator evaluator(2);
-    EvolutionState st = start_evolution(c, evaluator);
-    while (st.generation < c.generations) run_generation(st, evaluator);
-    return st;
-  }();
-  for (std::size_t g = 1; g < s.stats.size(); ++g) {
-    EXPECT_GE(s.stats[g].best_fitness, s.stats[g - 1].best_fitness) << "generation " << g;
-  }
+  EXPECT_EQ(generations_that_lost_the_best(c), 0);
+  // The first runs' independent picks lose the best when all three land on it and its child
+  // is weaker: rare (one generation of 300 with this seed, none in 1,000 with seeds 1, 3-5),
+  // but the same run with them shows it, so the count above can fail.
+  c.distinct_neighbours = false;
+  EXPECT_EQ(generations_that_lost_the_best(c), 1);
 }
 
 }  // namespace

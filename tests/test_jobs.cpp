@@ -8,9 +8,9 @@
 #include "core/error.h"
 #include "evolve/checkpoint.h"
 #include "evolve/run.h"
-#include "evolve/thread_pool_evaluator.h"
 #include "jobs/batch_render.h"
 #include "jobs/index.h"
+#include "scored_evaluator.h"
 #include "test_helpers.h"
 
 namespace flyer {
@@ -121,7 +121,7 @@ EvolutionConfig tiny_run(int generations) {
 
 TEST(EvolutionRun, ANewRunResumedToMoreGenerationsEqualsOneRunOfThemAll) {
   const auto dir = test::temp_dir("evolution_run");
-  ThreadPoolEvaluator evaluator(2);
+  test::ScoredEvaluator evaluator;  // the run's files and generations, not its flights
   Lines lines;
   RunRequest whole{dir / "whole", tiny_run(3), std::nullopt, 2};
   const RunSummary w = run_evolution(whole, evaluator, lines);
