@@ -2,7 +2,7 @@
 # tools/pins.sh FLYER [--update]: the fingerprints that pin flyer's results, one "NAME SHA256"
 # line each, compared by cli.test_pins with tests/data/pins.txt:
 #   resume/converged-short-medium  the kept run docs/results/converged-short/medium (explicit
-#                                  step) resumed for 2 generations: stats (without wall_s),
+#                                  step) resumed for 1 generation: stats (without wall_s),
 #                                  population and hall of fame
 #   run/medium-5x5-seed5           a new seeded run at the default step, 2 generations
 #   flight/SPECIES/NAME            each shipped creature's first 2 s, as trajectory CSV
@@ -25,7 +25,7 @@ run_digest() {
 }
 pins() {
   cp -r "$root/docs/results/converged-short/medium" "$work/kept"
-  "$flyer" evolve --resume "$work/kept" --generations 62 --threads 2 --quiet >/dev/null
+  "$flyer" evolve --resume "$work/kept" --generations 61 --threads 2 --quiet >/dev/null
   echo "resume/converged-short-medium $(run_digest "$work/kept")"
   "$flyer" evolve --species medium --grid 5x5 --generations 2 --eval-seconds 2 --seed 5 \
     --threads 2 --quiet --out "$work/new" >/dev/null

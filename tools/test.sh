@@ -73,8 +73,12 @@ stage "configuring $build (Release)"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
 stage "building $build on $jobs cores"
 cmake --build "$build" -j "$jobs"
-stage "running every test"
-ctest --test-dir "$build" --output-on-failure -j "$jobs" "$@" | tee "$build/ctest.log"
+# The fast suite first, then the shipped creatures' full flights (label shipping), each with
+# both cores: CTest prints each part's time.
+stage "running the fast suite (ctest -LE shipping)"
+ctest --test-dir "$build" --output-on-failure -j "$jobs" -LE shipping "$@" | tee "$build/ctest.log"
+stage "running the shipped creatures' full flights (ctest -L shipping)"
+ctest --test-dir "$build" --output-on-failure -j "$jobs" -L shipping "$@" | tee -a "$build/ctest.log"
 
 # A test that cannot run here skips (exit 77) and says why; one that this machine could have
 # run must not skip. Each skipping test names the probe of what it needs.

@@ -1,5 +1,6 @@
 source "$(dirname "$0")/lib.sh"
-# A run killed with SIGKILL at any moment resumes and ends as the uninterrupted run did.
+# A run's files, a run kept as config and checkpoint alone, a run from before the integrator
+# existed, and a finished run extended.
 args=(--species medium --population 25 --generations 8 --eval-seconds 2 --seed 7)
 
 expect_status 0 "$FLYER" evolve "${args[@]}" --threads 2 --out ref
@@ -12,38 +13,15 @@ head -1 ref/stats.csv | grep -q '^generation,evaluations,best_fitness,mean_fitne
 
 digest ref
 
-# One kill here, inside generation 2 (once generation 1 is saved, whatever the machine's load,
-# and 0.3 s later); tests/soak/kill_resume.sh (soak.kill_resume) kills a run five times in
-# CTest, from its initial population on.
-"$FLYER" evolve "${args[@]}" --threads 2 --out run >/dev/null 2>&1 &
-pid=$!
-while kill -0 "$pid" 2>/dev/null; do
-  rows=0
-  [ -f run/stats.csv ] && rows=$(wc -l <run/stats.csv)
-  [ -f run/config.json ] && [ "$rows" -ge 3 ] && break
-  sleep 0.02
-done
-sleep 0.3
-kill -9 "$pid" 2>/dev/null
-wait "$pid" 2>/dev/null
-killed=$?
-# The kill must have landed inside the run: the process died of SIGKILL (128 + 9), before
-# the checkpoint of the last generation (a resume of a finished run would prove nothing).
-[ "$killed" -eq 137 ] || fail "the run was not killed (exit $killed)"
-at=$(json_get run/checkpoint.json 'j["generation"]')
-[ "$at" -lt 8 ] || fail "killed after the last generation ($at)"
-# Resumed on another number of threads: the same bits either way.
-expect_status 0 "$FLYER" evolve --resume run --threads 1
-digest run
-cmp -s ref.stats run.stats || { diff ref.stats run.stats | head; fail "resumed stats differ"; }
-cmp -s ref.state run.state || fail "the resumed population or hall of fame differ"
-ls run/best | grep -c json | grep -qx 9 || fail "best/ should hold 9 genomes"
+# A run killed with SIGKILL resumes to the same bits: tests/soak/kill_resume.sh
+# (soak.kill_resume) kills a run five times, from its initial population on, and resumes it
+# on another number of threads each time.
 
 # A run kept as its config.json and checkpoint.json alone (as docs/results/ keeps the long
 # runs) resumes: best/ and the rest are made again from the checkpoint.
 mkdir kept
 cp ref/config.json ref/checkpoint.json kept/
-expect_status 0 "$FLYER" evolve --resume kept --threads 2
+expect_status 0 "$FLYER" evolve --resume kept --threads 1
 digest kept
 cmp -s ref.stats kept.stats || fail "a run kept as config and checkpoint resumed to other stats"
 cmp -s ref.state kept.state || fail "a run kept as config and checkpoint resumed to another population"
@@ -76,6 +54,7 @@ cmp -s explicit.stats old.stats || fail "a run without an integrator resumed to 
 cmp -s explicit.state corrected.state && fail "explicit and corrected runs bred the same population"
 
 # Extending a finished run continues it.
-expect_status 0 "$FLYER" evolve --resume run --generations 9 --threads 2
-[ "$(wc -l <run/stats.csv)" -eq 11 ] || fail "resume --generations 9 did not add a row"
+expect_status 0 "$FLYER" evolve --resume kept --generations 9 --threads 2
+[ "$(wc -l <kept/stats.csv)" -eq 11 ] || fail "resume --generations 9 did not add a row"
+[ -s kept/best/gen_0009.json ] || fail "resume --generations 9 wrote no best/gen_0009.json"
 echo ok

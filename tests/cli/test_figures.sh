@@ -3,7 +3,9 @@ export LP_NUM_THREADS=2
 # A small real run, then every figure from it.
 expect_status 0 "$FLYER" evolve --species medium --population 25 --generations 2 --eval-seconds 5 \
   --seed 3 --threads 2 --out run
-expect_status 0 "$FLYER" figures --runs run --out figs
+# At the bare step (--substeps 1: the flights cost about a third); the second call below draws
+# at the converged default.
+expect_status 0 "$FLYER" figures --runs run --out figs --substeps 1
 # Progress off a terminal: a line per piece on stderr (Slurm logs).
 contains err.txt "figures: M1 flown for Figs. 11 and 23"
 contains err.txt "figures: drawing the charts"
@@ -87,13 +89,12 @@ ls -a figs | grep -q '\.tmp\.' && fail "temporary files left in figs"
 # A given genome stands in for its species in every figure (and is the disturbances' subject);
 # the run's medium creatures are picked by the shipping rule (here over 1 s and 2 s flights).
 # The given one is the first runs' H2, without its name, so that it goes by its file's (as the
-# run's qualifier files do). The first call drew the figures at the converged
-# default; this one draws them at the bare species step (--substeps 1: the flights cost a
-# thirteenth, 33 -> 12 s here), which leaves the pick alone (qualify's rule, its own steps).
+# run's qualifier files do). This call draws the figures at the converged default, which
+# leaves the pick alone (qualify's rule, its own steps).
 $PY -c 'import json, sys; g = json.load(open(sys.argv[1])); del g["name"]; json.dump(g, open("H2.json", "w"))' \
   "$GENOMES/first_runs_H2.json"
 expect_status 0 "$FLYER" figures --runs run --out figs2 --creatures H2.json --top 2 \
-  --qualified --candidates 8 --seconds 1 --cruise-seconds 2 --threads 2 --substeps 1
+  --qualified --candidates 8 --seconds 1 --cruise-seconds 2 --threads 2
 $PY - <<'PY' || fail "figures with --creatures and --qualified: $(cat figs2/data/creatures.csv)"
 import csv, json
 rows = list(csv.DictReader(open("figs2/data/creatures.csv")))

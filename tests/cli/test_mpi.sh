@@ -28,9 +28,8 @@ cmp -s mpi.state t2.state || fail "population or hall of fame differ (mpi, threa
 grep -q '"evaluator": "mpi:3 ranks"' mpi/config.json || fail "config.json does not name the evaluator"
 
 # A worker killed mid-run ends the run within seconds, non-zero; resuming finishes it as the
-# uninterrupted run did.
-long=(--species medium --population 25 --generations 8 --eval-seconds 2 --seed 5)
-expect_status 0 "$FLYER" evolve "${long[@]}" --threads 2 --out whole
+# uninterrupted run (t2) did. The MPI path's one resume test; soak.kill_resume is the threads'.
+long=("${args[@]}")
 start=$(date +%s)
 timeout 120 mpirun -np 3 "$FLYER" evolve "${long[@]}" --evaluator mpi --out killed >killed.log 2>&1 &
 job=$!
@@ -50,11 +49,12 @@ elapsed=$(( $(date +%s) - start ))
 [ "$code" -ne 0 ] || fail "the run exited 0 after losing a worker"
 [ "$code" -ne 124 ] || fail "the run hung after losing a worker"
 [ "$elapsed" -lt 60 ] || fail "the run took $elapsed s to notice the lost worker"
+at=$(json_get killed/checkpoint.json 'j["generation"]')
+[ "$at" -lt 5 ] || fail "the worker was killed after the last generation ($at)"
 expect_status 0 "$FLYER" evolve --resume killed --threads 2
-digest whole
 digest killed
-cmp -s whole.stats killed.stats || fail "the resumed run's stats differ from the uninterrupted run's"
-cmp -s whole.state killed.state || fail "the resumed run's population or hall of fame differ"
+cmp -s t2.stats killed.stats || fail "the resumed run's stats differ from the uninterrupted run's"
+cmp -s t2.state killed.state || fail "the resumed run's population or hall of fame differ"
 
 # rank_pid RANK OUT JOB: waits until the run into OUT has saved a generation, then prints the
 # pid of its rank RANK among the ranks of JOB (timeout -> mpirun -> ranks; empty if none).

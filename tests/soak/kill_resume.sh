@@ -1,6 +1,6 @@
 # kill_resume.sh FLYER ROOT [KILLS]: an evolution killed with SIGKILL at KILLS random moments
-# (default 20) and resumed each time ends with the uninterrupted run's stats.csv (without
-# wall_s), hall of fame and population. Prints the kills that landed and where.
+# (default 20) and resumed each time, on one thread or two, ends with the uninterrupted run's
+# stats.csv (without wall_s), hall of fame and population. Prints the kills that landed and where.
 source "$(cd "$(dirname "$0")/../cli" && pwd)/lib.sh"
 kills="${3:-20}"
 args=(--species medium --grid 5x5 --generations 6 --eval-seconds 2 --seed 11 --threads 2 --quiet)
@@ -12,7 +12,8 @@ digest ref
 landed=0
 for ((k = 1; k <= kills; k++)); do
   if [ -f run/config.json ]; then
-    "$FLYER" evolve --resume run --threads 2 --quiet >/dev/null 2>err.txt &
+    # Resumed on one thread and on two in turn: the same bits either way.
+    "$FLYER" evolve --resume run --threads $((1 + k % 2)) --quiet >/dev/null 2>err.txt &
   else
     rm -rf run  # killed before its config: nothing to resume, as a user would start again
     "$FLYER" evolve "${args[@]}" --out run >/dev/null 2>err.txt &
