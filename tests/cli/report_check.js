@@ -2,8 +2,9 @@
 // Debian chromium from file:// URLs as a reader would, and prints one JSON line of what it
 // found: per page the images that failed to load, each video's duration and size, console
 // errors, requests that were not file://; on each creature page the viewer's canvas (distinct
-// colours, and whether two times on the slider differ) and, with --fps, its frame rate while
-// playing (two seconds a page).
+// colours, and whether two times on the slider differ), what its play button does (frames
+// before, while and after playing) and, with --fps, its frame rate while playing (two
+// seconds a page).
 const path = require("path");
 const fs = require("fs");
 const { chromium } = require(path.resolve(process.argv[2], "playwright-core"));
@@ -59,6 +60,21 @@ const measureFps = process.argv.includes("--fps");
       }, k);
       const frames = await page.evaluate(() => window.flyerViewers[0].frames);
       const a = await at(0), b = await at(Math.floor(frames / 2));
+      // The play button as a user presses it: from the paused middle frame it plays on (the
+      // frame moves and the button offers Pause), and pressed again it stops there.
+      const play = await page.evaluate(async () => {
+        const v = window.flyerViewers[0];
+        const button = v.element.querySelector("button.play");
+        const wait = (ms) => new Promise((r) => setTimeout(r, ms));
+        const paused = { frame: v.frame(), label: button.textContent };
+        button.click();
+        await wait(700);
+        const playing = { frame: v.frame(), label: button.textContent };
+        button.click();
+        const stopped = { frame: v.frame(), label: button.textContent };
+        await wait(400);
+        return { paused, playing, stopped, later: v.frame() };
+      });
       // Frame rate while playing: frames drawn in two seconds.
       const fps = !measureFps ? null : await page.evaluate(async () => {
         const v = window.flyerViewers[0];
@@ -67,7 +83,7 @@ const measureFps = process.argv.includes("--fps");
         await new Promise((r) => setTimeout(r, 2000));
         return (v.rendered - n0) / ((performance.now() - t0) / 1000);
       });
-      r.viewer = { first: a, middle: b, differs: a.hash !== b.hash, fps };
+      r.viewer = { first: a, middle: b, differs: a.hash !== b.hash, play, fps };
     }
     out.pages[name] = r;
   }

@@ -35,6 +35,10 @@ for name, p in pages.items():
         viewer = p["viewer"]
         assert viewer["first"]["colours"] > 50 and viewer["middle"]["colours"] > 50, (name, viewer)
         assert viewer["middle"]["frame"] > 0 and viewer["differs"], (name, viewer)
+        play = viewer["play"]
+        assert [play[k]["label"] for k in ("paused", "playing", "stopped")] == ["Play", "Pause", "Play"], (name, play)
+        assert play["playing"]["frame"] != play["paused"]["frame"], ("play did not move", name, play)
+        assert play["later"] == play["stopped"]["frame"], ("pause did not stop", name, play)
 print("report ok:", len(pages), "pages")
 PY
 grep -q "Table 3" rep/run-runA.html || fail "no Table 3 on the run page"
