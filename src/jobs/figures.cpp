@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -114,9 +115,10 @@ void require_figure_python() {
 void draw_figure_charts(const std::filesystem::path& out, const std::string& only) {
   const std::string py = python_with_matplotlib();
   const int status = run_program({py, figures_script(), out.string(), "--only", only}, false);
+  // Ours failing is not the user's input: exit 1, with where its data is kept.
   if (status != 0) {
-    throw InputError("tools/figures.py failed (exit " + std::to_string(status) + ") on " +
-                     (out / "data").string());
+    throw std::runtime_error("tools/figures.py failed (exit " + std::to_string(status) +
+                             ") on " + (out / "data").string());
   }
 }
 
@@ -356,8 +358,8 @@ FiguresResult make_figures(const FiguresRequest& req) {
   // The charts, and PDFs of everything.
   const int status = run_program({py, figures_script(), out.string()}, false);
   if (status != 0) {
-    throw InputError("tools/figures.py failed (exit " + std::to_string(status) +
-                     "); the data is in " + data.string());
+    throw std::runtime_error("tools/figures.py failed (exit " + std::to_string(status) +
+                             "); the data is in " + data.string());
   }
   return {out, data};
 }

@@ -134,4 +134,19 @@ expect_one_line_error "$FLYER" figures --runs notarun --out figs2
 FLYER_PYTHON=false expect_one_line_error "$FLYER" figures --runs run --out figs3
 contains err.txt "matplotlib"
 [ -e figs3 ] && fail "figures without matplotlib left a folder"
+# tools/figures.py failing (a Python that runs everything but it) is an internal failure,
+# exit 1, naming where the data it was drawing from is kept; the renderer's images stay.
+real_python=python3
+[ -x /usr/bin/python3 ] && real_python=/usr/bin/python3  # the one flyer takes, with matplotlib
+cat >python_without_figures <<SH
+#!/bin/bash
+for a in "\$@"; do case "\$a" in *figures.py) echo "Traceback: figures.py broke" >&2; exit 1 ;; esac; done
+exec $real_python "\$@"
+SH
+chmod +x python_without_figures
+FLYER_PYTHON="$PWD/python_without_figures" expect_status 1 "$FLYER" figures --runs run --out figs4 \
+  --substeps 1 --quiet
+contains err.txt "flyer figures: internal error: tools/figures.py failed (exit 1); the data is in figs4/data"
+[ -s figs4/data/creatures.csv ] && [ -s figs4/fig16_lineup.png ] || fail "the data and images went"
+ls -a figs4 figs4/data | grep -q '\.tmp' && fail "temporary files left in figs4"
 echo ok
