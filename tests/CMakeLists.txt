@@ -33,17 +33,22 @@ include(GoogleTest)
 # Labels: unit (GoogleTest), slow (the GoogleTest tests over about 5 s in a Release build,
 # which CI's sanitizer pass skips: ctest -L unit), cli (end-to-end), style, and shipping: the
 # shipped creatures' full flights (the shipping rule and the reference flights, two cores for
-# about two minutes), which tools/test.sh runs once after the rest, the fast suite
-# (ctest -LE shipping). The fast suite holds their pins (cli.test_pins).
+# about two minutes) and the first runs' creatures flown as docs/RESULTS.md says, which
+# tools/test.sh runs once after the rest, the fast suite (ctest -LE shipping). The fast suite
+# holds the shipped creatures' pins (cli.test_pins).
 set(FLYER_SLOW_TESTS
   "Evolution.SameSeedSameRunWithOneTwoAndFourThreads:Evolution.AShortRealRunImproves:\
-Checkpoint.RoundTripRestoresTheWholeState:BestCreatures.FittestFirstAndDistinctDesigns:Shipped/*:\
+Checkpoint.RoundTripRestoresTheWholeState:BestCreatures.FittestFirstAndDistinctDesigns:\
 Disturbance.ATinyRollGrowsIntoACrashOnM1AndDiesAwayOnH1:\
 Evaluation.ABankedLaunchShowsTheSpiralThatALevelOneHides:\
 Integrator.CorrectedAndMidpointAtTwoSubstepsAreCloserToTheFineFlightThanExplicit")
-gtest_discover_tests(flyer_tests TEST_FILTER "-${FLYER_SLOW_TESTS}" PROPERTIES LABELS unit
+gtest_discover_tests(flyer_tests TEST_FILTER "-${FLYER_SLOW_TESTS}:Shipped/*" PROPERTIES LABELS unit
                      DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(flyer_tests TEST_FILTER "${FLYER_SLOW_TESTS}" PROPERTIES LABELS slow COST 15
+                     DISCOVERY_TIMEOUT 60)
+# The first runs' creatures (tests/data) flown as docs/RESULTS.md says they fly: with the
+# shipped creatures' flights, after the fast suite.
+gtest_discover_tests(flyer_tests TEST_FILTER "Shipped/*" PROPERTIES LABELS shipping COST 15
                      DISCOVERY_TIMEOUT 60)
 
 # End-to-end tests of the flyer program on real inputs. The longest (seconds in a Release build

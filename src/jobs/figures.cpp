@@ -117,8 +117,8 @@ void draw_figure_charts(const std::filesystem::path& out, const std::string& onl
   const int status = run_program({py, figures_script(), out.string(), "--only", only}, false);
   // Ours failing is not the user's input: exit 1, with where its data is kept.
   if (status != 0) {
-    throw std::runtime_error("tools/figures.py failed (exit " + std::to_string(status) +
-                             ") on " + (out / "data").string());
+    throw std::runtime_error("tools/figures.py failed (exit " + std::to_string(status) + ") on " +
+                             (out / "data").string());
   }
 }
 

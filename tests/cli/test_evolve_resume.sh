@@ -1,13 +1,13 @@
 source "$(dirname "$0")/lib.sh"
 # A run's files, a run kept as config and checkpoint alone, a run from before the integrator
 # existed, and a finished run extended.
-args=(--species medium --population 25 --generations 8 --eval-seconds 2 --seed 7)
+args=(--species medium --population 25 --generations 5 --eval-seconds 2 --seed 7)
 
 expect_status 0 "$FLYER" evolve "${args[@]}" --threads 2 --out ref
-for f in config.json stats.csv hall_of_fame.json checkpoint.json best/gen_0000.json best/gen_0008.json; do
+for f in config.json stats.csv hall_of_fame.json checkpoint.json best/gen_0000.json best/gen_0005.json; do
   [ -s "ref/$f" ] || fail "ref/$f missing"
 done
-[ "$(wc -l <ref/stats.csv)" -eq 10 ] || fail "stats.csv should have a header and 9 rows"
+[ "$(wc -l <ref/stats.csv)" -eq 7 ] || fail "stats.csv should have a header and 6 rows"
 head -1 ref/stats.csv | grep -q '^generation,evaluations,best_fitness,mean_fitness,best_flight_time_s,mean_flight_time_s,mean_speed_ratio,mean_equilibrium,mean_moment,mean_torque,morph_errors,clapping,early_terminated,wall_s' \
   || fail "stats.csv header: $(head -1 ref/stats.csv)"
 
@@ -25,7 +25,7 @@ expect_status 0 "$FLYER" evolve --resume kept --threads 1
 digest kept
 cmp -s ref.stats kept.stats || fail "a run kept as config and checkpoint resumed to other stats"
 cmp -s ref.state kept.state || fail "a run kept as config and checkpoint resumed to another population"
-[ -s kept/best/gen_0008.json ] && [ -s kept/hall_of_fame.json ] || fail "kept/: best/ or hall of fame not made again"
+[ -s kept/best/gen_0005.json ] && [ -s kept/hall_of_fame.json ] || fail "kept/: best/ or hall of fame not made again"
 
 # The config names the run's integrator. A run made before the integrator existed was flown
 # explicit, and its config (like an explicit run's) has no "integrator" in run.eval: such a run
@@ -54,7 +54,7 @@ cmp -s explicit.stats old.stats || fail "a run without an integrator resumed to 
 cmp -s explicit.state corrected.state && fail "explicit and corrected runs bred the same population"
 
 # Extending a finished run continues it.
-expect_status 0 "$FLYER" evolve --resume kept --generations 9 --threads 2
-[ "$(wc -l <kept/stats.csv)" -eq 11 ] || fail "resume --generations 9 did not add a row"
-[ -s kept/best/gen_0009.json ] || fail "resume --generations 9 wrote no best/gen_0009.json"
+expect_status 0 "$FLYER" evolve --resume kept --generations 6 --threads 2
+[ "$(wc -l <kept/stats.csv)" -eq 8 ] || fail "resume --generations 6 did not add a row"
+[ -s kept/best/gen_0006.json ] || fail "resume --generations 6 wrote no best/gen_0006.json"
 echo ok

@@ -77,10 +77,11 @@ ranks_left() {
   pgrep -f -- "--out $1" | wc -l
 }
 
-# A hung worker (stopped, SIGSTOP) ends the run after FLYER_MPI_TIMEOUT with one line saying
-# so, exit 1, and no process of the run is left.
+# A hung worker (stopped, SIGSTOP) ends the run after FLYER_MPI_TIMEOUT (3 s here: an
+# evaluation of these 2 s flights takes a fraction of a second) with one line saying so, exit
+# 1, and no process of the run is left.
 start=$(date +%s)
-FLYER_MPI_TIMEOUT=5 timeout 120 mpirun -np 3 "$FLYER" evolve "${long[@]}" --evaluator mpi --out hung \
+FLYER_MPI_TIMEOUT=3 timeout 120 mpirun -np 3 "$FLYER" evolve "${long[@]}" --evaluator mpi --out hung \
   >hung.log 2>&1 &
 job=$!
 victim=$(rank_pid 1 hung "$job")
@@ -92,18 +93,18 @@ elapsed=$(( $(date +%s) - start ))
 [ "$code" -eq 1 ] || { cat hung.log; ps -o pid,stat,cmd -p "$victim"; fail "a hung worker: exit $code, expected 1"; }
 [ "$elapsed" -lt 60 ] || fail "a hung worker: the run took $elapsed s to give up"
 # Stopped mid-batch, the master waits for a result; stopped between batches, it waits for
-# the worker to take its next one. Either way it names the 5 s.
-contains hung.log "for 5 s (a worker was lost?)"
+# the worker to take its next one. Either way it names the 3 s.
+contains hung.log "for 3 s (a worker was lost?)"
 [ "$(ranks_left hung)" = 0 ] || fail "a hung worker: processes of the run are left"
 
 # A worker that stops itself after greeting the master (FLYER_MPI_FAULT): the master's first
 # message to it, larger than OpenMPI's eager limit, waits for a receive that never comes.
 start=$(date +%s)
-expect_status 1 env FLYER_MPI_FAULT=stop:1 FLYER_MPI_TIMEOUT=5 timeout 60 \
+expect_status 1 env FLYER_MPI_FAULT=stop:1 FLYER_MPI_TIMEOUT=2 timeout 60 \
   mpirun -np 3 "$FLYER" evolve "${long[@]}" --evaluator mpi --out idle
 elapsed=$(( $(date +%s) - start ))
 [ "$elapsed" -lt 30 ] || fail "a worker stopped before its first batch: the run took $elapsed s"
-contains err.txt "MPI: rank 1 took no work for 5 s (a worker was lost?)"
+contains err.txt "MPI: rank 1 took no work for 2 s (a worker was lost?)"
 [ "$(ranks_left idle)" = 0 ] || fail "a worker stopped before its first batch: processes are left"
 
 # An error raised on a worker ends the run, exit 1, with a line naming the rank and the error.
