@@ -3,6 +3,7 @@
 add_library(flyer_cli STATIC
   cli.cpp
   commands.cpp
+  examples.cpp
   cmd_batch_render.cpp
   cmd_best.cpp
   cmd_coefficients.cpp

@@ -36,7 +36,7 @@ std::uint64_t parse_seed(const std::string& text) {
 }
 
 // "20x20" -> (20, 20).
-std::pair<int, int> parse_grid(const std::string& text) {
+std::pair<int, int> parse_population_grid(const std::string& text) {
   int w = 0, h = 0;
   char x = 0, extra = 0;
   if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') ||
@@ -60,7 +60,7 @@ EvolutionConfig config_from(const Args& r) {
   EvolutionConfig c;
   c.species = load_species(r.text("species"));
   int w = 20, h = 20;
-  if (r.given("grid")) std::tie(w, h) = parse_grid(r.text("grid"));
+  if (r.given("grid")) std::tie(w, h) = parse_population_grid(r.text("grid"));
   if (r.given("population")) {
     const int p = static_cast<int>(r.integer("population"));
     if (r.given("grid") && p != w * h) {

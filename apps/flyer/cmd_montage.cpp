@@ -36,7 +36,7 @@ OptionTable montage_options() {
 
 namespace {
 
-std::pair<int, int> parse_grid(const std::string& text) {
+std::pair<int, int> parse_tiles(const std::string& text) {
   int c = 0, r = 0;
   char x = 0, extra = 0;
   if (std::sscanf(text.c_str(), "%d%c%d%c", &c, &x, &r, &extra) != 3 || (x != 'x' && x != 'X') ||
@@ -64,7 +64,7 @@ int run_montage(int argc, char** argv) {
   o.render.trail_seconds = r.real("trails");
   if (r.given("threads")) o.render.threads = static_cast<int>(r.integer("threads"));
   movie_options_from(r, o.render);
-  if (r.given("grid")) std::tie(o.columns, o.rows) = parse_grid(r.text("grid"));
+  if (r.given("grid")) std::tie(o.columns, o.rows) = parse_tiles(r.text("grid"));
   std::vector<std::string> labels;
   if (r.given("labels")) {
     std::stringstream ss(r.text("labels"));

@@ -16,6 +16,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/json_fields.h"
+#include "examples.h"
 
 namespace flyer::cli {
 
@@ -93,7 +94,7 @@ cxxopts::ParseResult parse_or_help(cxxopts::Options& options, const std::string&
     throw InputError(std::string(e.what()) + " (see flyer " + command + " --help)");
   }
   if (result.count("help")) {
-    std::cout << options.help() << std::flush;
+    std::cout << options.help() << examples_help(command) << std::flush;
     throw HelpShown{};
   }
   return result;
@@ -239,7 +240,7 @@ std::string OptionTable::markdown(const std::string& summary) const {
   if (!lead.empty()) lead[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(lead[0])));
   std::string md = "## flyer " + command_ + "\n\n" + lead + ".\n\n```\nflyer " + command_ + " " +
                    usage + "\n```\n\n" + description_ + "\n\n";
-  if (opts_.empty()) return md + "No options.\n\n";
+  if (opts_.empty()) return md + "No options.\n\n" + examples_markdown(command_);
   md += "| option | default | range | what it does |\n|---|---|---|---|\n";
   for (const Opt& o : opts_) {
     std::string name = "`--" + std::string(o.name) + "`";
@@ -268,7 +269,7 @@ std::string OptionTable::markdown(const std::string& summary) const {
       written = written || (o.old_name != nullptr && old_name == o.old_name);
     if (!written) md += "| `--" + old_name + "` | | | Deprecated: use `--" + name + "` |\n";
   }
-  return md + "\n";
+  return md + "\n" + examples_markdown(command_);
 }
 
 Args OptionTable::parse(int argc, char** argv) const {

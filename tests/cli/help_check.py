@@ -77,6 +77,18 @@ for row in sys.stdin.read().split("\n"):
             problems.append(f"{cmd}: --{name} gives its default twice: {h}")
         if re.search(r"\(default [^:]|[;,] default \S", h):
             problems.append(f"{cmd}: --{name} writes its default another way than (default: X): {h}")
+    # The examples after the options: each runs this command and names only its options.
+    lines = text.splitlines()
+    if "Examples:" in lines:
+        for line in lines[lines.index("Examples:") + 1:]:
+            line = line.strip()
+            if not line or line.startswith("#"):
+                continue
+            if not line.startswith(f"flyer {cmd} "):
+                problems.append(f"{cmd}: an example runs another command: {line}")
+            for name in re.findall(r"(?<!\S)--([a-z0-9-]+)", line):
+                if name not in opts:
+                    problems.append(f"{cmd}: an example names --{name}, which the table does not have")
 for p in problems:
     print(p)
 sys.exit(1 if problems else 0)

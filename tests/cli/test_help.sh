@@ -1,7 +1,8 @@
 # Every command's help agrees with its option table (tests/cli/help_check.py): the synopsis
-# names only real options and shows an option as required exactly when it is, and each
-# default is printed once. Help texts are wrapped, `flyer --help CMD` is CMD's help, an
-# unknown command is one line, and docs/COMMANDS.md is what `flyer help --markdown` writes.
+# names only real options and shows an option as required exactly when it is, each default is
+# printed once, and each example names only options of its command. Help texts are wrapped,
+# `flyer --help CMD` is CMD's help, an unknown command is one line, and docs/COMMANDS.md is
+# what `flyer help --markdown` writes.
 source "$(dirname "$0")/lib.sh"
 expect_status 0 "$FLYER" --help
 cmds=$(sed -n '/^commands:/,/^$/p' out.txt | awk 'NR > 1 && NF {print $1}')
