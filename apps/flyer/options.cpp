@@ -255,10 +255,14 @@ std::string OptionTable::markdown(const std::string& summary) const {
     }
     std::string what = o.help;
     if (o.required != nullptr) what += " (required: " + std::string(o.required) + ")";
+    std::vector<std::string> modes;  // two modes may read the same ("movie" and "still")
     for (const std::string& m : split_modes(o.acts)) {
       const auto it = modes_.find(m);
-      what += (what.find(" Acts only with ") == std::string::npos ? ". Acts only with " : " or ") +
-              (it == modes_.end() ? m : it->second);
+      const std::string text = it == modes_.end() ? m : it->second;
+      if (std::find(modes.begin(), modes.end(), text) == modes.end()) modes.push_back(text);
+    }
+    for (std::size_t k = 0; k < modes.size(); ++k) {
+      what += (k == 0 ? ". Acts only with " : " or ") + modes[k];
     }
     if (o.old_name != nullptr) what += ". Formerly `--" + std::string(o.old_name) + "`";
     md += "| " + cell(name) + " | " + cell(def) + " | " + cell(range) + " | " + cell(what) + " |\n";
