@@ -7,6 +7,8 @@
 #                                   it, then run both to 60 generations, niced (nohup ... &)
 #   tools/lateral_trial.sh save     keep each run's config, stats, hall of fame and latest
 #                                   checkpoint (xz) in docs/results/trials/RUN/
+#   tools/lateral_trial.sh evaluate each finished run's best against a banked long flight,
+#                                   a 10 deg banked launch and the 100 N m roll (a table)
 # Its bests are then tested on what they were not bred on: flyer qualify --banked-cruise 2,
 # flyer disturb --roll.
 set -euo pipefail
@@ -55,5 +57,32 @@ case "${1:-}" in
       echo "lateral_trial: saved $run at generation $(tail -n 1 "$kept/stats.csv" | cut -d, -f1)"
     done
     ;;
-  *) echo "usage: tools/lateral_trial.sh resume|save" >&2; exit 2 ;;
+  evaluate)
+    # Each finished run's best against what it was not bred on, one Markdown row a run: the
+    # shipping rule with a 2 deg banked long flight (strict), 120 s launched banked 10 deg, and
+    # the article's 100 N m roll for one step with 60 s recorded after it.
+    work="$(mktemp -d)"
+    trap 'rm -rf "$work"' EXIT
+    echo "| run | best (fitness) | qualify --banked-cruise 2 | 120 s banked 10 deg | 100 N m roll, 60 s after |"
+    echo "|---|---|---|---|---|"
+    for run_seed in $RUNS; do
+      bank=${run_seed%:*} seed=${run_seed#*:}
+      run=$(run_name "$bank" "$seed")
+      [ -f "runs/$run/stats.csv" ] &&
+        [ "$(tail -n 1 "runs/$run/stats.csv" | cut -d, -f1)" = "$GENERATIONS" ] || continue
+      "$FLYER" best "runs/$run" --top 1 --out "$work/$run" --prefix B >/dev/null
+      g="$work/$run/B1.json"
+      fitness=$(tail -n 1 "runs/$run/stats.csv" | cut -d, -f3)
+      q=$({ "$FLYER" qualify "$g" --banked-cruise 2 --threads 1 || true; } | head -n 1 |
+        sed 's/^B1 ([a-z]*): //')  # exit 3: does not qualify
+      b=$("$FLYER" simulate "$g" --seconds 120 --launch-bank 10 --json 2>/dev/null |
+        python3 -c "import json,sys; j=json.load(sys.stdin); print(j['end_reason'], round(j['flight_time_s'], 1), 's')")
+      "$FLYER" disturb "$g" --roll --torque 100 --after-steps 6000 --no-render --quiet \
+        --out "$work/$run-roll" >/dev/null
+      r=$(python3 -c "import json,sys; m=json.load(open(sys.argv[1]))[0]; print(m['path'], 'after', m['flown_after_impulse_s'], 's, lost', round(m['altitude_lost_m'], 1), 'm')" \
+        "$work/$run-roll/metrics.json")
+      echo "| $run (bank $bank, seed $seed) | $fitness | $q | $b | $r |"
+    done
+    ;;
+  *) echo "usage: tools/lateral_trial.sh resume|save|evaluate" >&2; exit 2 ;;
 esac
