@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# The loading question (the robustness issue, item 2): short medium runs over three factors,
+# two seeds each, to see what sets the evolved creatures' wing loading:
+#   launch       eq14 (eq. (14): heavier loading starts higher) or fixed (the species' height)
+#   fitness mean evaluation (over all T_eval steps, the default) or flown (the flown steps)
+#   launch bank  0 (level) or 5 degrees
+# Each run: 100 creatures (10x10), 40 generations, T_eval 30 s, one thread, niced.
+#   tools/loading_factorial.sh resume    start or resume every run in runs/loading/, two at a time
+#   tools/loading_factorial.sh save      keep each run's config, stats and latest checkpoint (xz)
+#                                        in docs/results/loading/RUN/
+#   tools/loading_factorial.sh report    per cell and seed, the best three's wing loading, mass and
+#                                        frequency (flyer best, flyer info), as Markdown
+set -euo pipefail
+cd "$(dirname "$0")/.."
+FLYER="${FLYER:-build/apps/flyer/flyer}"
+export FLYER_ASSETS="$PWD/assets"
+GENERATIONS=40
+runs() {
+  for launch in eq14 fixed; do
+    for mean in evaluation flown; do
+      for bank in 0 5; do
+        for seed in 1 2; do echo "$launch $mean $bank $seed"; done
+      done
+    done
+  done
+}
+name() { echo "$1-$2-bank$3-s$4"; }
+finished() { [ -f "$1/stats.csv" ] && [ "$(tail -n 1 "$1/stats.csv" | cut -d, -f1)" = "$GENERATIONS" ]; }
+case "${1:-}" in
+  resume)
+    mkdir -p runs/loading
+    runs | while read -r launch mean bank seed; do
+      run="runs/loading/$(name "$launch" "$mean" "$bank" "$seed")"
+      kept="docs/results/loading/$(basename "$run")"
+      finished "$run" && continue
+      if [ ! -f "$run/checkpoint.json" ] && [ -f "$kept/checkpoint.json.xz" ]; then
+        mkdir -p "$run"
+        cp "$kept/config.json" "$kept/stats.csv" "$run/"
+        xz -dc "$kept/checkpoint.json.xz" >"$run/checkpoint.json"
+      fi
+      if [ -f "$run/checkpoint.json" ]; then
+        cmd=("$FLYER" evolve --resume "$run" --generations $GENERATIONS --threads 1 --quiet)
+      else
+        rm -rf "$run"
+        cmd=("$FLYER" evolve --species medium --grid 10x10 --generations $GENERATIONS
+          --eval-seconds 30 --seed "$seed" --launch "$launch" --fitness-mean "$mean"
+          --launch-bank "$bank" --threads 1 --quiet --out "$run")
+      fi
+      nice -n 19 "${cmd[@]}" 2>>"$run.log" &
+      # Two at a time: one a core.
+      while [ "$(jobs -rp | wc -l)" -ge 2 ]; do sleep 5; done
+    done
+    wait
+    ;;
+  save)
+    runs | while read -r launch mean bank seed; do
+      run="runs/loading/$(name "$launch" "$mean" "$bank" "$seed")"
+      kept="docs/results/loading/$(basename "$run")"
+      [ -f "$run/checkpoint.json" ] || continue
+      mkdir -p "$kept"
+      cp "$run/config.json" "$run/stats.csv" "$kept/"
+      xz -9c "$run/checkpoint.json" >"$kept/checkpoint.json.xz"
+      echo "loading_factorial: saved $(basename "$run") at generation $(tail -n 1 "$kept/stats.csv" | cut -d, -f1)"
+    done
+    ;;
+  report)
+    work="$(mktemp -d)"
+    trap 'rm -rf "$work"' EXIT
+    echo "| launch | fitness mean | bank | seed | generation | best fitness | the best three: loading (g/cm²) | mass (kg) | frequency (Hz) |"
+    echo "|---|---|---|---|---|---|---|---|---|"
+    runs | while read -r launch mean bank seed; do
+      run="runs/loading/$(name "$launch" "$mean" "$bank" "$seed")"
+      [ -f "$run/checkpoint.json" ] || continue
+      "$FLYER" best "$run" --top 3 --out "$work/$(basename "$run")" --prefix B >/dev/null
+      cols=$(for g in "$work/$(basename "$run")"/B*.json; do "$FLYER" info "$g" --json; done |
+        python3 -c "
+import json, sys
+text, at, docs = sys.stdin.read(), 0, []
+while text[at:].strip():
+    doc, at = json.JSONDecoder().raw_decode(text, len(text) - len(text[at:].lstrip()))
+    docs.append(doc)
+f = lambda k, d: ', '.join(format(j[k], d) for j in docs)
+print(f'{f(\"wing_loading_g_cm2\", \".2f\")} | {f(\"mass_kg\", \".2f\")} | {f(\"frequency_hz\", \".2f\")}')")
+      last=$(tail -n 1 "$run/stats.csv")
+      echo "| $launch | $mean | $bank | $seed | $(echo "$last" | cut -d, -f1) | $(echo "$last" | cut -d, -f3) | $cols |"
+    done
+    ;;
+  *) echo "usage: tools/loading_factorial.sh resume|save|report" >&2; exit 2 ;;
+esac
