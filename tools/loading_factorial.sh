@@ -4,7 +4,7 @@
 #   launch       eq14 (eq. (14): heavier loading starts higher) or fixed (the species' height)
 #   fitness mean evaluation (over all T_eval steps, the default) or flown (the flown steps)
 #   launch bank  0 (level) or 5 degrees
-# Each run: 100 creatures (10x10), 40 generations, T_eval 30 s, one thread, niced.
+# Each run: 100 creatures (10x10), 120 generations, T_eval 30 s, one thread, niced.
 #   tools/loading_factorial.sh resume    start or resume every run in runs/loading/, two at a time
 #   tools/loading_factorial.sh save      keep each run's config, stats and latest checkpoint (xz)
 #                                        in docs/results/loading/RUN/
@@ -14,7 +14,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 FLYER="${FLYER:-build/apps/flyer/flyer}"
 export FLYER_ASSETS="$PWD/assets"
-GENERATIONS=40
+GENERATIONS=120
 runs() {
   for launch in eq14 fixed; do
     for mean in evaluation flown; do
