@@ -63,16 +63,17 @@ case "${1:-}" in
     # the article's 100 N m roll for one step with 60 s recorded after it.
     work="$(mktemp -d)"
     trap 'rm -rf "$work"' EXIT
-    echo "| run | best (fitness) | qualify --banked-cruise 2 | 120 s banked 10 deg | 100 N m roll, 60 s after |"
+    echo "| run | best (id, fitness) | qualify --banked-cruise 2 | 120 s banked 10 deg | 100 N m roll, 60 s after |"
     echo "|---|---|---|---|---|"
     for run_seed in $RUNS; do
       bank=${run_seed%:*} seed=${run_seed#*:}
       run=$(run_name "$bank" "$seed")
       [ -f "runs/$run/stats.csv" ] &&
         [ "$(tail -n 1 "runs/$run/stats.csv" | cut -d, -f1)" = "$GENERATIONS" ] || continue
-      "$FLYER" best "runs/$run" --top 1 --out "$work/$run" --prefix B >/dev/null
+      # The fittest of the population and the hall of fame (its row: name id born fitness ...).
+      fitness=$("$FLYER" best "runs/$run" --top 1 --out "$work/$run" --prefix B |
+        awk '$1 == "B1" {print "id " $2 ", " $4}')
       g="$work/$run/B1.json"
-      fitness=$(tail -n 1 "runs/$run/stats.csv" | cut -d, -f3)
       q=$({ "$FLYER" qualify "$g" --banked-cruise 2 --threads 1 || true; } | head -n 1 |
         sed 's/^B1 ([a-z]*): //')  # exit 3: does not qualify
       b=$("$FLYER" simulate "$g" --seconds 120 --launch-bank 10 --json 2>/dev/null |
