@@ -33,6 +33,9 @@ const std::vector<Command>& commands();
 /// docs/COMMANDS.md: every command's reference, written from its option table
 /// (`flyer help --markdown`; cli.test_help fails when the committed file differs).
 std::string command_reference_markdown();
+/// The manual page (roff) of one command, "" for an unknown name (`flyer help --man COMMAND`;
+/// docs/man/flyer-COMMAND.1, which cli.test_help compares).
+std::string command_manual_page(const std::string& name);
 
 /// Reads a genome file and develops it with its species.
 CreatureModel load_creature(const std::filesystem::path& genome_path);

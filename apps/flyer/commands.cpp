@@ -1,5 +1,7 @@
 #include "commands.h"
 
+#include <cstring>
+
 #include "cli.h"
 
 namespace flyer::cli {
@@ -36,17 +38,41 @@ const std::vector<Command>& commands() {
   return all;
 }
 
+namespace {
+
+// Every command's exit status, in the reference and in each manual page.
+const char* const kExitStatus =
+    "Every command exits with 0 when done, 1 on an internal error, 2 on bad input (one line "
+    "on stderr names the file, the option or the field and what was expected), and converge "
+    "and qualify with 3 when a creature does not converge or qualify. SIGINT and SIGTERM "
+    "end a command with 130 and 143, its temporary files removed. An option given where it "
+    "cannot act is refused; - is standard output only where an option says so.";
+
+}  // namespace
+
+std::string command_manual_page(const std::string& name) {
+  for (const Command& c : commands()) {
+    if (name == c.name) return c.options().man(c.summary, kExitStatus);
+  }
+  return "";
+}
+
 std::string command_reference_markdown() {
+  std::string exit_status = kExitStatus;  // the names as code
+  for (const char* word : {"converge", "qualify"}) {
+    const std::size_t at = exit_status.find(std::string("and ") + word);
+    if (at != std::string::npos)
+      exit_status.replace(at + 4, std::strlen(word), std::string("`") + word + "`");
+  }
+  const std::size_t dash = exit_status.find("; - is");
+  if (dash != std::string::npos) exit_status.replace(dash + 2, 1, "`-`");
   std::string md =
       "# flyer command reference\n\n"
       "Written by `flyer help --markdown` from the option tables the program parses with, so "
       "it cannot drift: `cli.test_help` fails when this file differs from what the program "
-      "writes. `flyer COMMAND --help` prints the same for one command.\n\n"
-      "Every command exits with 0 when done, 1 on an internal error, 2 on bad input (one line "
-      "on stderr names the file, the option or the field and what was expected), and `converge` "
-      "and `qualify` with 3 when a creature does not converge or qualify. SIGINT and SIGTERM "
-      "end a command with 130 and 143, its temporary files removed. An option given where it "
-      "cannot act is refused; `-` is standard output only where an option says so.\n\n";
+      "writes. `flyer COMMAND --help` prints the same for one command, and `flyer help --man "
+      "COMMAND` its manual page (docs/man/).\n\n" +
+      exit_status + "\n\n";
   for (const Command& c : commands())
     md += "- [`" + std::string(c.name) + "`](#flyer-" + c.name + "): " + c.summary + "\n";
   md += "\n";

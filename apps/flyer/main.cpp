@@ -41,6 +41,15 @@ int main(int argc, char** argv) {
     std::cout << flyer::cli::command_reference_markdown();
     return 0;
   }
+  if (name == "help" && argc == 4 && std::strcmp(argv[2], "--man") == 0) {
+    const std::string page = flyer::cli::command_manual_page(argv[3]);
+    if (page.empty()) {
+      std::cerr << "flyer help: --man: \"" << argv[3] << "\" is not a command (see flyer --help)\n";
+      return 2;
+    }
+    std::cout << page;
+    return 0;
+  }
   // flyer help CMD is flyer CMD --help.
   char help_flag[] = "--help";
   char* help_argv[] = {nullptr, nullptr, help_flag, nullptr};

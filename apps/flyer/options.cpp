@@ -226,35 +226,19 @@ OptionTable& OptionTable::mode(const char* name, const char* what) {
   return *this;
 }
 
-std::string OptionTable::markdown(const std::string& summary) const {
-  auto cell = [](std::string text) {  // a table cell: no pipes, no line breaks
-    for (char& c : text)
-      if (c == '|' || c == '\n') c = c == '|' ? '/' : ' ';
-    return text;
-  };
-  std::string usage = usage_;  // a second form is "\n  or: flyer COMMAND ..."
-  for (std::size_t at = 0; (at = usage.find("\n  or: ", at)) != std::string::npos;) {
-    usage.replace(at, 7, "\n");
-  }
-  std::string lead = summary;
-  if (!lead.empty()) lead[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(lead[0])));
-  std::string md = "## flyer " + command_ + "\n\n" + lead + ".\n\n```\nflyer " + command_ + " " +
-                   usage + "\n```\n\n" + description_ + "\n\n";
-  if (opts_.empty()) return md + "No options.\n\n" + examples_markdown(command_);
-  md += "| option | default | range | what it does |\n|---|---|---|---|\n";
+std::vector<OptionTable::OptionDoc> OptionTable::option_docs() const {
+  std::vector<OptionDoc> docs;
   for (const Opt& o : opts_) {
-    std::string name = "`--" + std::string(o.name) + "`";
-    if (o.kind != Opt::Kind::kFlag)
-      name += " " + std::string(o.kind == Opt::Kind::kList ? "V (repeatable)" : "V");
-    std::string def = o.def != nullptr ? "`" + std::string(o.def) + "`"
-                      : o.required     ? "required"
-                                       : "";
-    std::string range;
+    OptionDoc d;
+    d.name = o.name;
+    if (o.kind != Opt::Kind::kFlag) d.value = o.kind == Opt::Kind::kList ? "V (repeatable)" : "V";
+    d.def = o.def != nullptr ? o.def : "";
+    d.required = o.required != nullptr;
     if ((o.kind == Opt::Kind::kInt || o.kind == Opt::Kind::kReal) && (o.lo != 0.0 || o.hi != 0.0)) {
-      range = format_number(o.lo) + " to " + format_number(o.hi);
+      d.range = format_number(o.lo) + " to " + format_number(o.hi);
     }
-    std::string what = o.help;
-    if (o.required != nullptr) what += " (required: " + std::string(o.required) + ")";
+    d.what = o.help;
+    if (o.required != nullptr) d.what += " (required: " + std::string(o.required) + ")";
     std::vector<std::string> modes;  // two modes may read the same ("movie" and "still")
     for (const std::string& m : split_modes(o.acts)) {
       const auto it = modes_.find(m);
@@ -262,18 +246,107 @@ std::string OptionTable::markdown(const std::string& summary) const {
       if (std::find(modes.begin(), modes.end(), text) == modes.end()) modes.push_back(text);
     }
     for (std::size_t k = 0; k < modes.size(); ++k) {
-      what += (k == 0 ? ". Acts only with " : " or ") + modes[k];
+      d.what += (k == 0 ? ". Acts only with " : " or ") + modes[k];
     }
-    if (o.old_name != nullptr) what += ". Formerly `--" + std::string(o.old_name) + "`";
-    md += "| " + cell(name) + " | " + cell(def) + " | " + cell(range) + " | " + cell(what) + " |\n";
+    if (o.old_name != nullptr) d.old_name = o.old_name;
+    docs.push_back(d);
   }
   for (const auto& [old_name, name] : aliases_) {
     bool written = false;
     for (const Opt& o : opts_)
       written = written || (o.old_name != nullptr && old_name == o.old_name);
-    if (!written) md += "| `--" + old_name + "` | | | Deprecated: use `--" + name + "` |\n";
+    if (!written)
+      docs.push_back({old_name, "", "", false, "", "Deprecated: use --" + name, "", true});
+  }
+  return docs;
+}
+
+std::string OptionTable::usage_lines() const {
+  std::string usage = usage_;  // a second form is "\n  or: flyer COMMAND ..."
+  for (std::size_t at = 0; (at = usage.find("\n  or: ", at)) != std::string::npos;) {
+    usage.replace(at, 7, "\n");  // the second form names the command itself
+  }
+  return "flyer " + command_ + " " + usage;
+}
+
+std::string OptionTable::markdown(const std::string& summary) const {
+  auto cell = [](std::string text) {  // a table cell: no pipes, no line breaks
+    for (char& c : text)
+      if (c == '|' || c == '\n') c = c == '|' ? '/' : ' ';
+    return text;
+  };
+  std::string lead = summary;
+  if (!lead.empty()) lead[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(lead[0])));
+  std::string md = "## flyer " + command_ + "\n\n" + lead + ".\n\n```\n" + usage_lines() +
+                   "\n```\n\n" + description_ + "\n\n";
+  if (opts_.empty()) return md + "No options.\n\n" + examples_markdown(command_);
+  md += "| option | default | range | what it does |\n|---|---|---|---|\n";
+  for (const OptionDoc& d : option_docs()) {
+    std::string name = "`--" + d.name + "`" + (d.value.empty() ? "" : " " + d.value);
+    std::string def = !d.def.empty() ? "`" + d.def + "`" : d.required ? "required" : "";
+    std::string what = d.alias ? "Deprecated: use `" + d.what.substr(16) + "`" : d.what;
+    if (!d.old_name.empty()) what += ". Formerly `--" + d.old_name + "`";
+    md +=
+        "| " + cell(name) + " | " + cell(def) + " | " + cell(d.range) + " | " + cell(what) + " |\n";
   }
   return md + "\n" + examples_markdown(command_);
+}
+
+std::string OptionTable::man(const std::string& summary, const std::string& exit_status) const {
+  // roff text: a backslash escaped, a line that starts with a dot or a quote kept as text,
+  // and every minus a minus sign (so that man shows options as they are typed).
+  auto text = [](const std::string& in) {
+    std::string out;
+    for (char c : in) {
+      if (c == '\\')
+        out += "\\e";
+      else if (c == '-')
+        out += "\\-";
+      else
+        out += c;
+    }
+    std::string lines, line;
+    for (std::size_t at = 0; at <= out.size(); ++at) {
+      if (at == out.size() || out[at] == '\n') {
+        if (!line.empty() && (line[0] == '.' || line[0] == '\'')) line = "\\&" + line;
+        lines += line + (at == out.size() ? "" : "\n");
+        line.clear();
+      } else {
+        line += out[at];
+      }
+    }
+    return lines;
+  };
+  std::string upper = "FLYER-" + command_;
+  for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  std::string page = ".TH " + upper + " 1 \"\" \"flyer\" \"flyer manual\"\n.SH NAME\n" +
+                     text("flyer-" + command_ + " - " + summary) + "\n.SH SYNOPSIS\n";
+  std::string forms = text(usage_lines());  // filled, one form a paragraph line
+  for (std::size_t at = 0; (at = forms.find('\n', at)) != std::string::npos; at += 5) {
+    forms.replace(at, 1, "\n.br\n");
+  }
+  page += forms + "\n.SH DESCRIPTION\n" + text(description_) + "\n";
+  if (!opts_.empty()) {
+    page += ".SH OPTIONS\n";
+    for (const OptionDoc& d : option_docs()) {
+      page +=
+          ".TP\n.B " + text("--" + d.name) + (d.value.empty() ? "" : " " + text(d.value)) + "\n";
+      std::string what = d.what;
+      if (!d.def.empty()) what += " (default: " + d.def + ")";
+      if (!d.range.empty()) what += " (range: " + d.range + ")";
+      if (!d.old_name.empty()) what += ". Formerly --" + d.old_name;
+      page += text(what) + "\n";
+    }
+  }
+  const std::vector<Example> examples = examples_of(command_);
+  if (!examples.empty()) {
+    page += ".SH EXAMPLES\n";
+    for (const Example& e : examples)
+      page += text(e.what) + ":\n.PP\n.nf\n.RS\n" + text(e.line) + "\n.RE\n.fi\n.PP\n";
+  }
+  page += ".SH EXIT STATUS\n" + text(exit_status) + "\n.SH SEE ALSO\n" +
+          text("flyer --help; docs/COMMANDS.md, the same reference in Markdown.") + "\n";
+  return page;
 }
 
 Args OptionTable::parse(int argc, char** argv) const {

@@ -98,11 +98,26 @@ class OptionTable {
   /// The command's reference in Markdown, from the table itself: synopsis, description and
   /// every option with its default, range, the modes it acts in and its old spelling.
   std::string markdown(const std::string& summary) const;
+  /// The same as a manual page (roff, man(7)), with `exit_status` as its EXIT STATUS:
+  /// `flyer help --man COMMAND`, docs/man/flyer-COMMAND.1.
+  std::string man(const std::string& summary, const std::string& exit_status) const;
 
  private:
   /// InputError "--secnds: unknown option; did you mean --seconds?" for an option not in the
   /// table.
   void refuse_unknown_options(int argc, char** argv) const;
+
+  /// One option as the references write it; the formats add their own quoting.
+  struct OptionDoc {
+    std::string name, value, def;
+    bool required = false;
+    std::string range, what, old_name;
+    bool alias = false;  ///< An old spelling of another option: `what` names it.
+  };
+  /// Every option and deprecated spelling, with the modes it acts in folded into `what`.
+  std::vector<OptionDoc> option_docs() const;
+  /// The synopsis, one line a form: "flyer COMMAND ...".
+  std::string usage_lines() const;
 
   std::string command_, usage_, description_;
   std::vector<Opt> opts_;
