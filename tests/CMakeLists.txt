@@ -110,6 +110,29 @@ if(Python3_Interpreter_FOUND)
            COMMAND ${Python3_EXECUTABLE} tools/docs_story.py README.md ${FLYER_DOCS}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(DocsTellTheProductNotTheWork PROPERTIES LABELS style)
+  # Every reference to a doc's section in the docs and in code comments (the doc's name and the
+  # heading's title in quotes, or the title alone in a doc) names a heading that exists
+  # (tools/docs_refs.py).
+  file(GLOB_RECURSE FLYER_REFERRING CONFIGURE_DEPENDS
+       ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/src/*.h
+       ${PROJECT_SOURCE_DIR}/apps/*.cpp ${PROJECT_SOURCE_DIR}/apps/*.h
+       ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.h
+       ${PROJECT_SOURCE_DIR}/tests/*.txt ${PROJECT_SOURCE_DIR}/tests/cli/*.sh
+       ${PROJECT_SOURCE_DIR}/bench/*.cpp ${PROJECT_SOURCE_DIR}/bench/*.sh
+       ${PROJECT_SOURCE_DIR}/tools/*.sh ${PROJECT_SOURCE_DIR}/tools/*.py)
+  add_test(NAME DocsReferencesNameHeadings
+           COMMAND ${Python3_EXECUTABLE} tools/docs_refs.py README.md ${FLYER_DOCS} ${FLYER_REFERRING}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(DocsReferencesNameHeadings PROPERTIES LABELS style)
+  # docs/RESULTS.md's Table 2 is what the program prints for the shipped creatures today
+  # (twelve 45 s flights, two at a time).
+  add_test(NAME docs.results_table2_is_current
+           COMMAND ${Python3_EXECUTABLE} tools/results_tables.py --flyer $<TARGET_FILE:flyer>
+                   --check docs/RESULTS.md
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(docs.results_table2_is_current PROPERTIES LABELS "cli;shipping" COST 15
+                       ENVIRONMENT FLYER_ASSETS=${PROJECT_SOURCE_DIR}/assets
+                       TIMEOUT ${FLYER_CLI_TIMEOUT})
 endif()
 
 # The shipped creatures flown at the default against their reference flights (the explicit

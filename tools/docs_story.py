@@ -44,16 +44,22 @@ def hits(path):
     return found
 
 
-def main(paths):
+def run_check(doc, paths, check, what):
+    """The docs checks' command line: check(path) lists each path's hits; prints them and
+    exits 1 if there is any, 2 without paths (with the usage, doc)."""
     if not paths:
-        print(__doc__.strip(), file=sys.stderr)
+        print(doc.strip(), file=sys.stderr)
         return 2
-    found = [h for p in paths for h in hits(p)]
+    found = [h for p in paths for h in check(p)]
     for h in found:
         print(h)
     if found:
-        print(f"docs_story: {len(found)} passages tell how the work went", file=sys.stderr)
+        print(f"{what(len(found))}", file=sys.stderr)
     return 1 if found else 0
+
+
+def main(paths):
+    return run_check(__doc__, paths, hits, lambda n: f"docs_story: {n} passages tell how the work went")
 
 
 if __name__ == "__main__":

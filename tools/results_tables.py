@@ -1,15 +1,22 @@
 #!/usr/bin/env python3
 """Markdown tables for docs/RESULTS.md, from evolution run directories and shipped genomes.
 
-usage: tools/results_tables.py --flyer build/apps/flyer/flyer --run small=runs/small \
-           --run medium=runs/medium --run heavy=runs/heavy > tables.md
+usage: tools/results_tables.py [--flyer build/apps/flyer/flyer] [--run SPECIES=RUN_DIR ...]
+           [--species SPECIES ...] > tables.md
 
-Every number comes from the run directories (config.json, stats.csv) or from running the
-flyer program on the shipped genomes (flyer info, flyer simulate for 45 s)."""
+Each --run (a run directory, or its copy in docs/results/) prints the run's settings and its
+statistics at a few generations; then the table of the shipped creatures of the --species
+(by default those of the runs, or all three without runs). Every number comes from the run
+directories (config.json, stats.csv) or from running the flyer program on the shipped genomes
+(flyer info, flyer simulate for 45 s)."""
 import argparse
+import concurrent.futures
 import csv
+import difflib
 import json
+import os
 import subprocess
+import sys
 
 PREFIX = {"small": "S", "medium": "M", "heavy": "H"}
 
@@ -44,19 +51,33 @@ def run_section(species, run):
 
 
 def creature_table(flyer, assets, species_list):
-    print("| name | mass (kg) | wing area (m²) | half span (m) | wing loading (g/cm²) | AR | "
+    rows = []
+    rows.append("| name | mass (kg) | wing area (m²) | half span (m) | wing loading (g/cm²) | AR | "
           "frequency (Hz) | average speed (m/s) | V_mp (m/s) | V/V_mp | 45 s flight |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
-    for species in species_list:
-        for k in range(1, 5):
-            g = f"{assets}/creatures/{species}/{PREFIX[species]}{k}.json"
-            info = flyer_json(flyer, "info", g)
-            sim = flyer_json(flyer, "simulate", g, "--seconds", "45")
-            print(f"| {PREFIX[species]}{k} | {info['mass_kg']:.3f} | {info['wing_area_m2']:.4f} | "
-                  f"{info['half_span_m']:.3f} | {info['wing_loading_g_cm2']:.3f} | {info['aspect_ratio']:.2f} | "
-                  f"{info['frequency_hz']:.2f} | {sim['mean_speed_m_s']:.2f} | {sim['v_mp_m_s']:.2f} | "
-                  f"{sim['mean_speed_m_s'] / sim['v_mp_m_s']:.2f} | {sim['end_reason']} {sim['flight_time_s']:.1f} s |")
-    print()
+    rows.append("|---|---|---|---|---|---|---|---|---|---|---|")
+    names = [(species, f"{PREFIX[species]}{k}") for species in species_list for k in range(1, 5)]
+
+    def row(name):
+        species, short = name
+        g = f"{assets}/creatures/{species}/{short}.json"
+        info = flyer_json(flyer, "info", g)
+        sim = flyer_json(flyer, "simulate", g, "--seconds", "45")
+        return (f"| {short} | {info['mass_kg']:.3f} | {info['wing_area_m2']:.4f} | "
+                f"{info['half_span_m']:.3f} | {info['wing_loading_g_cm2']:.3f} | {info['aspect_ratio']:.2f} | "
+                f"{info['frequency_hz']:.2f} | {sim['mean_speed_m_s']:.2f} | {sim['v_mp_m_s']:.2f} | "
+                f"{sim['mean_speed_m_s'] / sim['v_mp_m_s']:.2f} | {sim['end_reason']} {sim['flight_time_s']:.1f} s |")
+
+    # One flight a core; the rows keep the creatures' order.
+    with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
+        rows += pool.map(row, names)
+    return rows
+
+
+def committed_table(path):
+    """The lines between <!-- table2 begin --> and <!-- table2 end --> of a Markdown file."""
+    lines = open(path, encoding="utf-8").read().split("\n")
+    begin, end = lines.index("<!-- table2 begin -->"), lines.index("<!-- table2 end -->")
+    return lines[begin + 1:end]
 
 
 def main():
@@ -64,12 +85,27 @@ def main():
     ap.add_argument("--flyer", default="build/apps/flyer/flyer")
     ap.add_argument("--assets", default="assets")
     ap.add_argument("--run", action="append", default=[], help="SPECIES=RUN_DIR")
+    ap.add_argument("--species", action="append", choices=sorted(PREFIX), help="shipped creatures' species")
+    ap.add_argument("--check", metavar="MARKDOWN",
+                    help="compare the creature table with the one between MARKDOWN's table2 markers; exit 1 if they differ")
     a = ap.parse_args()
     runs = [r.split("=", 1) for r in a.run]
     for species, run in runs:
         run_section(species, run)
-    creature_table(a.flyer, a.assets, [s for s, _ in runs])
+    species = a.species or [s for s, _ in runs] or ["small", "medium", "heavy"]
+    table = creature_table(a.flyer, a.assets, species)
+    if a.check:
+        committed = committed_table(a.check)
+        if committed != table:
+            print(f"results_tables: the creature table of {a.check} is not what flyer prints today:")
+            sys.stdout.writelines(line + "\n" for line in difflib.unified_diff(
+                committed, table, "committed", "flyer today", lineterm=""))
+            return 1
+        print(f"results_tables: {a.check}'s creature table is what flyer prints ({len(table) - 2} creatures)")
+        return 0
+    print("\n".join(table) + "\n")
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

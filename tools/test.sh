@@ -30,7 +30,7 @@ if [ "${1:-}" = "--sanitize" ]; then
 fi
 jobs="$(nproc)"
 # A new build folder gets Ninja (tools/bootstrap.sh installs it): its finer-grained ordering
-# keeps both cores busy while libraries link (docs/PERFORMANCE.md, "build"); a folder that
+# keeps both cores busy while libraries link (docs/PERFORMANCE.md, "Build"); a folder that
 # exists keeps the generator it was made with.
 export CMAKE_GENERATOR="${CMAKE_GENERATOR:-Ninja}"
 stage() { echo "== tools/test.sh: $*"; }
