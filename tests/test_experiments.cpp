@@ -338,6 +338,21 @@ TEST(Disturbance, RollOfTheFirstRunsM1IsPinned) {
   EXPECT_EQ(fnv1a(encode_recording(r.disturbed)), 2158328868702697185ULL);
 }
 
+// The figures disturb a creature after flyer disturb's 2 s of steady flight when it flies
+// that long (the article's Figs. 18-22 are of cruising creatures), and a poor flyer at 0.3 of
+// its flight, before it crashes.
+TEST(Disturbance, SettlesTwoSecondsBeforeTheImpulseUnlessTheCreatureCrashesFirst) {
+  EXPECT_EQ(settle_before_impulse_s(test::shipped_creature("medium", "M1"), 0, true), 2.0);
+  EXPECT_EQ(settle_before_impulse_s(test::shipped_creature("medium", "M1"), 0, false), 2.0);
+  // The first runs' H1 crashes at 3.3 s under converged physics.
+  const CreatureModel h1 = test::data_creature("coarse_step_H1.json");
+  SimOptions o;
+  o.seconds = 10.0;
+  const double flown = simulate_flight(h1, o).flight_time_s;
+  ASSERT_LT(flown, 2.0 / 0.3);
+  EXPECT_DOUBLE_EQ(settle_before_impulse_s(h1, 0, true), 0.3 * flown);
+}
+
 // docs/RESULTS.md, "Lateral stability": a roll 10,000 times smaller than the article's smallest
 // grows on M1 into a spiral that crashes it (its 120 s cruise needs the mirror symmetry of an
 // undisturbed flight), where H1 damps even the article's 100 N m away.

@@ -69,6 +69,16 @@ RollPath classify_roll_path(bool crashed, double altitude_lost_m, double start_a
                                                    : RollPath::kFlatSpiral;
 }
 
+double settle_before_impulse_s(const CreatureModel& model, int substeps, bool gravity,
+                               double settle_s) {
+  constexpr double kFraction = 0.3;
+  SimOptions o;
+  o.substeps = substeps;
+  o.gravity = gravity;
+  o.seconds = settle_s / kFraction;
+  return std::min(settle_s, kFraction * simulate_flight(model, o).flight_time_s);
+}
+
 DisturbanceResult run_disturbance(const CreatureModel& model, const DisturbanceSpec& spec) {
   if (!model.viable) throw InputError("the creature is not viable: " + model.problems.front());
   const double dt = model.species.time_step_s;

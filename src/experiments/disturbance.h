@@ -53,6 +53,12 @@ struct DisturbanceResult {
 /// right wing down (about +f).
 Vec3 disturbance_torque(const DisturbanceSpec& spec);
 
+/// The steady flight a disturbance of this creature can have before its impulse (s): `settle_s`
+/// (flyer disturb's 2 s by default) for a creature that flies at least settle_s / 0.3, else 0.3
+/// of what it flies, so that a poor flyer is disturbed before it crashes (the figures).
+double settle_before_impulse_s(const CreatureModel& model, int substeps, bool gravity,
+                               double settle_s = 2.0);
+
 /// Flies the creature twice, with and without the impulse, and measures the response.
 DisturbanceResult run_disturbance(const CreatureModel& model, const DisturbanceSpec& spec);
 

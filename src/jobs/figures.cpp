@@ -257,23 +257,13 @@ FiguresResult make_figures(const FiguresRequest& req) {
   }
   // Figs. 18-20: pitch up and down with gravity off; figs. 21-22: three roll magnitudes.
   const CreatureModel subject_model = develop(medium.genome, medium.species);
-  // A creature that cannot fly two seconds is disturbed earlier and drawn crashing: a figure
-  // never fails for a poor flyer.
-  auto settle_for = [&](bool gravity) {
-    SimOptions o;
-    o.substeps = substeps;
-    o.gravity = gravity;
-    o.seconds = 2.5;
-    const double flown = simulate_flight(subject_model, o).flight_time_s;
-    return std::min(2.0, 0.3 * flown);
-  };
   Json experiments = Json::array();
   for (DisturbanceAxis axis : {DisturbanceAxis::kPitchUp, DisturbanceAxis::kPitchDown}) {
     DisturbanceSpec spec;
     spec.substeps = substeps;
     spec.axis = axis;
     spec.gravity = false;
-    spec.settle_s = settle_for(false);
+    spec.settle_s = settle_before_impulse_s(subject_model, substeps, false);
     const DisturbanceResult res = run_disturbance(subject_model, spec);
     const std::string name = axis == DisturbanceAxis::kPitchUp ? "pitch_up" : "pitch_down";
     write_csv(data / (name + ".csv"), profile_csv(res));
@@ -288,7 +278,7 @@ FiguresResult make_figures(const FiguresRequest& req) {
     spec.axis = DisturbanceAxis::kRoll;
     spec.torque = torque;
     spec.steps = 1;
-    spec.settle_s = settle_for(true);
+    spec.settle_s = settle_before_impulse_s(subject_model, substeps, true);
     const DisturbanceResult res = run_disturbance(subject_model, spec);
     char name[32];
     std::snprintf(name, sizeof name, "roll_%g.csv", torque);
