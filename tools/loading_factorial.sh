@@ -10,6 +10,9 @@
 #                                        in docs/results/loading/RUN/
 #   tools/loading_factorial.sh report    per cell and seed, the best three's wing loading, mass and
 #                                        frequency (flyer best, flyer info), as Markdown
+#   tools/loading_factorial.sh lateral   per finished run, its best flown 120 s level, banked 2 and
+#                                        10 degrees, and after the article's 100 N m roll
+#                                        (tools/robustness.py), as Markdown
 set -euo pipefail
 cd "$(dirname "$0")/.."
 FLYER="${FLYER:-build/apps/flyer/flyer}"
@@ -85,5 +88,19 @@ print(f'{f(\"wing_loading_g_cm2\", \".2f\")} | {f(\"mass_kg\", \".2f\")} | {f(\"
       echo "| $launch | $mean | $bank | $seed | $(echo "$last" | cut -d, -f1) | $(echo "$last" | cut -d, -f3) | $cols |"
     done
     ;;
-  *) echo "usage: tools/loading_factorial.sh resume|save|report" >&2; exit 2 ;;
+  lateral)
+    work="$(mktemp -d)"
+    trap 'rm -rf "$work"' EXIT
+    echo "| launch | fitness mean | bank | seed | best (id, fitness) | 120 s level | banked 2° | banked 10° | 100 N·m roll, 60 s after |"
+    echo "|---|---|---|---|---|---|---|---|---|"
+    runs | while read -r launch mean bank seed; do
+      run="runs/loading/$(name "$launch" "$mean" "$bank" "$seed")"
+      finished "$run" || continue
+      best=$("$FLYER" best "$run" --top 1 --out "$work/$(basename "$run")" --prefix B |
+        awk '$1 == "B1" {print "id " $2 ", " $4}')
+      cells=$(python3 tools/robustness.py --flyer "$FLYER" "$work/$(basename "$run")/B1.json")
+      echo "| $launch | $mean | $bank | $seed | $best $cells"
+    done
+    ;;
+  *) echo "usage: tools/loading_factorial.sh resume|save|report|lateral" >&2; exit 2 ;;
 esac
