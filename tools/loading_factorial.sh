@@ -28,6 +28,13 @@ runs() {
   done
 }
 name() { echo "$1-$2-bank$3-s$4"; }
+# A Markdown table's head, with a scratch folder ($work) for its rows.
+table_head() {
+  work="$(mktemp -d)"
+  trap 'rm -rf "$work"' EXIT
+  echo "$1"
+  echo "$1" | sed 's/ [^|]* |/---|/g'
+}
 finished() { [ -f "$1/stats.csv" ] && [ "$(tail -n 1 "$1/stats.csv" | cut -d, -f1)" = "$GENERATIONS" ]; }
 case "${1:-}" in
   resume)
@@ -67,10 +74,7 @@ case "${1:-}" in
     done
     ;;
   report)
-    work="$(mktemp -d)"
-    trap 'rm -rf "$work"' EXIT
-    echo "| launch | fitness mean | bank | seed | generation | best fitness | the best three: loading (g/cm²) | mass (kg) | frequency (Hz) |"
-    echo "|---|---|---|---|---|---|---|---|---|"
+    table_head "| launch | fitness mean | bank | seed | generation | best fitness | the best three: loading (g/cm²) | mass (kg) | frequency (Hz) |"
     runs | while read -r launch mean bank seed; do
       run="runs/loading/$(name "$launch" "$mean" "$bank" "$seed")"
       [ -f "$run/checkpoint.json" ] || continue
@@ -89,10 +93,7 @@ print(f'{f(\"wing_loading_g_cm2\", \".2f\")} | {f(\"mass_kg\", \".2f\")} | {f(\"
     done
     ;;
   lateral)
-    work="$(mktemp -d)"
-    trap 'rm -rf "$work"' EXIT
-    echo "| launch | fitness mean | bank | seed | best (id, fitness) | 120 s level | banked 2° | banked 10° | 100 N·m roll, 60 s after |"
-    echo "|---|---|---|---|---|---|---|---|---|"
+    table_head "| launch | fitness mean | bank | seed | best (id, fitness) | 120 s level | banked 2° | banked 10° | 100 N·m roll, 60 s after |"
     runs | while read -r launch mean bank seed; do
       run="runs/loading/$(name "$launch" "$mean" "$bank" "$seed")"
       finished "$run" || continue
