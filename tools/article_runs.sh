@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
-# The article-setting runs of docs/RESULTS.md, one after another across sessions:
+# The article-setting runs (docs/RUNS.md), one after another across sessions: two seeds per
+# species at flyer evolve's defaults (400 creatures on 20x20, 200 matings, 45 s evaluations,
+# 150 generations). The first runs at the article's setting (article-{medium,heavy,small}-s1,
+# level launches) are kept in docs/results/article/ as they ended.
 #   tools/article_runs.sh resume   restore each run from docs/results/article/ when runs/ lacks
 #                                  it, then run the unfinished ones in order (medium, heavy,
-#                                  small, then the second heavy seed), niced, on 2 threads;
+#                                  small; seed 1, then seed 2), niced, on 2 threads;
 #                                  start it with nohup ... &
 #   tools/article_runs.sh save     keep each run's config, stats and latest checkpoint (xz) in
 #                                  docs/results/article/RUN/ for the next session
@@ -15,9 +18,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 FLYER="${FLYER:-build/apps/flyer/flyer}"
-RUNS=(article-medium-s1:medium:1 article-heavy-s1:heavy:1 article-small-s1:small:1
-  article-heavy-s2:heavy:2)
-GENERATIONS=200
+RUNS=(article2-medium-s1:medium:1 article2-medium-s2:medium:2 article2-heavy-s1:heavy:1
+  article2-heavy-s2:heavy:2 article2-small-s1:small:1 article2-small-s2:small:2)
+GENERATIONS=150
 
 # generation RUN: the generation of runs/RUN's checkpoint (-1 when there is none).
 generation() {

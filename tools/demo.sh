@@ -43,8 +43,9 @@ done
 echo "(gliders glide down from the eq. (14) launch height and reach the ground: end \"crashed\")"
 
 echo
-# Seed 3's 50 generations breed a best that flies the whole 20 s evaluation, converged (16
-# sub-steps: flyer converge); at this size most seeds' bests still crash within 8-15 s.
+# Seed 3's 50 generations breed a best that flies the whole 20 s evaluation, gliding down to
+# 0.6 m (at twice its sub-steps it lands at 19.5 s, so flyer converge does not pass it); at
+# this size most seeds' bests still crash within 3.5-12.5 s (seeds 1, 2 and 4-12).
 echo "== evolving 36 medium creatures for ${FLYER_DEMO_GENERATIONS:-50} generations (20 s evaluations; about 2.5 minutes)"
 rm -rf "$out/run"
 "$flyer" evolve --species medium --grid 6x6 --generations "${FLYER_DEMO_GENERATIONS:-50}" \

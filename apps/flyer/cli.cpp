@@ -141,14 +141,26 @@ std::vector<Opt> convergence_test_options() {
           launch_bank_option()};
 }
 
-Opt launch_bank_option() {
+namespace {
+Opt bank_option(const char* default_deg, const char* help) {
   // One name everywhere a creature is launched; simulate, render, filmstrip and strouhal
   // called it --bank before.
-  return renamed_from(real_opt("launch-bank", "0", -90, 90,
-                               "Launch banked by this angle (degrees, right wing down; the "
-                               "velocity stays level): a lateral mode then grows from it rather "
-                               "than from round-off. 0: level, the article's"),
-                      "bank");
+  return renamed_from(real_opt("launch-bank", default_deg, -90, 90, help), "bank");
+}
+}  // namespace
+
+Opt launch_bank_option() {
+  return bank_option("0",
+                     "Launch banked by this angle (degrees, right wing down; the velocity stays "
+                     "level): a lateral mode then grows from it rather than from round-off. 0: "
+                     "level, the article's");
+}
+
+Opt evolve_launch_bank_option() {
+  return bank_option("5",
+                     "Launch every evaluation banked by this angle (degrees, right wing down; the "
+                     "velocity stays level), so that the fitness sees the spiral mode a level "
+                     "launch never excites (ours; docs/RESULTS.md). 0: level, the article's");
 }
 
 EvalOptions convergence_eval_options_from(const Args& args) {

@@ -77,9 +77,12 @@ Opt substeps_option();
 /// --substeps of `args`: 0 for auto; InputError out of range.
 int substeps_from(const Args& args);
 
-/// --launch-bank DEG (--bank before), for every command that launches a creature: evolve's
-/// EvalOptions::launch_bank_deg and the flight options' SimOptions::start_bank_deg.
+/// --launch-bank DEG (--bank before), for every command that launches a creature: the flight
+/// options' SimOptions::start_bank_deg, level by default.
 Opt launch_bank_option();
+/// evolve's --launch-bank, EvalOptions::launch_bank_deg: every evaluation banked 5 degrees by
+/// default (ours; docs/RESULTS.md, "Breeding for lateral stability: the trial").
+Opt evolve_launch_bank_option();
 /// The options of the commands that fly creatures at several sub-steps to test them (converge,
 /// qualify): --substeps, --threads, --servo, --launch and --launch-bank.
 std::vector<Opt> convergence_test_options();

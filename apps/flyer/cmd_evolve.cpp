@@ -153,7 +153,7 @@ OptionTable evolve_options() {
        text_opt("launch", "eq14",
                 "Launch altitude: eq14 (eq. (14), higher for heavier wing loading) or fixed (the "
                 "species' start_height_m for every creature; ours)"),
-       launch_bank_option(),
+       evolve_launch_bank_option(),
        text_opt("evaluator", "threads",
                 "Where evaluations run: threads, or mpi (under mpirun or srun)"),
        required(text_opt("out", nullptr, "New run directory"),

@@ -164,7 +164,9 @@ std::vector<QualifiedCandidate> best_qualified(const EvolutionState& state, int 
                                                DesignKey key,
                                                const std::vector<Individual>& extra) {
   const Species& species = state.config.species;
-  const EvalOptions& how = state.config.eval;
+  EvalOptions how = state.config.eval;
+  // Level, so that a pick qualifies on its own (flyer qualify GENOME) as it did here.
+  how.launch_bank_deg = 0.0;
   // Screened: most candidates crash in the long flight, at either step.
   const QualifyBatch judge = [&](const std::vector<Genome>& genomes) {
     return qualify(genomes, std::vector<Species>(genomes.size(), species), rule, how.substeps,

@@ -56,7 +56,9 @@ int choose_qualified(std::vector<QualifiedCandidate>& flown, const Species& spec
 inline constexpr int kTriesPerSkeleton = 3;
 
 /// The fittest `n` creatures of the run that meet `rule`, of distinct designs where the run
-/// holds them, flown as the run evaluated them (its sub-steps, servo and launch), a few at a
+/// holds them, flown as the run evaluated them (its sub-steps, servo and launch altitude) but
+/// launched level, as flyer qualify flies a genome (the run's --launch-bank is how it was bred,
+/// not part of the rule; rule.banked_cruise_deg adds the banked flight), a few at a
 /// time on `threads` threads, until `n` designs pass (choose_qualified), flying at most
 /// `candidates`. kSize flies best_distinct's creatures in fitness order; kSkeleton first those
 /// whose run evaluation completed, in rounds of kTriesPerSkeleton per skeleton (skeletons in

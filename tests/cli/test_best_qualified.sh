@@ -3,8 +3,9 @@
 # and 2 s flights, some of the fittest crash or fly slowly: they are skipped, and each picked
 # genome passes flyer qualify with the same rule on its own.
 source "$(dirname "$0")/lib.sh"
+# Launched level: banked (evolve's default), none of this small run's 12 fittest flies 2 s.
 expect_status 0 "$FLYER" evolve --species medium --grid 5x5 --generations 2 --eval-seconds 2 \
-  --seed 3 --threads 2 --out run --quiet
+  --seed 3 --threads 2 --launch-bank 0 --out run --quiet
 RULE=(--seconds 1 --cruise-seconds 2)
 expect_status 0 "$FLYER" best run --top 3 --qualified --candidates 12 "${RULE[@]}" --threads 2 \
   --out picked
@@ -16,6 +17,21 @@ picked=(picked/*.json)
 [ "${#picked[@]}" -ge 1 ] || fail "nothing picked: $(cat out.txt)"
 expect_status 0 "$FLYER" qualify "${picked[@]}" "${RULE[@]}" --threads 2
 [ "$(grep -c ': qualifies$' out.txt)" -eq "${#picked[@]}" ] || fail "$(cat out.txt)"
+# The rule flies a run's creatures launched level, as flyer qualify flies a genome, whatever
+# bank the run was bred at: the same run marked banked 60 degrees picks the same creatures.
+cp -r run banked
+$PY - banked <<'PY' || fail "could not mark the run banked"
+import json, sys
+for name in ("config.json", "checkpoint.json"):
+    path = f"{sys.argv[1]}/{name}"
+    j = json.load(open(path))
+    (j["config"] if name == "checkpoint.json" else j["run"])["eval"]["launch_bank_deg"] = 60.0
+    json.dump(j, open(path, "w"))
+PY
+expect_status 0 "$FLYER" best banked --top 3 --qualified --candidates 12 "${RULE[@]}" --threads 2 \
+  --out picked_banked
+[ "$(cd picked && cat ./*.json | md5sum)" = "$(cd picked_banked && cat ./*.json | md5sum)" ] ||
+  fail "a banked run's qualified picks differ from the level run's"
 # The plain pick of three holds a creature --qualified skipped.
 expect_status 0 "$FLYER" best run --top 3 --json
 skipped=0

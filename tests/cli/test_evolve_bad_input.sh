@@ -44,6 +44,11 @@ expect_one_line_error "$FLYER" evolve --species medium "${base[@]}" --launch-ban
 expect_status 0 "$FLYER" evolve --species medium "${base[@]}" --threads 1 --launch-bank 2 --out banked
 [ "$(json_get banked/config.json "j['run']['eval']['launch_bank_deg']")" = 2.0 ] ||
   fail "config.json does not keep --launch-bank: $(cat banked/config.json)"
-grep -q launch_bank run/config.json && fail "a level run's config names a bank"
+# evolve banks every evaluation 5 degrees unless told otherwise; a level run's config names no
+# bank, as every run's before the default, which resume level.
+[ "$(json_get run/config.json "j['run']['eval']['launch_bank_deg']")" = 5.0 ] ||
+  fail "a run without --launch-bank is not banked 5 degrees: $(cat run/config.json)"
+expect_status 0 "$FLYER" evolve --species medium "${base[@]}" --threads 1 --launch-bank 0 --out level
+grep -q launch_bank level/config.json && fail "a level run's config names a bank"
 expect_one_line_error "$FLYER" evolve --resume banked --launch-bank 0
 echo ok

@@ -2,8 +2,10 @@
 # and, with --article, the article's rows of the same species after ours; --qualified takes
 # only the run's creatures that meet the shipping rule, with --seconds as the rule's evaluation.
 source "$(dirname "$0")/lib.sh"
+# Launched level: banked (evolve's default), none of this small run's creatures meets the
+# 1 s and 2 s rule below.
 expect_status 0 "$FLYER" evolve --species medium --grid 5x5 --generations 2 --eval-seconds 2 \
-  --seed 3 --threads 2 --out run --quiet
+  --seed 3 --threads 2 --launch-bank 0 --out run --quiet
 cp "$GENOMES/first_runs_M1.json" old.json
 expect_status 0 "$FLYER" table run old.json --top 2 --seconds 2 --article --csv t.csv \
   --markdown t.md --quiet

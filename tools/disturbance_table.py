@@ -1,0 +1,86 @@
+#!/usr/bin/env python3
+"""The article's disturbance experiments (Figs. 18-22) on creatures, as Markdown tables.
+
+    tools/disturbance_table.py [--flyer FLYER] GENOME...
+
+For each creature, flyer disturb with its defaults (2 s of steady flight, 2000 steps recorded
+after the impulse): pitch up and down, 10 N m for 10 steps with gravity off, and a roll of
+100, 200 and 300 N m for one step with gravity on. Prints two tables:
+  pitch: the peak deviation and when it comes after the impulse, how many times the deviation
+         changes sign after the peak (0: no oscillation), the mean deviation over the last 5 s
+         of the window (the offset it settles at), and when it comes back within 10% of its
+         peak for good (return_within_10pct_s; "never" within the window);
+  roll:  metrics.json's path (flat_spiral, falling_spiral, crash), the height lost against the
+         undisturbed twin, and for a crash when it came after the impulse.
+The flights run one a core.
+"""
+import argparse
+import concurrent.futures
+import csv
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+
+def disturb(flyer, genome, kind, out):
+    args = [flyer, "disturb", genome, "--no-render", "--quiet", "--out", out]
+    args += ["--roll"] if kind == "roll" else ["--pitch", kind, "--no-gravity"]
+    subprocess.run(args, capture_output=True, check=True)
+    return json.load(open(os.path.join(out, "metrics.json")))
+
+
+def profile(folder):
+    """deviation_deg and time_s of the one run in folder (its sub-folder's profile.csv)."""
+    sub = [d for d in os.listdir(folder) if os.path.isdir(os.path.join(folder, d))]
+    rows = list(csv.DictReader(open(os.path.join(folder, sub[0], "profile.csv"))))
+    return [float(r["time_s"]) for r in rows], [float(r["deviation_deg"]) for r in rows]
+
+
+def pitch_cells(m, folder):
+    t, dev = profile(folder)
+    peak_at = max(range(len(dev)), key=lambda i: abs(dev[i]))
+    after = [d for d in dev[peak_at:] if d != 0.0]
+    changes = sum(1 for a, b in zip(after, after[1:]) if (a < 0) != (b < 0))
+    last = [d for ti, d in zip(t, dev) if ti >= t[-1] - 5.0]
+    ret = m["return_within_10pct_s"]
+    return (f"{m['peak_deviation_deg']:.1f}° at {t[peak_at]:.2f} s, {changes} sign change{'' if changes == 1 else 's'}, "
+            f"{sum(last) / len(last):.1f}° at the end, " + (f"back at {ret:.2f} s" if ret is not None else "not back"))
+
+
+def roll_cell(m):
+    if m["crashed"]:
+        return f"crash {m['flown_after_impulse_s']:g} s after"
+    return f"{m['path'].replace('_', ' ')}, {m['altitude_lost_m']:.1f} m lost"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--flyer", default="build/apps/flyer/flyer")
+    ap.add_argument("genomes", nargs="+")
+    a = ap.parse_args()
+    with tempfile.TemporaryDirectory() as work:
+        jobs = {}
+        with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
+            for i, g in enumerate(a.genomes):
+                for kind in ("up", "down", "roll"):
+                    out = os.path.join(work, f"{i}-{kind}")
+                    jobs[(i, kind)] = (out, pool.submit(disturb, a.flyer, g, kind, out))
+        name = lambda g: os.path.splitext(os.path.basename(g))[0]
+        print("| creature | pitch up | pitch down |")
+        print("|---|---|---|")
+        for i, g in enumerate(a.genomes):
+            cells = [pitch_cells(jobs[(i, k)][1].result()[0], jobs[(i, k)][0]) for k in ("up", "down")]
+            print(f"| {name(g)} | " + " | ".join(cells) + " |")
+        print()
+        print("| creature | 100 N·m | 200 N·m | 300 N·m |")
+        print("|---|---|---|---|")
+        for i, g in enumerate(a.genomes):
+            runs = jobs[(i, "roll")][1].result()
+            print(f"| {name(g)} | " + " | ".join(roll_cell(m) for m in runs) + " |")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
