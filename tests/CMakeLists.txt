@@ -39,17 +39,19 @@ include(GoogleTest)
 set(FLYER_SLOW_TESTS
   "Evolution.SameSeedSameRunWithOneTwoAndFourThreads:Evolution.AShortRealRunImproves:\
 Checkpoint.RoundTripRestoresTheWholeState:BestCreatures.FittestFirstAndDistinctDesigns:\
-Disturbance.ATinyRollGrowsIntoACrashOnM1AndDiesAwayOnH1:\
-Evaluation.ABankedLaunchShowsTheSpiralThatALevelOneHides:\
 Integrator.CorrectedAndMidpointAtTwoSubstepsAreCloserToTheFineFlightThanExplicit")
-gtest_discover_tests(flyer_tests TEST_FILTER "-${FLYER_SLOW_TESTS}:Shipped/*" PROPERTIES LABELS unit
-                     DISCOVERY_TIMEOUT 60)
+# The first runs' creatures (tests/data) flown as docs/RESULTS.md says they fly, and the
+# shipped M1's and H1's 120 s flights banked and rolled: with the shipped creatures' flights,
+# after the fast suite.
+set(FLYER_SHIPPING_TESTS
+  "Shipped/*:Disturbance.ATinyRollGrowsIntoACrashOnM1AndDiesAwayOnH1:\
+Evaluation.ABankedLaunchShowsTheSpiralThatALevelOneHides")
+gtest_discover_tests(flyer_tests TEST_FILTER "-${FLYER_SLOW_TESTS}:${FLYER_SHIPPING_TESTS}"
+                     PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(flyer_tests TEST_FILTER "${FLYER_SLOW_TESTS}" PROPERTIES LABELS slow COST 15
                      DISCOVERY_TIMEOUT 60)
-# The first runs' creatures (tests/data) flown as docs/RESULTS.md says they fly: with the
-# shipped creatures' flights, after the fast suite.
-gtest_discover_tests(flyer_tests TEST_FILTER "Shipped/*" PROPERTIES LABELS shipping COST 15
-                     DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(flyer_tests TEST_FILTER "${FLYER_SHIPPING_TESTS}" PROPERTIES LABELS shipping
+                     COST 15 DISCOVERY_TIMEOUT 60)
 
 # End-to-end tests of the flyer program on real inputs. The longest (seconds in a Release build
 # on 2 cores) are given as their COST, so that a clean clone, which has no CTest timing data
@@ -124,15 +126,6 @@ if(Python3_Interpreter_FOUND)
            COMMAND ${Python3_EXECUTABLE} tools/docs_refs.py README.md ${FLYER_DOCS} ${FLYER_REFERRING}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(DocsReferencesNameHeadings PROPERTIES LABELS style)
-  # docs/RESULTS.md's Table 2 is what the program prints for the shipped creatures today
-  # (twelve 45 s flights, two at a time).
-  add_test(NAME docs.results_table2_is_current
-           COMMAND ${Python3_EXECUTABLE} tools/results_tables.py --flyer $<TARGET_FILE:flyer>
-                   --check docs/RESULTS.md
-           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(docs.results_table2_is_current PROPERTIES LABELS "cli;shipping" COST 15
-                       ENVIRONMENT FLYER_ASSETS=${PROJECT_SOURCE_DIR}/assets
-                       TIMEOUT ${FLYER_CLI_TIMEOUT})
 endif()
 
 # The shipped creatures flown at the default against their reference flights (the explicit

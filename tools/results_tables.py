@@ -50,7 +50,13 @@ def run_section(species, run):
     print()
 
 
-def creature_table(flyer, assets, species_list):
+def qualify_flights(path):
+    """The 45 s flights at the creatures' sub-steps from `flyer qualify --json` output (the
+    evaluation's first flight), by genome file."""
+    return {os.path.abspath(q["file"]): q["evaluation"]["flights"][0] for q in json.load(open(path))}
+
+
+def creature_table(flyer, assets, species_list, flown=None):
     rows = []
     rows.append("| name | mass (kg) | wing area (m²) | half span (m) | wing loading (g/cm²) | AR | "
           "frequency (Hz) | average speed (m/s) | V_mp (m/s) | V/V_mp | 45 s flight |")
@@ -61,7 +67,7 @@ def creature_table(flyer, assets, species_list):
         species, short = name
         g = f"{assets}/creatures/{species}/{short}.json"
         info = flyer_json(flyer, "info", g)
-        sim = flyer_json(flyer, "simulate", g, "--seconds", "45")
+        sim = flown[os.path.abspath(g)] if flown else flyer_json(flyer, "simulate", g, "--seconds", "45")
         return (f"| {short} | {info['mass_kg']:.3f} | {info['wing_area_m2']:.4f} | "
                 f"{info['half_span_m']:.3f} | {info['wing_loading_g_cm2']:.3f} | {info['aspect_ratio']:.2f} | "
                 f"{info['frequency_hz']:.2f} | {sim['mean_speed_m_s']:.2f} | {sim['v_mp_m_s']:.2f} | "
@@ -88,12 +94,15 @@ def main():
     ap.add_argument("--species", action="append", choices=sorted(PREFIX), help="shipped creatures' species")
     ap.add_argument("--check", metavar="MARKDOWN",
                     help="compare the creature table with the one between MARKDOWN's table2 markers; exit 1 if they differ")
+    ap.add_argument("--qualify-json", metavar="JSON",
+                    help="take the 45 s flights from this flyer qualify --json output of the shipped creatures "
+                         "instead of flying them")
     a = ap.parse_args()
     runs = [r.split("=", 1) for r in a.run]
     for species, run in runs:
         run_section(species, run)
     species = a.species or [s for s, _ in runs] or ["small", "medium", "heavy"]
-    table = creature_table(a.flyer, a.assets, species)
+    table = creature_table(a.flyer, a.assets, species, qualify_flights(a.qualify_json) if a.qualify_json else None)
     if a.check:
         committed = committed_table(a.check)
         if committed != table:

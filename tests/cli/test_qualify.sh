@@ -49,12 +49,12 @@ expect_one_line_error "$FLYER" qualify "$M1" --launch high
 expect_one_line_error "$FLYER" qualify missing.json
 echo "qualify: ok"
 # Launched banked 2 degrees, the shipped M1 spirals into the ground at 58.6 s, and the rule
-# with --banked-cruise says so (exit 3); H3 flies on and still qualifies. (A 70 s long flight
+# with --banked-cruise says so (exit 3); H1 flies on and still qualifies. (A 70 s long flight
 # shows it at 58% of the 120 s rule's flying.)
-expect_status 3 "$FLYER" qualify "$CREATURES/medium/M1.json" "$CREATURES/heavy/H3.json" \
+expect_status 3 "$FLYER" qualify "$CREATURES/medium/M1.json" "$CREATURES/heavy/H1.json" \
   --banked-cruise 2 --converge-evaluation-only --threads 2 --cruise-seconds 70 --json
 check "[q['qualifies'] for q in __import__('json').load(open('out.txt'))] == [False, True]" \
-  "--banked-cruise 2: M1 should fail and H3 qualify: $(cat out.txt | head -c 300)"
+  "--banked-cruise 2: M1 should fail and H1 qualify: $(cat out.txt | head -c 300)"
 contains out.txt "launched banked 2 deg, the 70 s flight ends crashed at 58.6 s"
-check "__import__('json').load(open('out.txt'))[1]['banked']['end_reason'] == 'completed'" "H3's banked flight"
+check "__import__('json').load(open('out.txt'))[1]['banked']['end_reason'] == 'completed'" "H1's banked flight"
 expect_one_line_error "$FLYER" qualify "$CREATURES/medium/M1.json" --banked-cruise 95

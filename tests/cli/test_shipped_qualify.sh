@@ -7,8 +7,17 @@
 # CI"). S1-S4 come from runs/article-small-s1 (picked at generations 141-150), M1-M4
 # from runs/article-medium-s1, H1-H4 from runs/article-heavy-s1. The small ones go first: at
 # 17-24 sub-steps they are most of the cost.
+# Their 45 s flights at the sub-steps are also docs/RESULTS.md's Table 2: the table there must
+# be what the program prints today (tools/results_tables.py --check, which reads the flights
+# from qualify's JSON rather than flying them again).
 source "$(dirname "$0")/lib.sh"
 expect_status 0 "$FLYER" qualify "$CREATURES"/small/S{1,2,3,4}.json "$CREATURES"/medium/M{1,2,3,4}.json \
-  "$CREATURES"/heavy/H{1,2,3,4}.json --converge-evaluation-only --threads 2
-[ "$(grep -c ': qualifies$' out.txt)" -eq 12 ] || fail "expected 12 that qualify: $(cat out.txt)"
+  "$CREATURES"/heavy/H{1,2,3,4}.json --converge-evaluation-only --threads 2 --json
+cp out.txt qualify.json
+check "[q['name'] for q in __import__('json').load(open('qualify.json')) if not q['qualifies']] == []" \
+  "expected 12 that qualify: $(head -c 2000 qualify.json)"
 echo "shipped creatures qualify: ok"
+$PY "$ROOT/tools/results_tables.py" --flyer "$FLYER" --assets "$ROOT/assets" \
+  --qualify-json qualify.json --check "$ROOT/docs/RESULTS.md" >table.txt ||
+  fail "docs/RESULTS.md's Table 2 is not what flyer prints: $(cat table.txt)"
+echo "Table 2 of docs/RESULTS.md: ok"
