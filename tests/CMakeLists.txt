@@ -126,6 +126,15 @@ if(Python3_Interpreter_FOUND)
            COMMAND ${Python3_EXECUTABLE} tools/docs_refs.py README.md ${FLYER_DOCS} ${FLYER_REFERRING}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(DocsReferencesNameHeadings PROPERTIES LABELS style)
+  # docs/RESULTS.md's disturbance tables hold M1's rows as the program flies them today
+  # (tools/disturbance_table.py: the article's pitch and roll experiments).
+  add_test(NAME docs.disturbance_tables_are_current
+           COMMAND ${Python3_EXECUTABLE} tools/disturbance_table.py --flyer $<TARGET_FILE:flyer>
+                   --check docs/RESULTS.md assets/creatures/medium/M1.json
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(docs.disturbance_tables_are_current PROPERTIES LABELS "cli;shipping" COST 10
+                       ENVIRONMENT FLYER_ASSETS=${PROJECT_SOURCE_DIR}/assets
+                       TIMEOUT ${FLYER_CLI_TIMEOUT})
 endif()
 
 # The shipped creatures flown at the default against their reference flights (the explicit

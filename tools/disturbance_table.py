@@ -12,7 +12,8 @@ after the impulse): pitch up and down, 10 N m for 10 steps with gravity off, and
          peak for good (return_within_10pct_s; "never" within the window);
   roll:  metrics.json's path (flat_spiral, falling_spiral, crash), the height lost against the
          undisturbed twin, and for a crash when it came after the impulse.
-The flights run one a core.
+The flights run one a core. With --check MARKDOWN it prints nothing but each creature row
+that MARKDOWN does not hold verbatim (or followed by more cells), and exits 1 if there is one.
 """
 import argparse
 import concurrent.futures
@@ -58,27 +59,35 @@ def roll_cell(m):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--flyer", default="build/apps/flyer/flyer")
+    ap.add_argument("--check", metavar="MARKDOWN", help="exit 1 unless MARKDOWN holds every creature row")
     ap.add_argument("genomes", nargs="+")
     a = ap.parse_args()
+    out = []
     with tempfile.TemporaryDirectory() as work:
         jobs = {}
         with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
             for i, g in enumerate(a.genomes):
                 for kind in ("up", "down", "roll"):
-                    out = os.path.join(work, f"{i}-{kind}")
-                    jobs[(i, kind)] = (out, pool.submit(disturb, a.flyer, g, kind, out))
+                    folder = os.path.join(work, f"{i}-{kind}")
+                    jobs[(i, kind)] = (folder, pool.submit(disturb, a.flyer, g, kind, folder))
         name = lambda g: os.path.splitext(os.path.basename(g))[0]
-        print("| creature | pitch up | pitch down |")
-        print("|---|---|---|")
+        out += ["| creature | pitch up | pitch down |", "|---|---|---|"]
         for i, g in enumerate(a.genomes):
             cells = [pitch_cells(jobs[(i, k)][1].result()[0], jobs[(i, k)][0]) for k in ("up", "down")]
-            print(f"| {name(g)} | " + " | ".join(cells) + " |")
-        print()
-        print("| creature | 100 N·m | 200 N·m | 300 N·m |")
-        print("|---|---|---|---|")
+            out.append(f"| {name(g)} | " + " | ".join(cells) + " |")
+        out += ["", "| creature | 100 N·m | 200 N·m | 300 N·m |", "|---|---|---|---|"]
         for i, g in enumerate(a.genomes):
             runs = jobs[(i, "roll")][1].result()
-            print(f"| {name(g)} | " + " | ".join(roll_cell(m) for m in runs) + " |")
+            out.append(f"| {name(g)} | " + " | ".join(roll_cell(m) for m in runs) + " |")
+    if a.check:
+        # A row is held verbatim, or as the start of a row with more columns (the article's).
+        held = open(a.check, encoding="utf-8").read().split("\n")
+        missing = [r for r in out if r.startswith("| ") and not r.startswith("| creature") and
+                   not any(line == r or line.startswith(r + " ") for line in held)]
+        for r in missing:
+            print(f"disturbance_table: {a.check} does not hold what flyer prints today: {r}")
+        return 1 if missing else 0
+    print("\n".join(out))
     return 0
 
 
