@@ -67,6 +67,8 @@ def creature_table(flyer, assets, species_list, flown=None):
         species, short = name
         g = f"{assets}/creatures/{species}/{short}.json"
         info = flyer_json(flyer, "info", g)
+        if flown and os.path.abspath(g) not in flown:
+            raise SystemExit(f"results_tables: the qualify JSON has no flight of {g}")
         sim = flown[os.path.abspath(g)] if flown else flyer_json(flyer, "simulate", g, "--seconds", "45")
         return (f"| {short} | {info['mass_kg']:.3f} | {info['wing_area_m2']:.4f} | "
                 f"{info['half_span_m']:.3f} | {info['wing_loading_g_cm2']:.3f} | {info['aspect_ratio']:.2f} | "

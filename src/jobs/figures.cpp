@@ -257,13 +257,16 @@ FiguresResult make_figures(const FiguresRequest& req) {
   }
   // Figs. 18-20: pitch up and down with gravity off; figs. 21-22: three roll magnitudes.
   const CreatureModel subject_model = develop(medium.genome, medium.species);
+  // One settling flight each way, gravity off (pitch) and on (roll), for all the disturbances.
+  const double settle_pitch_s = settle_before_impulse_s(subject_model, substeps, false);
+  const double settle_roll_s = settle_before_impulse_s(subject_model, substeps, true);
   Json experiments = Json::array();
   for (DisturbanceAxis axis : {DisturbanceAxis::kPitchUp, DisturbanceAxis::kPitchDown}) {
     DisturbanceSpec spec;
     spec.substeps = substeps;
     spec.axis = axis;
     spec.gravity = false;
-    spec.settle_s = settle_before_impulse_s(subject_model, substeps, false);
+    spec.settle_s = settle_pitch_s;
     const DisturbanceResult res = run_disturbance(subject_model, spec);
     const std::string name = axis == DisturbanceAxis::kPitchUp ? "pitch_up" : "pitch_down";
     write_csv(data / (name + ".csv"), profile_csv(res));
@@ -278,7 +281,7 @@ FiguresResult make_figures(const FiguresRequest& req) {
     spec.axis = DisturbanceAxis::kRoll;
     spec.torque = torque;
     spec.steps = 1;
-    spec.settle_s = settle_before_impulse_s(subject_model, substeps, true);
+    spec.settle_s = settle_roll_s;
     const DisturbanceResult res = run_disturbance(subject_model, spec);
     char name[32];
     std::snprintf(name, sizeof name, "roll_%g.csv", torque);
