@@ -90,6 +90,18 @@ TEST(Development, MorphometricsMatchHandComputation) {
   EXPECT_NEAR(m.tail.area, 0.5 * 0.15 * 0.15 * deg_to_rad(22.5), 1e-12);
 }
 
+// A creature bred with a fixed launch starts at the species' height, whatever its loading.
+TEST(Development, AFixedLaunchStartsAtTheSpeciesHeightAndEq14ScalesWithTheLoading) {
+  const Species medium = load_species("medium");
+  Genome g = hand_genome();
+  const Morphometrics eq14 = develop(g, medium).morphometrics;
+  ASSERT_GT(std::abs(eq14.start_altitude_m - medium.start_height_m), 1.0);
+  g.launch = Launch::kFixed;
+  const Morphometrics fixed = develop(g, medium).morphometrics;
+  EXPECT_EQ(fixed.start_altitude_m, medium.start_height_m);
+  EXPECT_EQ(fixed.mass_kg, eq14.mass_kg);  // only where it starts differs
+}
+
 TEST(Development, MembranesFaceUpOnBothWings) {
   const CreatureModel m = develop(hand_genome(), load_species("medium"));
   for (const MembraneModel& mem : m.membranes) {

@@ -137,6 +137,28 @@ TEST(Checkpoint, ResumedRunEqualsUninterrupted) {
   EXPECT_EQ(state_fingerprint(resumed), state_fingerprint(whole));
 }
 
+// Every creature of a fixed-launch run, first and bred, carries the launch into its files;
+// a checkpoint written before genomes carried it gives them the run's on reading.
+TEST(Evolution, EveryCreatureOfARunCarriesTheRunsLaunch) {
+  EvolutionConfig c = small_run();
+  c.eval.launch = Launch::kFixed;
+  const EvolutionState s = scored_run(c);
+  int bred = 0;
+  for (const Individual& i : s.cells) {
+    EXPECT_EQ(i.genome.launch, Launch::kFixed) << "id " << i.id;
+    bred += i.born > 0;
+  }
+  EXPECT_GT(bred, 0);
+  for (const Individual& i : s.hall_of_fame) EXPECT_EQ(i.genome.launch, Launch::kFixed);
+  Json old = checkpoint_to_json(s);
+  for (Json& cell : old["population"]) cell["genome"].erase("launch");
+  const EvolutionState back = checkpoint_from_json(old, "old");
+  for (const Individual& i : back.cells) ASSERT_EQ(i.genome.launch, Launch::kFixed);
+  EXPECT_EQ(state_fingerprint(back), state_fingerprint(s));
+  // An eq. (14) run's creatures name no launch, as before.
+  EXPECT_EQ(scored_run(small_run()).cells[0].genome.launch, Launch::kEq14);
+}
+
 TEST(Checkpoint, ForeignAndDamagedDocumentsAreRefused) {
   const Json good = checkpoint_to_json(scored_run(small_run()));
   Json foreign = good;

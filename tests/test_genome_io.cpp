@@ -63,6 +63,28 @@ TEST(GenomeFile, ShippedFileRewritesToTheSameGenome) {
   EXPECT_TRUE(read_genome_file(dir / "again.json") == g);
 }
 
+// A fixed-launch creature's file says so, and flies from there (development); an eq. (14)
+// file names no launch, as every file before the field did, so those read the same.
+TEST(GenomeFile, AFixedLaunchIsWrittenAndReadAndEq14IsTheAbsentDefault) {
+  Genome g = test::sample_genome();
+  EXPECT_EQ(genome_to_text(g).find("\"launch\""), std::string::npos);
+  EXPECT_EQ(parse_genome(genome_to_text(g), "eq14").launch, Launch::kEq14);
+  g.launch = Launch::kFixed;
+  const std::string text = genome_to_text(g);
+  EXPECT_NE(text.find("\"launch\": \"fixed\""), std::string::npos);
+  EXPECT_EQ(parse_genome(text, "fixed").launch, Launch::kFixed);
+  std::string bad = text;
+  bad.replace(bad.find("\"fixed\""), 7, "\"level\"");
+  try {
+    parse_genome(bad, "bad.json");
+    ADD_FAILURE() << "a launch that is neither eq14 nor fixed was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.json: field launch: \"level\" is not eq14 or fixed"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(GenomeFile, MetaIsIgnoredOnRead) {
   Genome g = test::sample_genome();
   const std::string text = genome_to_text(g, Json{{"fitness", 1.25}});

@@ -135,9 +135,10 @@ std::vector<Opt> convergence_test_options() {
           int_opt("threads", nullptr, 1, 4096, "Flights at once (default: all cores)"),
           servo_option(),
           integrator_option(),
-          text_opt("launch", "eq14",
+          text_opt("launch", nullptr,
                    "Launch altitude, as flyer evolve --launch: eq14 or fixed (the species' "
-                   "start height)"),
+                   "start height) (default: the creature's, its genome file's launch; eq14 "
+                   "where the file names none)"),
           launch_bank_option()};
 }
 
@@ -167,7 +168,6 @@ EvalOptions convergence_eval_options_from(const Args& args) {
   EvalOptions how;
   how.servo = parse_servo(args.text("servo"));
   how.integrator = parse_integrator(args.text("integrator"));
-  how.launch = enum_from_name(kLaunchNames, "--launch", args.text("launch"));
   how.launch_bank_deg = args.real("launch-bank");
   return how;
 }
@@ -258,6 +258,10 @@ GenomeFiles genome_files_from(const Args& args) {
   for (const std::string& path : out.paths) {
     out.genomes.push_back(read_genome_file(path));
     out.species.push_back(load_species(out.genomes.back().species));
+  }
+  if (args.given("launch")) {  // each creature starts where its file says unless told
+    const Launch launch = enum_from_name(kLaunchNames, "--launch", args.text("launch"));
+    for (Genome& g : out.genomes) g.launch = launch;
   }
   return out;
 }

@@ -86,7 +86,8 @@ Opt evolve_launch_bank_option();
 /// The options of the commands that fly creatures at several sub-steps to test them (converge,
 /// qualify): --substeps, --threads, --servo, --launch and --launch-bank.
 std::vector<Opt> convergence_test_options();
-/// Their EvalOptions (servo, launch and bank), and --threads (default: every core).
+/// Their EvalOptions (servo and bank; --launch acts on the genomes, genome_files_from), and
+/// --threads (default: every core).
 EvalOptions convergence_eval_options_from(const Args& args);
 int convergence_threads_from(const Args& args);
 
@@ -105,7 +106,8 @@ CreaturePick creature_pick_from(const Args& args);
 /// the fitness when `run` is given (commands that take several runs).
 void report_skipped(const char* command, const QualifiedCandidate& c, const std::string& run = "");
 
-/// The genome files given as positionals (1 or more) with their species.
+/// The genome files given as positionals (1 or more) with their species; --launch, when given,
+/// replaces each one's own launch.
 struct GenomeFiles {
   std::vector<std::string> paths;
   std::vector<Genome> genomes;

@@ -54,6 +54,7 @@ int run_info(int argc, char** argv) {
     j["substeps"] = m.viable ? needs.substeps : 1;  // what --substeps auto takes
     j["aero_time_constant_s"] = needs.aero_time_constant_s;
     j["max_joint_rate_rad_s"] = needs.max_joint_rate_rad_s;
+    j["launch"] = enum_name(kLaunchNames, m.genome.launch);
     j["viable"] = m.viable;
     if (!m.viable) j["problems"] = m.problems;
     std::cout << j.dump(2) << "\n";
@@ -74,7 +75,8 @@ int run_info(int argc, char** argv) {
   row("V_mp", mm.v_mp_m_s, "m/s");
   row("V_mc", mm.v_mc_m_s, "m/s");
   row("wingbeat frequency", mm.frequency_hz, "Hz");
-  row("start altitude", mm.start_altitude_m, "m");
+  row("start altitude", mm.start_altitude_m,
+      m.genome.launch == Launch::kFixed ? "m (fixed launch: the species' height)" : "m (eq. (14))");
   row("motor torque limit", m.motor_max_torque, "N m");
   if (m.viable) {
     std::printf("  %-22s %12d (automatic: tau %.3g ms, fastest joint target %.4g rad/s)\n",

@@ -53,6 +53,11 @@ EvolutionState checkpoint_from_json(const Json& j, const std::string& source) {
     s.hall_of_fame.push_back(individual_from_json(
         (*hall)[i], s.config.species, source + " (hall_of_fame[" + std::to_string(i) + "])"));
   }
+  // A run's creatures start as it launches them; checkpoints from before genomes carried
+  // their launch hold eq14 ones.
+  for (auto* list : {&s.cells, &s.hall_of_fame}) {
+    for (Individual& i : *list) i.genome.launch = s.config.eval.launch;
+  }
   for (std::size_t i = 0; i < stats->size(); ++i) {
     s.stats.push_back(
         generation_stats_from_json((*stats)[i], source + " (stats[" + std::to_string(i) + "])"));

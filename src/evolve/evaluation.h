@@ -17,20 +17,14 @@
 namespace flyer {
 
 /// How creatures are evaluated.
-/// Where an evaluated creature starts.
-enum class Launch {
-  kEq14,   ///< Eq. (14): higher the heavier its wings are loaded (SPEC section 9).
-  kFixed,  ///< Ours: every creature at the species' start_height_m, whatever its loading.
-};
-inline constexpr EnumName<Launch> kLaunchNames[] = {{Launch::kEq14, "eq14"},
-                                                    {Launch::kFixed, "fixed"}};
-
 struct EvalOptions {
   FitnessParams fitness;
   Stepper stepper = Stepper::kWorldStep;
   int substeps = 0;  ///< Physics sub-steps per species step; 0: the automatic rule (substeps.h).
   Servo servo = Servo::kExact;
   Integrator integrator = Integrator::kCorrected;
+  /// kFixed starts every creature at the species' start_height_m; kEq14 starts each where its
+  /// genome's launch says (a run's creatures carry the run's, evolution.h).
   Launch launch = Launch::kEq14;
   /// Ours: every flight starts banked by this angle (degrees, SimOptions::start_bank_deg), so
   /// that the fitness sees a lateral mode that a symmetric launch never excites; 0: level.

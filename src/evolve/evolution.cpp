@@ -112,6 +112,7 @@ EvolutionState start_evolution(const EvolutionConfig& config, Evaluator& evaluat
     ind.id = s.next_id++;
     ind.born = 0;
     ind.genome = random_viable_genome(config.species, s.rng);
+    ind.genome.launch = config.eval.launch;  // so that its files fly it as the run does
     s.cells.push_back(ind);
     tasks.push_back({ind.genome});
   }
@@ -158,6 +159,7 @@ void run_generation(EvolutionState& s, Evaluator& evaluator, const EvalProgress&
       child.mutation_rate = rate;
       ++nonviable;
     }
+    child.launch = cfg.eval.launch;
     matings.push_back({mc, p1.id, p2.id, 0.5 * (p1.result.fitness + p2.result.fitness)});
     Individual ind;
     ind.id = s.next_id++;

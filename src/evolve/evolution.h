@@ -102,7 +102,8 @@ struct EvolutionState {
 using GenerationObserver = std::function<void(const EvolutionState&)>;
 
 /// Creates and evaluates the initial population (generation 0: random viable genomes, no
-/// early termination).
+/// early termination). Every genome of a run, these and their children, carries the run's
+/// launch (config.eval.launch), so that its files fly it as the run did.
 EvolutionState start_evolution(const EvolutionConfig& config, Evaluator& evaluator,
                                const EvalProgress& progress = nullptr);
 

@@ -205,7 +205,10 @@ CreatureModel develop(const Genome& genome, const Species& species) {
   mm.v_mc_m_s = maximum_range_speed(mm.mass_kg, mm.half_span_m, mm.body_frontal_area_m2);
   mm.frequency_hz = 1.0 / genome.cycle_period;
   const Range w = species.wing_loading_g_cm2;
-  mm.start_altitude_m = 2.0 * species.start_height_m / (w.lo + w.hi) * mm.wing_loading_g_cm2();
+  mm.start_altitude_m =
+      genome.launch == Launch::kFixed
+          ? species.start_height_m
+          : 2.0 * species.start_height_m / (w.lo + w.hi) * mm.wing_loading_g_cm2();
 
   m.wing_curves = LiftDragCurves(mm.aspect_ratio);
   m.tail_curves = LiftDragCurves(m.tail.present ? m.tail.aspect_ratio : 1.0);

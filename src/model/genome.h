@@ -17,6 +17,14 @@ inline constexpr EnumName<JointType> kJointTypeNames[] = {
 /// "dihedral", "sweep" or "both".
 const char* joint_type_name(JointType type);
 
+/// Where a creature starts its flights (SPEC section 7).
+enum class Launch {
+  kEq14,   ///< Eq. (14): higher the heavier its wings are loaded (the article's).
+  kFixed,  ///< Ours: at the species' start_height_m, whatever its loading.
+};
+inline constexpr EnumName<Launch> kLaunchNames[] = {{Launch::kEq14, "eq14"},
+                                                    {Launch::kFixed, "fixed"}};
+
 /// One control point of a controller: u in [-1, 1] (scaled by the joint range), phase in [0, 1)
 /// (scaled by the cycle period).
 struct ControlPoint {
@@ -55,6 +63,9 @@ struct Genome {
   double cycle_period = 0.5;       ///< Wingbeat period T (s), shared by all controllers.
   double mutation_rate = 0.5;      ///< The genotype's own adaptive mutation rate.
   std::vector<SegmentGene> segments;
+  /// Where its flights start: as the run that bred it launched it (the genome file's "launch",
+  /// eq14 where the file names none, as every file did before fixed launches).
+  Launch launch = Launch::kEq14;
 
   double body_radius() const { return body_radius_ratio * body_length; }
   bool operator==(const Genome&) const = default;

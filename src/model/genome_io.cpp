@@ -133,7 +133,7 @@ Genome read_structure(const Json& doc, FieldReader& r) {
   if (!r.ok()) r.throw_if_problems();
 
   r.reject_unknown(doc, "",
-                   {"format", "version", "name", "species", "body", "wing_root", "tail",
+                   {"format", "version", "name", "species", "launch", "body", "wing_root", "tail",
                     "cycle_period", "mutation_rate", "segments", "meta"});
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   auto num = [&](const Json& obj, const std::string& path, const char* key) {
@@ -141,6 +141,9 @@ Genome read_structure(const Json& doc, FieldReader& r) {
   };
   if (doc.contains("name")) g.name = r.string(doc, "", "name").value_or("");
   g.species = r.string(doc, "", "species").value_or("");
+  if (doc.contains("launch")) {
+    if (auto l = r.choice(doc, "", "launch", kLaunchNames)) g.launch = *l;
+  }
   if (const Json* body = r.object(doc, "", "body")) {
     g.body_length = num(*body, "body", "length");
     g.body_radius_ratio = num(*body, "body", "radius_ratio");
@@ -273,6 +276,8 @@ Json genome_to_json(const Genome& g, const Json& meta) {
   doc["version"] = 1;
   if (!g.name.empty()) doc["name"] = g.name;
   doc["species"] = g.species;
+  // Absent: eq. (14), so a file of an eq. (14) creature reads as every file before it did.
+  if (g.launch != Launch::kEq14) doc["launch"] = enum_name(kLaunchNames, g.launch);
   doc["body"] = {{"length", g.body_length}, {"radius_ratio", g.body_radius_ratio}};
   doc["wing_root"] = {
       {"length", g.root_length}, {"height", g.root_height}, {"forward", g.root_forward}};

@@ -16,7 +16,7 @@ struct Morphometrics {
   double v_mp_m_s = 0.0;              ///< Eq. (10).
   double v_mc_m_s = 0.0;              ///< Maximum-range speed.
   double frequency_hz = 0.0;          ///< 1 / T.
-  double start_altitude_m = 0.0;      ///< Eq. (14).
+  double start_altitude_m = 0.0;      ///< Eq. (14), or start_height_m for a fixed launch (m).
 
   double wing_loading_g_cm2() const { return wing_loading_kg_m2 / 10.0; }
 };

@@ -3,9 +3,10 @@
 # and 2 s flights, some of the fittest crash or fly slowly: they are skipped, and each picked
 # genome passes flyer qualify with the same rule on its own.
 source "$(dirname "$0")/lib.sh"
-# Launched level: banked (evolve's default), none of this small run's 12 fittest flies 2 s.
+# Launched level: banked (evolve's default), none of this small run's 12 fittest flies 2 s. At
+# eq. (14)'s heights its candidates hold the several skeletons --designs skeleton needs below.
 expect_status 0 "$FLYER" evolve --species medium --grid 5x5 --generations 2 --eval-seconds 2 \
-  --seed 3 --threads 2 --launch-bank 0 --out run --quiet
+  --seed 3 --threads 2 --launch-bank 0 --launch eq14 --out run --quiet
 RULE=(--seconds 1 --cruise-seconds 2)
 expect_status 0 "$FLYER" best run --top 3 --qualified --candidates 12 "${RULE[@]}" --threads 2 \
   --out picked
