@@ -43,10 +43,10 @@ done
 echo "(gliders glide down from the eq. (14) launch height and reach the ground: end \"crashed\")"
 
 echo
-# Seed 3's 50 generations breed a best that flies the whole 20 s evaluation, gliding down to
-# 0.6 m (at twice its sub-steps it lands at 19.5 s, so flyer converge does not pass it); at
-# this size most seeds' bests still crash within 3.5-12.5 s (seeds 1, 2 and 4-12).
-echo "== evolving 36 medium creatures for ${FLYER_DEMO_GENERATIONS:-50} generations (20 s evaluations; about 2.5 minutes)"
+# Seed 3's 50 generations breed a best that flies 11.6 s of its 20 s evaluation from the 10 m
+# launch, converged (flyer converge --seconds 20 passes it); at this size every seed's best
+# crashes within 20 s (seeds 1-8: 6.6-13.6 s), long enough for the 10 s movie but for seed 6.
+echo "== evolving 36 medium creatures for ${FLYER_DEMO_GENERATIONS:-50} generations (20 s evaluations; under a minute on two cores)"
 rm -rf "$out/run"
 "$flyer" evolve --species medium --grid 6x6 --generations "${FLYER_DEMO_GENERATIONS:-50}" \
   --eval-seconds 20 --seed 3 --out "$out/run" 2>"$out/evolve.log"
@@ -69,7 +69,7 @@ echo
 echo "== the shipping rule (flyer qualify): a 120 s flight at its sub-steps and twice them, its first 45 s the evaluation"
 echo "-- M1, from the article-setting medium run (docs/RESULTS.md):"
 "$flyer" qualify assets/creatures/medium/M1.json
-echo "-- the demo's best, bred in minutes: it flies its 20 s evaluation, not the rule's 45 and 120 s:"
+echo "-- the demo's best, bred in minutes: it crashes within its 20 s evaluation, let alone the rule's 45 and 120 s:"
 "$flyer" qualify "$out/best1.json" || [ $? -eq 3 ]  # 3: it does not qualify, as expected
 
 echo

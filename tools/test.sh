@@ -98,9 +98,8 @@ for t in $skipped; do
   echo "tools/test.sh: $t skipped: this machine cannot run it (its probe fails)"
 done
 
-# The demo end to end with a 10-generation evolution instead of its 50 (39 s against 2 min 24 s
-# here, alone, 2026-12-17): every stage and output is checked; only the run is shorter. FLYER_DEMO_GENERATIONS
-# set by the caller wins.
+# The demo end to end with a 10-generation evolution instead of its 50: every stage and output
+# is checked; only the run is shorter. FLYER_DEMO_GENERATIONS set by the caller wins.
 stage "running tools/demo.sh (${FLYER_DEMO_GENERATIONS:-10} generations; log: $build/demo.log)"
 FLYER_DEMO_GENERATIONS="${FLYER_DEMO_GENERATIONS:-10}" FLYER_BUILD_DIR="$build" tools/demo.sh \
   >"$build/demo.log" 2>&1 || { cat "$build/demo.log"; exit 1; }
