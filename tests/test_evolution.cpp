@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <set>
 
 #include "core/error.h"
 #include "evolve/best_creatures.h"
@@ -224,6 +225,77 @@ TEST(BestCreatures, FittestFirstAndDistinctDesigns) {
       EXPECT_FALSE(a == b) << many[i].id << " and " << many[j].id;
     }
   }
+}
+
+// Two seeds of a species picked together: each run's own picks, then the fittest of them,
+// one of each skeleton first; one run alone gives what pick_creatures gives.
+TEST(BestCreatures, PicksFromSeveralRunsAreTheFittestOfEachDesignAcrossThem) {
+  EvolutionConfig c = small_run();
+  const EvolutionState a = run(c, 2);
+  c.seed = 100;
+  const EvolutionState b = run(c, 2);
+  CreaturePick pick;
+  pick.top = 3;
+  pick.designs = DesignKey::kSkeleton;
+  const std::vector<Individual> own_a = pick_creatures(a, pick), own_b = pick_creatures(b, pick);
+  const std::vector<RunPick> alone = pick_creatures_from_runs({a}, pick);
+  ASSERT_EQ(alone.size(), own_a.size());
+  for (std::size_t k = 0; k < alone.size(); ++k) {
+    EXPECT_EQ(alone[k].run, 0u);
+    EXPECT_EQ(alone[k].individual.id, own_a[k].id);
+  }
+  const std::vector<RunPick> both = pick_creatures_from_runs({a, b}, pick);
+  ASSERT_EQ(both.size(), 3u);
+  // The fittest of the six own picks comes first, and every pick is one of its run's own.
+  const double fittest = std::max(own_a[0].result.fitness, own_b[0].result.fitness);
+  EXPECT_EQ(both[0].individual.result.fitness, fittest);
+  std::set<std::size_t> runs;
+  for (std::size_t k = 0; k < both.size(); ++k) {
+    runs.insert(both[k].run);
+    const std::vector<Individual>& own = both[k].run == 0 ? own_a : own_b;
+    EXPECT_TRUE(std::any_of(own.begin(), own.end(),
+                            [&](const Individual& i) { return i.id == both[k].individual.id; }))
+        << "pick " << k << " is not one of run " << both[k].run << "'s own";
+    if (k > 0) {
+      EXPECT_GE(both[k - 1].individual.result.fitness, both[k].individual.result.fitness);
+    }
+    for (std::size_t j = 0; j < k; ++j) {
+      EXPECT_FALSE(same_design(both[j].individual.genome, both[k].individual.genome,
+                               a.config.species, DesignKey::kSkeleton))
+          << "picks " << j << " and " << k << " share a skeleton";
+    }
+  }
+  EXPECT_EQ(runs.size(), 2u) << "these two seeds' picks interleave: both give one";
+  // Nothing fitter among the own picks of another skeleton was left out.
+  for (const auto* own : {&own_a, &own_b}) {
+    for (const Individual& i : *own) {
+      bool design_picked = false;
+      for (const RunPick& p : both) {
+        design_picked = design_picked || same_design(p.individual.genome, i.genome,
+                                                     a.config.species, DesignKey::kSkeleton);
+      }
+      if (!design_picked) {
+        EXPECT_LE(i.result.fitness, both.back().individual.result.fitness);
+      }
+    }
+  }
+  // A twin of the fittest pick in the other run, a hair less fit: the other run's first pick,
+  // but the same skeleton as the fittest, so only one of the two is picked.
+  const bool a_first = own_a[0].result.fitness >= own_b[0].result.fitness;
+  EvolutionState other = a_first ? b : a;
+  Individual twin = a_first ? own_a[0] : own_b[0];
+  twin.id = 999999;
+  twin.result.fitness -= 1e-9;
+  other.hall_of_fame.push_back(twin);
+  ASSERT_EQ(pick_creatures(other, pick)[0].id, 999999u);
+  const std::vector<RunPick> with_twin = a_first ? pick_creatures_from_runs({a, other}, pick)
+                                                 : pick_creatures_from_runs({other, b}, pick);
+  ASSERT_EQ(with_twin.size(), 3u);
+  for (const RunPick& p : with_twin) EXPECT_NE(p.individual.id, 999999u);
+  EvolutionConfig heavy = small_run();
+  heavy.species = load_species("heavy");
+  const EvolutionState h = scored_run(heavy);
+  EXPECT_THROW(pick_creatures_from_runs({a, h}, pick), std::invalid_argument);
 }
 
 TEST(BestCreatures, QualifiedPicksTakeOneOfEachDesignBeforeTwins) {

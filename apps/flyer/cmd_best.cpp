@@ -16,9 +16,11 @@ namespace flyer::cli {
 OptionTable best_options() {
   OptionTable table(
       "best",
-      "RUN_DIR [--top N] [--designs size|skeleton] [--qualified [--candidates C]] "
+      "RUN_DIR... [--top N] [--designs size|skeleton] [--qualified [--candidates C]] "
       "[--also CHECKPOINT]... [--out DIR --prefix P] [--json]",
-      "The best distinct creatures of an evolution run (hall of fame and final population; "
+      "The best distinct creatures of an evolution run, or of several runs of one species (two "
+      "seeds, say: each run's picks, then the fittest of them, one of each design first) "
+      "(hall of fame and final population; "
       "designs differing by under 2% in mass, span, wing area and frequency count once). "
       "--qualified keeps only those that meet the shipping rule of flyer qualify (flown as the "
       "run evaluated them, but launched level, as flyer qualify flies a genome), looking at up to "
@@ -26,7 +28,8 @@ OptionTable best_options() {
       "saying why each one it skips fails (one that fails at the run's sub-steps is not flown "
       "at twice them). --designs skeleton counts another segment count or "
       "joint type as another design instead; --also adds the creatures of an earlier "
-      "checkpoint of the run. --out writes them as genome files P1.json ... PN.json.");
+      "checkpoint of the run. --out writes them as genome files P1.json ... PN.json (with "
+      "several runs, each names its run in meta.run).");
   table.add({text_opt("runs", nullptr, "The run directory (or give it as RUN_DIR)"),
              text_opt("out", nullptr, "Folder for the genome files"),
              text_opt("prefix", nullptr,
@@ -34,7 +37,8 @@ OptionTable best_options() {
                       "species)"),
              list_opt("also",
                       "An earlier checkpoint of the same run (a copy of its checkpoint.json; "
-                      "repeat for more): its population and hall of fame are candidates too"),
+                      "repeat for more): its population and hall of fame are candidates too. "
+                      "With one run only"),
              flag_opt("json", "Print a JSON array")});
   table.add(creature_pick_options(1000));
   return table;
@@ -43,15 +47,29 @@ OptionTable best_options() {
 int run_best(int argc, char** argv) {
   const OptionTable table = best_options();
   const Args r = table.parse(argc, argv);
-  std::vector<std::string> args = r.positionals(0, 1, "RUN_DIR (a flyer evolve run directory)");
+  std::vector<std::string> args =
+      r.positionals(0, 1000, "RUN_DIR... (flyer evolve run directories)");
   if (r.given("runs")) {
     if (!args.empty()) throw InputError("--runs: give the run directory once");
     args.push_back(r.text("runs"));
   }
   if (args.empty()) throw InputError("missing RUN_DIR (a flyer evolve run directory)");
-  const EvolutionState state = read_checkpoint(args[0]);
-  const std::string prefix =
-      r.given("prefix") ? r.text("prefix") : species_prefix(state.config.species.name);
+  const std::vector<std::string> also = r.list("also");
+  if (!also.empty() && args.size() > 1) {
+    throw InputError("--also: adds an earlier checkpoint of one run; " +
+                     std::to_string(args.size()) + " runs given");
+  }
+  std::vector<EvolutionState> states;
+  for (const std::string& dir : args) states.push_back(read_checkpoint(dir));
+  const Species& species = states[0].config.species;
+  for (std::size_t k = 1; k < states.size(); ++k) {
+    if (states[k].config.species.name != species.name) {
+      throw InputError(args[k] + ": a run of species " + states[k].config.species.name + ", " +
+                       args[0] + " of " + species.name + ": runs picked together share one");
+    }
+  }
+  const bool several = states.size() > 1;
+  const std::string prefix = r.given("prefix") ? r.text("prefix") : species_prefix(species.name);
   std::filesystem::path out;
   if (r.given("out")) {
     out = r.text("out");
@@ -62,34 +80,43 @@ int run_best(int argc, char** argv) {
     }
   }
   CreaturePick pick = creature_pick_from(r);
-  const std::vector<std::string> also = r.list("also");
-  pick.extra = read_earlier_individuals(state, {also.begin(), also.end()});
-  const std::vector<Individual> best =
-      pick_creatures(state, pick, [](const QualifiedCandidate& c) { report_skipped("best", c); });
+  pick.extra = read_earlier_individuals(states[0], {also.begin(), also.end()});
+  const std::vector<RunPick> best =
+      pick_creatures_from_runs(states, pick, [&](std::size_t run, const QualifiedCandidate& c) {
+        report_skipped("best", c, several ? args[run] : "");
+      });
   Json list = Json::array();
   if (!r.flag("json")) {
-    std::printf("%s: generation %d, %zu distinct creatures%s\n", args[0].c_str(), state.generation,
-                best.size(), r.flag("qualified") ? " that meet the shipping rule" : "");
-    std::printf("%-5s %7s %6s %8s %8s %7s %9s %8s %9s %7s\n", "name", "id", "born", "fitness",
-                "flight_s", "V/Vmp", "mass_kg", "span_m", "WL_g/cm2", "AR");
+    for (std::size_t k = 0; k < states.size(); ++k) {
+      std::printf("%s: generation %d%s", args[k].c_str(), states[k].generation,
+                  k + 1 < states.size() ? "\n" : "");
+    }
+    std::printf(", %zu distinct creatures%s\n", best.size(),
+                r.flag("qualified") ? " that meet the shipping rule" : "");
+    std::printf("%-5s %7s %6s %8s %8s %7s %9s %8s %9s %7s%s\n", "name", "id", "born", "fitness",
+                "flight_s", "V/Vmp", "mass_kg", "span_m", "WL_g/cm2", "AR", several ? " run" : "");
   }
   for (std::size_t k = 0; k < best.size(); ++k) {
-    const Individual& i = best[k];
+    const Individual& i = best[k].individual;
+    const std::string& run = args[best[k].run];
     const std::string name = prefix + std::to_string(k + 1);
-    const Morphometrics m = develop(i.genome, state.config.species).morphometrics;
+    const Morphometrics m = develop(i.genome, species).morphometrics;
     if (!out.empty()) {
-      write_file_atomically(out / (name + ".json"), individual_genome_text(i, name));
+      write_file_atomically(out / (name + ".json"),
+                            individual_genome_text(i, name, several ? run : ""));
     }
     if (r.flag("json")) {
       Json j = individual_to_json(i);
       j["name"] = name;
+      j["run"] = run;
       j["morphometrics"] = morphometrics_to_json(m);
       list.push_back(j);
     } else {
-      std::printf("%-5s %7llu %6d %8.4f %8.2f %7.3f %9.4f %8.3f %9.3f %7.2f\n", name.c_str(),
+      std::printf("%-5s %7llu %6d %8.4f %8.2f %7.3f %9.4f %8.3f %9.3f %7.2f%s%s\n", name.c_str(),
                   static_cast<unsigned long long>(i.id), i.born, i.result.fitness,
                   i.result.flight_time_s, i.result.speed_ratio, m.mass_kg, 2 * m.half_span_m,
-                  m.wing_loading_g_cm2(), m.aspect_ratio);
+                  m.wing_loading_g_cm2(), m.aspect_ratio, several ? " " : "",
+                  several ? run.c_str() : "");
     }
   }
   if (r.flag("json")) std::cout << list.dump(2) << "\n";

@@ -57,6 +57,26 @@ bool same_design_as(const Design& d, const Design& e, DesignKey key) {
                                      : same_design_within(d, e, kDistinctDifference);
 }
 
+// The first `top` of `all`, in its order: one of each design first (`same` says whether two
+// are one design), then, where `all` holds fewer designs, the others.
+template <typename T, typename Same>
+std::vector<T> one_of_each_design_first(const std::vector<T>& all, int top, const Same& same) {
+  std::vector<T> out;
+  std::vector<bool> taken(all.size(), false);
+  for (std::size_t k = 0; k < all.size() && static_cast<int>(out.size()) < top; ++k) {
+    const bool seen =
+        std::any_of(out.begin(), out.end(), [&](const T& t) { return same(t, all[k]); });
+    if (!seen) {
+      out.push_back(all[k]);
+      taken[k] = true;
+    }
+  }
+  for (std::size_t k = 0; k < all.size() && static_cast<int>(out.size()) < top; ++k) {
+    if (!taken[k]) out.push_back(all[k]);
+  }
+  return out;
+}
+
 }  // namespace
 
 bool same_design(const Genome& a, const Genome& b, const Species& species, DesignKey key) {
@@ -283,23 +303,11 @@ std::vector<Individual> pick_creatures(
   if (!pick.qualified && pick.designs == DesignKey::kSkeleton) {
     // The fittest of each skeleton, skeletons in the order of their fittest; then, when the
     // run holds fewer skeletons, the fittest others.
-    const std::vector<Individual> all =
-        best_distinct(state, INT_MAX, kDistinctDifference, pick.extra);
-    std::vector<Individual> out;
-    std::vector<bool> taken(all.size(), false);
-    for (std::size_t k = 0; k < all.size() && static_cast<int>(out.size()) < pick.top; ++k) {
-      bool seen = false;
-      for (const Individual& i : out) {
-        seen = seen || skeleton_of(i.genome) == skeleton_of(all[k].genome);
-      }
-      if (!seen) {
-        out.push_back(all[k]);
-        taken[k] = true;
-      }
-    }
-    for (std::size_t k = 0; k < all.size() && static_cast<int>(out.size()) < pick.top; ++k) {
-      if (!taken[k]) out.push_back(all[k]);
-    }
+    std::vector<Individual> out =
+        one_of_each_design_first(best_distinct(state, INT_MAX, kDistinctDifference, pick.extra),
+                                 pick.top, [](const Individual& a, const Individual& b) {
+                                   return skeleton_of(a.genome) == skeleton_of(b.genome);
+                                 });
     std::stable_sort(out.begin(), out.end(), fitter);
     return out;
   }
@@ -315,6 +323,41 @@ std::vector<Individual> pick_creatures(
     }
   }
   std::stable_sort(out.begin(), out.end(), fitter);  // flown in rounds by skeleton
+  return out;
+}
+
+std::vector<RunPick> pick_creatures_from_runs(
+    const std::vector<EvolutionState>& runs, const CreaturePick& pick,
+    const std::function<void(std::size_t, const QualifiedCandidate&)>& skipped) {
+  for (std::size_t r = 1; r < runs.size(); ++r) {  // before any flight
+    if (runs[r].config.species.name != runs[0].config.species.name) {
+      throw std::invalid_argument("pick_creatures_from_runs: runs of species " +
+                                  runs[0].config.species.name + " and " +
+                                  runs[r].config.species.name);
+    }
+  }
+  std::vector<RunPick> all;
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const auto report = [&](const QualifiedCandidate& c) {
+      if (skipped) skipped(r, c);
+    };
+    for (Individual& i : pick_creatures(runs[r], pick, report)) all.push_back({r, std::move(i)});
+  }
+  // Fittest first; ties: the earlier run, then by id, as within one run.
+  const auto first = [](const RunPick& a, const RunPick& b) {
+    if (a.individual.result.fitness != b.individual.result.fitness) {
+      return a.individual.result.fitness > b.individual.result.fitness;
+    }
+    return a.run != b.run ? a.run < b.run : a.individual.id < b.individual.id;
+  };
+  std::sort(all.begin(), all.end(), first);
+  if (all.empty()) return all;
+  const Species& species = runs[0].config.species;
+  std::vector<RunPick> out =
+      one_of_each_design_first(all, pick.top, [&](const RunPick& a, const RunPick& b) {
+        return same_design(a.individual.genome, b.individual.genome, species, pick.designs);
+      });
+  std::sort(out.begin(), out.end(), first);
   return out;
 }
 

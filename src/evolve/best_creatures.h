@@ -101,4 +101,19 @@ std::vector<Individual> pick_creatures(
     const EvolutionState& state, const CreaturePick& pick,
     const std::function<void(const QualifiedCandidate&)>& skipped = {});
 
+/// A creature picked from one of several runs: the run's index among them, and the creature.
+struct RunPick {
+  std::size_t run = 0;
+  Individual individual;
+};
+
+/// pick_creatures over several runs of one species (two seeds, say): each run's own picks,
+/// then up to pick.top of them, fittest first (ties: the earlier run), first one of each
+/// design under pick.designs, then, where the runs together hold fewer designs, the fittest
+/// others. `skipped` gets each run's failed candidates with that run's index. One run gives
+/// exactly pick_creatures' picks. The runs must be of one species (std::invalid_argument).
+std::vector<RunPick> pick_creatures_from_runs(
+    const std::vector<EvolutionState>& runs, const CreaturePick& pick,
+    const std::function<void(std::size_t, const QualifiedCandidate&)>& skipped = {});
+
 }  // namespace flyer

@@ -26,13 +26,15 @@ void create_run_dir(const std::filesystem::path& dir, const Json& config) {
   write_file_atomically(dir / "config.json", config.dump(2) + "\n");
 }
 
-std::string individual_genome_text(const Individual& i, const std::string& name) {
+std::string individual_genome_text(const Individual& i, const std::string& name,
+                                   const std::string& run) {
   Genome g = i.genome;
   g.name = name;
   Json meta = {{"id", i.id},
                {"born", i.born},
                {"fitness", i.result.fitness},
                {"scores", eval_result_to_json(i.result)}};
+  if (!run.empty()) meta["run"] = run;
   return genome_to_text(g, meta);
 }
 

@@ -18,7 +18,9 @@ void create_run_dir(const std::filesystem::path& dir, const Json& config);
 /// generation not written yet and hall_of_fame.json (best/ made when missing).
 void save_generation(const std::filesystem::path& dir, const EvolutionState& state);
 
-/// The genome file of an individual, its fitness and sub-scores under "meta".
-std::string individual_genome_text(const Individual& individual, const std::string& name);
+/// The genome file of an individual, its fitness and sub-scores under "meta" (and the run it
+/// comes from as "run", when `run` is not empty).
+std::string individual_genome_text(const Individual& individual, const std::string& name,
+                                   const std::string& run = "");
 
 }  // namespace flyer

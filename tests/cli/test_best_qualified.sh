@@ -68,4 +68,34 @@ expect_status 0 "$FLYER" evolve --species medium --grid 5x5 --generations 1 --ev
 expect_one_line_error "$FLYER" best run --also other/checkpoint.json
 contains err.txt "a checkpoint of another run (species medium, seed 4"
 expect_one_line_error "$FLYER" best run --also missing.json
+# Two runs of a species (seeds 3 and 4): each run's own picks, then the fittest of them, one
+# of each skeleton first; each pick names its run, in the table and in its genome file.
+expect_status 0 "$FLYER" best run --top 3 --designs skeleton --json
+cp out.txt picks_run.txt
+expect_status 0 "$FLYER" best other --top 3 --designs skeleton --json
+cp out.txt picks_other.txt
+expect_status 0 "$FLYER" best run other --top 3 --designs skeleton --json --out two
+$PY - picks_run.txt picks_other.txt out.txt <<'PY' || fail "the picks of two runs: $(cat out.txt)"
+import json, sys
+own = {run: json.load(open(f)) for run, f in (("run", sys.argv[1]), ("other", sys.argv[2]))}
+both = json.load(open(sys.argv[3]))
+everyone = sorted((c for picks in own.values() for c in picks), key=lambda c: -c["result"]["fitness"])
+assert len(both) == 3, len(both)
+assert both[0]["id"] == everyone[0]["id"] and both[0]["run"] == everyone[0]["run"]
+skeleton = lambda c: (len(c["genome"]["segments"]), tuple(s["joint"] for s in c["genome"]["segments"]))
+assert len({skeleton(c) for c in both}) == 3, [skeleton(c) for c in both]
+for c in both:
+    assert any(o["id"] == c["id"] for o in own[c["run"]]), (c["run"], c["id"])
+fitness = [c["result"]["fitness"] for c in both]
+assert fitness == sorted(fitness, reverse=True), fitness
+for k, c in enumerate(both, 1):
+    assert json.load(open(f"two/M{k}.json"))["meta"]["run"] == c["run"], k
+PY
+expect_status 0 "$FLYER" best run other --top 3 --designs skeleton
+grep -q "AR run$" out.txt || fail "no run column: $(cat out.txt)"
+expect_one_line_error "$FLYER" best run other --also earlier.json
+expect_status 0 "$FLYER" evolve --species heavy --grid 5x5 --generations 1 --eval-seconds 0.5 \
+  --seed 4 --threads 2 --out heavy --quiet
+expect_one_line_error "$FLYER" best run heavy
+contains err.txt "heavy: a run of species heavy, run of medium"
 echo "best --qualified: ok"
