@@ -1,20 +1,14 @@
 #include <cstdio>
-#include <iostream>
-#include <sstream>
+#include <filesystem>
+#include <string>
+#include <vector>
 
 #include "cli.h"
 #include "commands.h"
-#include "core/atomic_file.h"
 #include "core/error.h"
-#include "core/json_fields.h"
 #include "experiments/disturbance.h"
-#include "model/development.h"
+#include "jobs/disturb_job.h"
 #include "progress.h"
-#include "recording/recording.h"
-#include "render/filmstrip.h"
-#include "render/render_job.h"
-#include "render/render_tags.h"
-#include "render/video/png_writer.h"
 
 namespace flyer::cli {
 
@@ -103,105 +97,35 @@ int run_disturb(int argc, char** argv) {
   base.substeps = substeps_from(r);
   base.settle_s = r.real("settle");
   base.after_steps = static_cast<int>(r.integer("after-steps"));
-  const int width = static_cast<int>(r.integer("width"));
-  const int height = static_cast<int>(r.integer("height"));
-  const std::filesystem::path dir = r.text("out");
+  DisturbRequest request;
+  request.base = base;
+  request.torques = torques;
+  request.out = r.text("out");
+  request.render = !r.flag("no-render");
+  request.movie.width = static_cast<int>(r.integer("width"));
+  request.movie.height = static_cast<int>(r.integer("height"));
+  movie_options_from(r, request.movie);
+  Progress progress(r.flag("quiet"));
+  request.progress = [&progress](const std::string& line) { progress.log(line); };
+  request.warning = [](const std::string& w) {
+    std::fprintf(stderr, "flyer disturb: warning: %s\n", w.c_str());
+  };
   std::error_code ec;
   // As every command's output: the folder's parent must exist; DIR itself may (a rerun).
-  if (!std::filesystem::is_directory(dir, ec)) require_writable_parent(dir, "--out");
+  if (!std::filesystem::is_directory(request.out, ec))
+    require_writable_parent(request.out, "--out");
   const CreatureModel model = load_creature(args[0]);
-  const bool created = !std::filesystem::exists(dir, ec);
-  std::filesystem::create_directory(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir))
-    throw InputError("--out: cannot create " + dir.string());
-  // A failed run leaves nothing behind: the folder it made goes with it.
-  struct RemoveUnlessKept {
-    std::filesystem::path dir;
-    bool armed;
-    ~RemoveUnlessKept() {
-      std::error_code ignored;
-      if (armed) std::filesystem::remove_all(dir, ignored);
-    }
-  } cleanup{dir, created};
-
-  // A rerun into the folder keeps the runs it does not fly again, and metrics.json lists them.
-  Json all = Json::array();
-  if (std::filesystem::is_regular_file(dir / "metrics.json", ec)) {
-    try {
-      const Json before = parse_json(read_file(dir / "metrics.json"), "metrics.json");
-      for (const Json& m : before.is_array() ? before : Json::array()) {
-        if (m.is_object() && m.contains("folder") && m["folder"].is_string() &&
-            std::filesystem::is_directory(dir / m["folder"].get<std::string>(), ec)) {
-          all.push_back(m);
-        }
-      }
-    } catch (const InputError&) {
-      // unreadable: it is written anew from the runs of this call
-    }
-  }
-  auto keep_only_new = [&all](const std::string& folder) {
-    Json kept = Json::array();
-    for (const Json& m : all)
-      if (m["folder"] != folder) kept.push_back(m);
-    all = kept;
-  };
-  Progress progress(r.flag("quiet"));
-  int done = 0;
-  for (double torque : torques) {
-    DisturbanceSpec spec = base;
-    spec.torque = torque;
-    const DisturbanceResult res = run_disturbance(model, spec);
-    char line[128];
-    std::snprintf(line, sizeof line, "disturb: %d/%zu: %g N m flown%s", ++done, torques.size(),
-                  torque, r.flag("no-render") ? "" : ", rendering");
-    progress.log(line);
-    char tag[32];
-    std::snprintf(tag, sizeof tag, "_%gNm", torque);
-    const std::string name = res.metrics["axis"].get<std::string>() + tag;
-    const auto sub = dir / name;
-    std::filesystem::create_directories(sub, ec);
-    write_recording_file(sub / "disturbed.rec", res.disturbed);
-    write_recording_file(sub / "undisturbed.rec", res.undisturbed);
-    write_file_atomically(sub / "profile.csv", profile_csv(res));
-    Json m = res.metrics;
-    m["creature"] = model.genome.name;
-    m["folder"] = name;
-    write_file_atomically(sub / "metrics.json", m.dump(2) + "\n");
-    if (!r.flag("no-render")) {
-      RenderOptions ro;
-      ro.width = width - width % 2;
-      ro.height = height - height % 2;
-      ro.camera = spec.axis == DisturbanceAxis::kRoll ? CameraMode::kChase : CameraMode::kSide;
-      movie_options_from(r, ro);
-      ro.ghost = &res.undisturbed;
-      if (done == 1) warn_about_wingbeat("disturb", res.disturbed, ro);
-      render_movie(res.disturbed, ro, sub / "disturbed.mp4", {});
-      FilmstripOptions fo;
-      fo.start = res.metrics["impulse_step"].get<int>();
-      fo.count = 8;
-      fo.every = std::max(1, (res.disturbed.frame_count() - 1 - fo.start) / fo.count);
-      fo.every = std::min(fo.every, std::max(1, spec.after_steps / 16));
-      fo.count = std::min(fo.count, (res.disturbed.frame_count() - 1 - fo.start) / fo.every + 1);
-      fo.camera = ro.camera;
-      fo.ghost = &res.undisturbed;
-      fo.panel_width = fo.panel_height = 240;
-      write_png(sub / "sequence.png", render_filmstrip(res.disturbed, fo),
-                filmstrip_provenance(res.disturbed, fo));
-    }
-    keep_only_new(name);
-    all.push_back(m);
+  disturb_job(model, request, [](const DisturbRun& m) {
     std::printf("%s: peak %.2f deg, back within 10%% %s, altitude lost %.3f m, %s%s%s\n",
-                name.c_str(), m["peak_deviation_deg"].get<double>(),
+                m["folder"].get<std::string>().c_str(), m["peak_deviation_deg"].get<double>(),
                 m["return_within_10pct_s"].is_null()
                     ? "never"
                     : (seconds_text(m["return_within_10pct_s"].get<double>()) + " s").c_str(),
                 m["altitude_lost_m"].get<double>(), m["crashed"].get<bool>() ? "crashed" : "flying",
                 m.contains("path") ? ", path " : "",
                 m.contains("path") ? m["path"].get<std::string>().c_str() : "");
-  }
-  write_file_atomically(dir / "metrics.json", all.dump(2) + "\n");
-  cleanup.armed = false;
-  std::printf("results in %s\n", dir.c_str());
+  });
+  std::printf("results in %s\n", request.out.c_str());
   return 0;
 }
 

@@ -1,7 +1,8 @@
-# flyer_jobs: the long jobs that join runs, flights and pictures: batch renders and the
-# article's figures. The only target that uses both the evolution and the renderer; each
-# command of the program calls one function here or in a lower library.
-add_library(flyer_jobs STATIC batch_render.cpp figures.cpp index.cpp report.cpp table.cpp)
+# flyer_jobs: the long jobs that join runs, flights and pictures: batch renders, the article's
+# figures and flyer disturb's runs. The only target that uses both the evolution and the
+# renderer; each command of the program calls one function here or in a lower library.
+add_library(flyer_jobs STATIC batch_render.cpp disturb_job.cpp figures.cpp index.cpp report.cpp
+  table.cpp)
 target_include_directories(flyer_jobs PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(flyer_jobs PUBLIC flyer_evolve flyer_experiments flyer_render flyer_export)
 target_compile_options(flyer_jobs PRIVATE ${FLYER_WARNINGS})
