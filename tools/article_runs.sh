@@ -11,8 +11,8 @@
 #                                  docs/results/article/RUN/ for the next session
 #   tools/article_runs.sh status   the generation each run stands at
 # FLYER names the program (default build/apps/flyer/flyer). A run keeps one build: when
-# docs/results/article/RUN/BUILD names a commit, runs/bin/RUN is that commit's flyer (build it
-# with `git worktree add /tmp/flyer-C C` if this machine lacks it) and resumes the run. A run
+# docs/results/article/RUN/BUILD names a commit, runs/bin/RUN is that commit's flyer (built
+# from a worktree of that commit when this machine lacks it) and resumes the run. A run
 # that starts here keeps the build it starts with: its commit goes to BUILD, the program to
 # runs/bin/RUN (commit both before the session ends; `save` does the BUILD file's folder).
 set -euo pipefail
@@ -40,6 +40,22 @@ restore() {
   mv "runs/$run/checkpoint.json.tmp" "runs/$run/checkpoint.json"
 }
 
+# build_at COMMIT DEST: flyer built from COMMIT in a worktree of its own (/tmp/flyer-COMMIT),
+# copied to DEST: how a machine without a run's binary gets it back.
+build_at() {
+  local commit="$1" dest="$2" tree="/tmp/flyer-$1"
+  echo "article_runs: building flyer at $commit for $dest (minutes)"
+  [ -d "$tree" ] || git worktree add --detach "$tree" "$commit" >/dev/null
+  cmake -S "$tree" -B "$tree/build" -DCMAKE_BUILD_TYPE=Release -DFLYER_BENCH=OFF >/dev/null
+  cmake --build "$tree/build" --target flyer -j "$(nproc)" >/dev/null
+  "$tree/build/apps/flyer/flyer" --version | grep -q "git $commit)" || {
+    echo "article_runs: $tree/build/apps/flyer/flyer is not the build of $commit" >&2
+    exit 1
+  }
+  mkdir -p "$(dirname "$dest")"
+  cp "$tree/build/apps/flyer/flyer" "$dest"
+}
+
 mkdir -p runs
 case "${1:-status}" in
 resume)
@@ -54,10 +70,7 @@ resume)
     program="$FLYER"
     if [ -f "docs/results/article/$run/BUILD" ]; then
       program="runs/bin/$run"
-      [ -x "$program" ] || {
-        echo "article_runs: $run needs $program, flyer built at commit $(cat "docs/results/article/$run/BUILD")" >&2
-        exit 1
-      }
+      [ -x "$program" ] || build_at "$(cat "docs/results/article/$run/BUILD")" "$program"
     fi
     if [ "$g" -ge 0 ]; then
       echo "article_runs: resuming $run at generation $g with $program ($(date -u +%FT%TZ))"
