@@ -87,11 +87,12 @@ int run_best(int argc, char** argv) {
       });
   Json list = Json::array();
   if (!r.flag("json")) {
+    // One run: "RUN: generation G, N distinct creatures"; several: a line each, then the count.
     for (std::size_t k = 0; k < states.size(); ++k) {
       std::printf("%s: generation %d%s", args[k].c_str(), states[k].generation,
-                  k + 1 < states.size() ? "\n" : "");
+                  several ? "\n" : ", ");
     }
-    std::printf(", %zu distinct creatures%s\n", best.size(),
+    std::printf("%zu distinct creatures%s\n", best.size(),
                 r.flag("qualified") ? " that meet the shipping rule" : "");
     std::printf("%-5s %7s %6s %8s %8s %7s %9s %8s %9s %7s%s\n", "name", "id", "born", "fitness",
                 "flight_s", "V/Vmp", "mass_kg", "span_m", "WL_g/cm2", "AR", several ? " run" : "");
