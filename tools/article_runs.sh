@@ -7,7 +7,8 @@
 #                                  it, then run the unfinished ones in order (medium, heavy,
 #                                  small; seed 1, then seed 2), niced, on 2 threads;
 #                                  start it with nohup ... &
-#   tools/article_runs.sh save     keep each run's config, stats and latest checkpoint (xz) in
+#   tools/article_runs.sh save     keep each run's config, stats, latest checkpoint (xz) and
+#                                  each generation's best (best.tar.xz) in
 #                                  docs/results/article/RUN/ for the next session
 #   tools/article_runs.sh status   the generation each run stands at
 # FLYER names the program (default build/apps/flyer/flyer). A run keeps one build: when
@@ -36,6 +37,7 @@ restore() {
   echo "article_runs: restoring runs/$run from $kept"
   mkdir -p "runs/$run"
   cp "$kept/config.json" "$kept/stats.csv" "runs/$run/"
+  [ -f "$kept/best.tar.xz" ] && xz -dc "$kept/best.tar.xz" | tar -C "runs/$run" -xf -
   xz -dc "$kept/checkpoint.json.xz" >"runs/$run/checkpoint.json.tmp"
   mv "runs/$run/checkpoint.json.tmp" "runs/$run/checkpoint.json"
 }
@@ -121,6 +123,9 @@ save)
     done
     cp "runs/$run/config.json" "$kept/"
     mv "$kept/stats.csv.tmp" "$kept/stats.csv"
+    # Each generation's best (best/gen_NNNN.json): the run's history, as the stats are.
+    tar -C "runs/$run" -cf - best | xz -9 >"$kept/best.tar.xz.tmp"
+    mv "$kept/best.tar.xz.tmp" "$kept/best.tar.xz"
     xz -9c "$kept/checkpoint.json.tmp" >"$kept/checkpoint.json.xz.tmp"
     rm "$kept/checkpoint.json.tmp"
     mv "$kept/checkpoint.json.xz.tmp" "$kept/checkpoint.json.xz"
