@@ -19,8 +19,12 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 FLYER="${FLYER:-build/apps/flyer/flyer}"
-RUNS=(article2-medium-s1:medium:1 article2-medium-s2:medium:2 article2-heavy-s1:heavy:1
-  article2-heavy-s2:heavy:2 article2-small-s1:small:1 article2-small-s2:small:2)
+# RUN:SPECIES:SEED[:OPTION]: article2-medium-s1-eq14 is article2-medium-s1 launched by eq. (14),
+# the launch compared at the article's setting (docs/RESULTS.md, "The wing loading and eq.
+# (14)'s launch").
+RUNS=(article2-medium-s1:medium:1 article2-medium-s1-eq14:medium:1:--launch=eq14
+  article2-medium-s2:medium:2 article2-heavy-s1:heavy:1 article2-heavy-s2:heavy:2
+  article2-small-s1:small:1 article2-small-s2:small:2)
 GENERATIONS=150
 
 # generation RUN: the generation of runs/RUN's checkpoint (-1 when there is none).
@@ -62,7 +66,7 @@ mkdir -p runs
 case "${1:-status}" in
 resume)
   for entry in "${RUNS[@]}"; do
-    IFS=: read -r run species seed <<<"$entry"
+    IFS=: read -r run species seed option <<<"$entry"
     restore "$run"
     g=$(generation "$run")
     if [ "$g" -ge "$GENERATIONS" ]; then
@@ -95,7 +99,7 @@ resume)
       echo "article_runs: starting $run (seed $seed, build $commit, $(date -u +%FT%TZ))"
       nice -n 15 "$program" evolve --species "$species" --population 400 \
         --generations "$GENERATIONS" --eval-seconds 45 --seed "$seed" --threads 2 \
-        --out "runs/$run" >>"runs/$run.log" 2>&1
+        ${option:+"$option"} --out "runs/$run" >>"runs/$run.log" 2>&1
     fi
     g=$(generation "$run")
     echo "article_runs: $run at generation $g ($(date -u +%FT%TZ))"
