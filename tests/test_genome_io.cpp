@@ -71,7 +71,7 @@ TEST(GenomeFile, AFixedLaunchIsWrittenAndReadAndEq14IsTheAbsentDefault) {
   EXPECT_EQ(parse_genome(genome_to_text(g), "eq14").launch, Launch::kEq14);
   g.launch = Launch::kFixed;
   const std::string text = genome_to_text(g);
-  EXPECT_NE(text.find("\"launch\": \"fixed\""), std::string::npos);
+  ASSERT_NE(text.find("\"launch\": \"fixed\""), std::string::npos);
   EXPECT_EQ(parse_genome(text, "fixed").launch, Launch::kFixed);
   std::string bad = text;
   bad.replace(bad.find("\"fixed\""), 7, "\"level\"");
