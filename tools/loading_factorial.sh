@@ -29,7 +29,7 @@ runs() {
   done
   # T_eval 45 s, the article's, in the default cell under both launches: whether the longer
   # evaluation is what raises the loading at the article's setting with the launch fixed.
-  for launch in eq14 fixed; do
+  for launch in fixed eq14; do
     for seed in 1 2; do echo "$launch evaluation 5 $seed 45"; done
   done
 }
