@@ -9,7 +9,7 @@
 #   tools/loading_factorial.sh resume    start or resume every run in runs/loading/, two at a time
 #   tools/loading_factorial.sh save      keep each run's config, stats and latest checkpoint (xz)
 #                                        in docs/results/loading/RUN/
-#   tools/loading_factorial.sh report    per cell and seed, the best three's wing loading, mass and
+#   tools/loading_factorial.sh report    per finished run, the best three's wing loading, mass and
 #                                        frequency (flyer best, flyer info), as Markdown
 #   tools/loading_factorial.sh lateral   per finished run, its best flown 120 s level, banked 2 and
 #                                        10 degrees, and after the article's 100 N m roll
@@ -83,7 +83,7 @@ case "${1:-}" in
     table_head "| launch | fitness mean | bank | T_eval (s) | seed | generation | best fitness | the best three: loading (g/cm²) | mass (kg) | frequency (Hz) |"
     runs | while read -r launch mean bank seed teval; do
       run="runs/loading/$(name "$launch" "$mean" "$bank" "$seed" "$teval")"
-      [ -f "$run/checkpoint.json" ] || continue
+      finished "$run" || continue
       "$FLYER" best "$run" --top 3 --out "$work/$(basename "$run")" --prefix B >/dev/null
       cols=$(for g in "$work/$(basename "$run")"/B*.json; do "$FLYER" info "$g" --json; done |
         python3 -c "
