@@ -45,7 +45,7 @@ echo "(gliders glide down from the eq. (14) launch height and reach the ground: 
 echo
 # Seed 3's 50 generations breed a best that flies 11.6 s of its 20 s evaluation from the 10 m
 # launch, converged (flyer converge --seconds 20 passes it); at this size every seed's best
-# crashes within 20 s (seeds 1-8: 6.6-13.6 s), long enough for the 10 s movie but for seed 6.
+# crashes within 20 s (seeds 1-8: 6.6-13.6 s; seeds 4, 6 and 8 before the 10 s movie ends).
 echo "== evolving 36 medium creatures for ${FLYER_DEMO_GENERATIONS:-50} generations (20 s evaluations; under a minute on two cores)"
 rm -rf "$out/run"
 "$flyer" evolve --species medium --grid 6x6 --generations "${FLYER_DEMO_GENERATIONS:-50}" \
