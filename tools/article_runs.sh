@@ -15,7 +15,7 @@
 # docs/results/article/RUN/BUILD names a commit, runs/bin/RUN is that commit's flyer (built
 # from a worktree of that commit when this machine lacks it) and resumes the run. A run
 # that starts here keeps the build it starts with: its commit goes to BUILD, the program to
-# runs/bin/RUN (commit both before the session ends; `save` does the BUILD file's folder).
+# runs/bin/RUN (commit the BUILD file before the session ends; `save` does its folder).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 FLYER="${FLYER:-build/apps/flyer/flyer}"
@@ -82,19 +82,13 @@ resume)
       echo "article_runs: resuming $run at generation $g with $program ($(date -u +%FT%TZ))"
       nice -n 15 "$program" evolve --resume "runs/$run" --threads 2 >>"runs/$run.log" 2>&1
     else
-      # A new run keeps this build: its commit in BUILD, its program in runs/bin/RUN.
-      commit="$(git describe --always --dirty --abbrev=7)"
-      case "$commit" in *-dirty)
-        echo "article_runs: $run would start from uncommitted sources ($commit): commit first" >&2
-        exit 1 ;;
-      esac
-      "$FLYER" --version | grep -q "git $commit)" || {
-        echo "article_runs: $FLYER is not the build of $commit ($("$FLYER" --version)): rebuild" >&2
-        exit 1
-      }
-      mkdir -p "docs/results/article/$run" runs/bin
+      # A new run keeps the build of the commit checked out, made in a worktree of its own so
+      # that edits not yet committed cannot reach it: its commit in BUILD, its program in
+      # runs/bin/RUN.
+      commit="$(git describe --always --abbrev=7 HEAD)"
+      build_at "$commit" "runs/bin/$run"
+      mkdir -p "docs/results/article/$run"
       echo "$commit" >"docs/results/article/$run/BUILD"
-      cp "$FLYER" "runs/bin/$run"
       program="runs/bin/$run"
       echo "article_runs: starting $run (seed $seed, build $commit, $(date -u +%FT%TZ))"
       nice -n 15 "$program" evolve --species "$species" --population 400 \
