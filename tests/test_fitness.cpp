@@ -118,9 +118,12 @@ TEST(Evaluation, AFixedLaunchStartsEveryCreatureAtTheSpeciesHeight) {
   // (The summary gives the centre of mass, millimetres off the central body placed there.)
   EXPECT_NEAR(eq14.altitude_start_m, glider.morphometrics.start_altitude_m, 0.01);
   EXPECT_GT(eq14.altitude_start_m, glider.species.start_height_m + 1.0);
-  o.launch = Launch::kFixed;
-  evaluate_genome(glider.genome, glider.species, o, -1e9, &fixed);
+  // The launch is the genome's (a run writes its own into each, Evolution's test below).
+  Genome stamped = glider.genome;
+  stamped.launch = Launch::kFixed;
+  evaluate_genome(stamped, glider.species, o, -1e9, &fixed);
   EXPECT_NEAR(fixed.altitude_start_m, glider.species.start_height_m, 0.01);
+  o.launch = Launch::kFixed;
   // Run files keep the choice; a file without it (every run before it) is eq. (14).
   EXPECT_EQ(eval_options_from_json(eval_options_to_json(o), "rt").launch, Launch::kFixed);
   Json old = eval_options_to_json(EvalOptions{});

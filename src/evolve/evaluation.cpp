@@ -125,20 +125,19 @@ struct FitnessTally {
 
 }  // namespace
 
-SimOptions evaluation_sim_options(const EvalOptions& options, const Species& species) {
+SimOptions evaluation_sim_options(const EvalOptions& options) {
   SimOptions sim;
   sim.seconds = options.fitness.eval_seconds;
   sim.stepper = options.stepper;
   sim.substeps = options.substeps;
   sim.servo = options.servo;
   sim.integrator = options.integrator;
-  if (options.launch == Launch::kFixed) sim.start_altitude = species.start_height_m;
   sim.start_bank_deg = options.launch_bank_deg;
   return sim;
 }
 
 int automatic_substeps(const Genome& genome, const Species& species, const EvalOptions& options) {
-  SimOptions sim = evaluation_sim_options(options, species);
+  SimOptions sim = evaluation_sim_options(options);
   sim.substeps = 0;
   return resolve_substeps(develop(genome, species), sim);
 }
@@ -160,7 +159,7 @@ EvalResult evaluate_genome(const Genome& genome, const Species& species, const E
   r.morph_error = morphological_error(mm, species);
   r.target_speed_m_s = target_speed(mm, p.target);
 
-  const SimOptions sim = evaluation_sim_options(options, species);
+  const SimOptions sim = evaluation_sim_options(options);
   const double dt = species.time_step_s;
   const int decision_step = static_cast<int>(std::llround(p.eval_seconds * p.early_fraction / dt));
   FitnessTally tally(p, r, mm.mass_kg, dt);

@@ -23,8 +23,9 @@ struct EvalOptions {
   int substeps = 0;  ///< Physics sub-steps per species step; 0: the automatic rule (substeps.h).
   Servo servo = Servo::kExact;
   Integrator integrator = Integrator::kCorrected;
-  /// kFixed starts every creature at the species' start_height_m; kEq14 starts each where its
-  /// genome's launch says (a run's creatures carry the run's, evolution.h).
+  /// The run's launch, which evolution writes into every genome it makes or reads back
+  /// (evolution.h): a flight starts where its genome's launch says (development.h), so a
+  /// creature's file flies as the run flew it.
   Launch launch = Launch::kEq14;
   /// Ours: every flight starts banked by this angle (degrees, SimOptions::start_bank_deg), so
   /// that the fitness sees a lateral mode that a symmetric launch never excites; 0: level.
@@ -34,8 +35,8 @@ struct EvalOptions {
 Json eval_options_to_json(const EvalOptions& o);
 EvalOptions eval_options_from_json(const Json& j, const std::string& source);
 
-/// The flight options of an evaluation under `options` of a creature of `species`.
-SimOptions evaluation_sim_options(const EvalOptions& options, const Species& species);
+/// The flight options of an evaluation under `options` (where it starts is the genome's).
+SimOptions evaluation_sim_options(const EvalOptions& options);
 
 /// The sub-steps the automatic rule gives `genome`'s flights under `options` (1 for a
 /// creature that cannot fly), before any blow-up doubles them.
