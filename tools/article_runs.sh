@@ -19,11 +19,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 FLYER="${FLYER:-build/apps/flyer/flyer}"
-# RUN:SPECIES:SEED[:OPTION]: article2-medium-s1-eq14 is article2-medium-s1 launched by eq. (14),
-# the launch compared at the article's setting (docs/RESULTS.md, "The wing loading and eq.
-# (14)'s launch"). It runs first: the launch default for the runs after the medium pair
-# waits on it.
-RUNS=(article2-medium-s1-eq14:medium:1:--launch=eq14 article2-medium-s1:medium:1
+# RUN:SPECIES:SEED[:OPTION]: article2-medium-s1-eq14 is the medium species' seed 1 (eq. (14),
+# the default); article2-medium-s1 is the same seed launched at the species' height, the launch
+# compared at the article's setting (docs/RESULTS.md, "The wing loading and eq. (14)'s launch").
+RUNS=(article2-medium-s1-eq14:medium:1:--launch=eq14 article2-medium-s1:medium:1:--launch=fixed
   article2-medium-s2:medium:2 article2-heavy-s1:heavy:1 article2-heavy-s2:heavy:2
   article2-small-s1:small:1 article2-small-s2:small:2)
 GENERATIONS=150

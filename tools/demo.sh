@@ -43,13 +43,15 @@ done
 echo "(gliders glide down from the eq. (14) launch height and reach the ground: end \"crashed\")"
 
 echo
-# Seed 3's 50 generations breed a best that flies 11.6 s of its 20 s evaluation from the 10 m
-# launch, converged (flyer converge --seconds 20 passes it); at this size every seed's best
-# crashes within 20 s (seeds 1-8: 6.6-13.6 s; seeds 4, 6 and 8 before the 10 s movie ends).
+# Launched at the species' 10 m (--launch fixed; evolve's default is eq. (14)'s height), seed
+# 3's 50 generations breed a best that flies 11.6 s of its 20 s evaluation, converged (flyer
+# converge --seconds 20 passes it); at this size every seed's best crashes within 20 s (seeds
+# 1-8: 6.6-13.6 s; seeds 4, 6 and 8 before the 10 s movie ends). At eq. (14)'s heights the
+# demo takes twice as long and its best does not converge.
 echo "== evolving 36 medium creatures for ${FLYER_DEMO_GENERATIONS:-50} generations (20 s evaluations; under a minute on two cores)"
 rm -rf "$out/run"
 "$flyer" evolve --species medium --grid 6x6 --generations "${FLYER_DEMO_GENERATIONS:-50}" \
-  --eval-seconds 20 --seed 3 --out "$out/run" 2>"$out/evolve.log"
+  --eval-seconds 20 --seed 3 --launch fixed --out "$out/run" 2>"$out/evolve.log"
 "$flyer" best "$out/run" --top 1 --out "$out" --prefix best | tail -n 2
 
 echo

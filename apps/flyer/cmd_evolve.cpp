@@ -150,11 +150,11 @@ OptionTable evolve_options() {
                 "penalised)"),
        real_opt("early-percentile", "0.5", 0, 1,
                 "The percentile for --early-reference percentile (0-1)"),
-       text_opt("launch", "fixed",
-                "Launch altitude: fixed (the species' start_height_m for every creature; ours: "
-                "it breeds the article's wing loading, docs/RESULTS.md) or eq14 (eq. (14), "
-                "higher for heavier wing loading, the article's). The run's creatures keep it "
-                "in their genome files"),
+       text_opt("launch", "eq14",
+                "Launch altitude: eq14 (eq. (14), higher for heavier wing loading, the "
+                "article's) or fixed (the species' start_height_m for every creature; ours: "
+                "at the article's setting it breeds creatures twice as heavy, docs/RESULTS.md). "
+                "A fixed run's creatures keep it in their genome files"),
        evolve_launch_bank_option(),
        text_opt("evaluator", "threads",
                 "Where evaluations run: threads, or mpi (under mpirun or srun)"),

@@ -51,24 +51,25 @@ expect_status 0 "$FLYER" evolve --species medium "${base[@]}" --threads 1 --laun
 expect_status 0 "$FLYER" evolve --species medium "${base[@]}" --threads 1 --launch-bank 0 --out level
 grep -q launch_bank level/config.json && fail "a level run's config names a bank"
 expect_one_line_error "$FLYER" evolve --resume banked --launch-bank 0
-# --launch: fixed by default (the species' 10 m), kept in the config and in every genome file
-# the run writes, so that a standalone flight starts where the run started it; eq14 names none.
-[ "$(json_get run/config.json "j['run']['eval']['launch']")" = fixed ] ||
-  fail "a run without --launch does not launch fixed: $(cat run/config.json)"
-[ "$(json_get run/best/gen_0001.json "j['launch']")" = fixed ] ||
-  fail "a fixed run's best genome does not say so: $(head -c 300 run/best/gen_0001.json)"
-expect_status 0 "$FLYER" evolve --species medium "${base[@]}" --threads 1 --launch eq14 --out eq14
-grep -q '"launch"' eq14/config.json eq14/best/gen_0001.json && fail "an eq14 run names a launch"
+# --launch: eq. (14) by default, which names no launch; fixed (the species' 10 m) is kept in
+# the config and in every genome file the run writes, so that a standalone flight starts where
+# the run started it.
+grep -q '"launch"' run/config.json run/best/gen_0001.json && fail "a default run names a launch"
+expect_status 0 "$FLYER" evolve --species medium "${base[@]}" --threads 1 --launch fixed --out fixed
+[ "$(json_get fixed/config.json "j['run']['eval']['launch']")" = fixed ] ||
+  fail "a --launch fixed run's config does not say so: $(cat fixed/config.json)"
+[ "$(json_get fixed/best/gen_0001.json "j['launch']")" = fixed ] ||
+  fail "a fixed run's best genome does not say so: $(head -c 300 fixed/best/gen_0001.json)"
 expect_one_line_error "$FLYER" evolve --species medium "${base[@]}" --launch high --out c
 start='j[0]["cruise"]["flights"][0]["altitude_start_m"]'
-expect_status 0 "$FLYER" qualify run/best/gen_0001.json --seconds 0.1 --cruise-seconds 0.1 --json
+expect_status 0 "$FLYER" qualify fixed/best/gen_0001.json --seconds 0.1 --cruise-seconds 0.1 --json
 $PY -c "import sys; sys.exit(abs($(json_get out.txt "$start") - 10) > 0.05)" ||
   fail "qualify does not fly a fixed creature from 10 m: $(json_get out.txt "$start")"
-# --launch eq14 flies it from eq. (14)'s height instead: that of the eq14 run's own best.
-expect_status 0 "$FLYER" qualify run/best/gen_0001.json --seconds 0.1 --cruise-seconds 0.1 \
+# --launch eq14 flies it from eq. (14)'s height instead.
+expect_status 0 "$FLYER" qualify fixed/best/gen_0001.json --seconds 0.1 --cruise-seconds 0.1 \
   --launch eq14 --json
 eq14_start=$(json_get out.txt "$start")
-expect_status 0 "$FLYER" info run/best/gen_0001.json --json
+expect_status 0 "$FLYER" info fixed/best/gen_0001.json --json
 loading=$(json_get out.txt 'j["wing_loading_g_cm2"]')
 $PY -c "import sys; sys.exit(abs($eq14_start - 2 * 10 / 1.3 * $loading) > 0.05)" ||
   fail "qualify --launch eq14 flies from $eq14_start m, eq. (14) gives $loading g/cm2"
