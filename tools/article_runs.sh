@@ -20,11 +20,12 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 FLYER="${FLYER:-build/apps/flyer/flyer}"
 # RUN:SPECIES:SEED[:OPTION]: article2-medium-s1-eq14 is the medium species' seed 1 (eq. (14),
-# the default); article2-medium-s1 is the same seed launched at the species' height, the launch
-# compared at the article's setting (docs/RESULTS.md, "The wing loading and eq. (14)'s launch").
-RUNS=(article2-medium-s1-eq14:medium:1:--launch=eq14 article2-medium-s1:medium:1:--launch=fixed
-  article2-medium-s2:medium:2 article2-heavy-s1:heavy:1 article2-heavy-s2:heavy:2
-  article2-small-s1:small:1 article2-small-s2:small:2)
+# the default); article2-medium-s1, last, is the same seed launched at the species' height, the
+# launch compared at the article's setting (docs/RESULTS.md, "The wing loading and eq. (14)'s
+# launch"), finished after the runs the creatures come from.
+RUNS=(article2-medium-s1-eq14:medium:1:--launch=eq14 article2-medium-s2:medium:2
+  article2-heavy-s1:heavy:1 article2-heavy-s2:heavy:2 article2-small-s1:small:1
+  article2-small-s2:small:2 article2-medium-s1:medium:1:--launch=fixed)
 GENERATIONS=150
 
 # generation RUN: the generation of runs/RUN's checkpoint (-1 when there is none).
