@@ -11,6 +11,12 @@
 #                                  each generation's best (best.tar.xz) in
 #                                  docs/results/article/RUN/ for the next session
 #   tools/article_runs.sh status   the generation each run stands at
+#   tools/article_runs.sh pick SPECIES
+#                                  the species' new creatures (the article-runs issue, item 4):
+#                                  flyer best over its two seeds' finished runs, four distinct
+#                                  skeletons that meet the shipping rule and fly the 120 s
+#                                  launched banked 2 deg, written with what best printed to
+#                                  docs/results/article/picks/SPECIES/
 # FLYER names the program (default build/apps/flyer/flyer). A run keeps one build: when
 # docs/results/article/RUN/BUILD names a commit, runs/bin/RUN is that commit's flyer (built
 # from a worktree of that commit when this machine lacks it) and resumes the run. A run
@@ -131,6 +137,30 @@ save)
     echo "article_runs: kept $run at generation $(generation "$run") in $kept"
   done
   ;;
+pick)
+  species="${2:?usage: tools/article_runs.sh pick small|medium|heavy}"
+  runs=()
+  for entry in "${RUNS[@]}"; do
+    IFS=: read -r run sp _ option <<<"$entry"
+    # The fixed-launch comparison run is not one the creatures come from.
+    [ "$sp" = "$species" ] && [ "$option" != --launch=fixed ] || continue
+    restore "$run"
+    g=$(generation "$run")
+    [ "$g" -ge "$GENERATIONS" ] || {
+      echo "article_runs: $run stands at generation $g of $GENERATIONS" >&2
+      exit 1
+    }
+    runs+=("runs/$run")
+  done
+  [ "${#runs[@]}" -gt 0 ] || { echo "article_runs: no runs of species '$species'" >&2; exit 2; }
+  out="docs/results/article/picks/$species"
+  rm -rf "$out.tmp" && mkdir -p "$out.tmp"
+  prefix=$(echo "${species:0:1}" | tr a-z A-Z)
+  "$FLYER" best "${runs[@]}" --top 4 --qualified --designs skeleton --banked-cruise 2 \
+    --candidates 40 --threads 2 --out "$out.tmp" --prefix "$prefix" >"$out.tmp/picks.txt" 2>&1
+  rm -rf "$out" && mv "$out.tmp" "$out"
+  cat "$out/picks.txt"
+  ;;
 status)
   for entry in "${RUNS[@]}"; do
     run="${entry%%:*}"
@@ -138,7 +168,7 @@ status)
   done
   ;;
 *)
-  echo "usage: tools/article_runs.sh resume|save|status" >&2
+  echo "usage: tools/article_runs.sh resume|save|status|pick SPECIES" >&2
   exit 2
   ;;
 esac
