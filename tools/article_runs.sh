@@ -158,6 +158,7 @@ pick)
   prefix=$(echo "${species:0:1}" | tr a-z A-Z)
   "$FLYER" best "${runs[@]}" --top 4 --qualified --designs skeleton --banked-cruise 2 \
     --candidates 40 --threads 2 --out "$out.tmp" --prefix "$prefix" >"$out.tmp/picks.txt" 2>&1
+  sed -i "s|$out.tmp|$out|g" "$out.tmp/picks.txt"  # the folder it was written to is renamed
   rm -rf "$out" && mv "$out.tmp" "$out"
   cat "$out/picks.txt"
   ;;
