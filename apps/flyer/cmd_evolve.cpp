@@ -13,7 +13,7 @@
 #include "model/species.h"
 #include "progress.h"
 #ifdef FLYER_HAVE_MPI
-#include "evolve/mpi/mpi_evaluator.h"
+#include "evolve/mpi/mpi_run.h"
 #endif
 
 namespace flyer::cli {
@@ -178,50 +178,18 @@ int run_evolve(int argc, char** argv) {
   const int threads = r.given("threads") ? static_cast<int>(r.integer("threads"))
                       : backend == "mpi" ? 1
                                          : static_cast<int>(hw);
-#ifdef FLYER_HAVE_MPI
-  // Declared first, so destroyed last: the evaluator tells the workers to stop before
-  // MPI_Finalize.
-  std::unique_ptr<MpiSession> mpi;
-#endif
-  std::unique_ptr<Evaluator> evaluator_ptr;
-#ifdef FLYER_HAVE_MPI
+  const auto evolve = [&](Evaluator& evaluator) { return evolve_with(r, evaluator, threads); };
   if (backend == "mpi") {
-    mpi = std::make_unique<MpiSession>(&argc, &argv);
-    if (mpi->size() < 2) {
-      throw InputError(
-          "--evaluator mpi needs at least 2 ranks, a master and a worker: start it "
-          "with mpirun -np N (N >= 2) or srun");
-    }
-    if (!mpi->master()) {
-      try {
-        return run_mpi_worker(*mpi, threads);
-      } catch (const std::exception& e) {
-        std::fprintf(stderr, "flyer evolve: rank %d: %s\n", mpi->rank(), e.what());
-        mpi->abort(1);
-      }
-    }
-    evaluator_ptr = std::make_unique<MpiEvaluator>(*mpi);
-  }
+#ifdef FLYER_HAVE_MPI
+    return run_under_mpi(&argc, &argv, threads, "flyer evolve", evolve);
 #else
-  if (backend == "mpi") {
     throw InputError(
         "--evaluator mpi: this flyer was built without MPI (configure with "
         "-DFLYER_WITH_MPI=ON and OpenMPI installed)");
-  }
 #endif
-  if (!evaluator_ptr) evaluator_ptr = std::make_unique<ThreadPoolEvaluator>(threads);
-  try {
-    return evolve_with(r, *evaluator_ptr, threads);
-  } catch (const std::exception& e) {
-#ifdef FLYER_HAVE_MPI
-    if (mpi) {
-      // The workers wait for work that will not come: end them all.
-      std::fprintf(stderr, "flyer evolve: %s\n", e.what());
-      mpi->abort(dynamic_cast<const InputError*>(&e) != nullptr ? 2 : 1);
-    }
-#endif
-    throw;
   }
+  ThreadPoolEvaluator pool(threads);
+  return evolve(pool);
 }
 
 int evolve_with(const Args& r, Evaluator& evaluator, int threads) {

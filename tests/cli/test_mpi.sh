@@ -131,3 +131,9 @@ contains err.txt "mpirun"
 [ -e alone ] && fail "a refused run left a directory"
 expect_one_line_error "$FLYER" evolve "${args[@]}" --evaluator cloud --out x
 echo ok
+
+# Bad input found by the master under mpirun: every rank ends, exit 2, with the line.
+expect_status 2 timeout 60 mpirun -np 3 "$FLYER" evolve --resume no-such-run --evaluator mpi
+contains err.txt "flyer evolve: no-such-run/config.json: cannot open"
+sleep 1
+[ "$(pgrep -f -- "--resume no-such-run" | wc -l)" = 0 ] || fail "bad input under mpirun: processes of the run are left"
