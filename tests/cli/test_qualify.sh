@@ -48,10 +48,11 @@ expect_one_line_error "$FLYER" qualify "$M1" --cruise-seconds 0
 expect_one_line_error "$FLYER" qualify "$M1" --launch high
 expect_one_line_error "$FLYER" qualify missing.json
 echo "qualify: ok"
-# Launched banked 2 degrees, the shipped M1 spirals into the ground at 58.6 s, and the rule
-# with --banked-cruise says so (exit 3); H1 flies on and still qualifies. (A 70 s long flight
-# shows it at 58% of the 120 s rule's flying.)
-expect_status 3 "$FLYER" qualify "$CREATURES/medium/M1.json" "$CREATURES/heavy/H1.json" \
+# Launched banked 2 degrees, the M1 shipped from the level-launched runs (kept as
+# tests/data/genomes/level_bred_M1.json) spirals into the ground at 58.6 s,
+# and the rule with --banked-cruise says so (exit 3); H1 flies on and still qualifies. (A 70 s
+# long flight shows it at 58% of the 120 s rule's flying.)
+expect_status 3 "$FLYER" qualify "$GENOMES/level_bred_M1.json" "$CREATURES/heavy/H1.json" \
   --banked-cruise 2 --converge-evaluation-only --threads 2 --cruise-seconds 70 --json
 check "[q['qualifies'] for q in __import__('json').load(open('out.txt'))] == [False, True]" \
   "--banked-cruise 2: M1 should fail and H1 qualify: $(cat out.txt | head -c 300)"
