@@ -262,7 +262,8 @@ TEST(Disturbance, MetricsOfAHandMadeRollAreTheWorkedOutOnes) {
   EXPECT_NEAR(r.metrics["return_within_10pct_s"].get<double>(), 0.55, 1e-12);
   EXPECT_NEAR(r.metrics["altitude_lost_m"].get<double>(), 3.0, 1e-6);
   EXPECT_NEAR(r.metrics["heading_change_deg"].get<double>(), 0.0, 1e-3);
-  EXPECT_EQ(r.metrics["path"].get<std::string>(), "falling_spiral");  // 3 m of 10 > a quarter
+  // Back to level from step 55 of 200, 3 m lower: it levels out, whatever height it lost.
+  EXPECT_EQ(r.metrics["path"].get<std::string>(), "levels_out");
   EXPECT_FALSE(r.metrics["crashed"].get<bool>());
   EXPECT_NEAR(r.profile[30].deviation_deg, 12.0, 1e-4);
 }
@@ -296,6 +297,18 @@ TEST(Disturbance, HeadingChangeIsTheTurnSummedOverTheWindow) {
   EXPECT_EQ(r.metrics["path"].get<std::string>(), "flat_spiral");  // 1 m of 10 is kept height
 }
 
+// Level again only in the window's last tenth: a swing through level, not levelling out.
+TEST(Disturbance, ARollBackOnlyAtTheWindowsEndIsNoLevellingOut) {
+  const int frames = kStart + kAfter + 1;
+  const FlightRecording level = one_body_flight(
+      frames, [](int) { return 0.0; }, 0.0, 0.0);
+  const auto late = [](int k) { return k < kAfter * 9 / 10 ? 20.0 : 0.0; };
+  const DisturbanceResult r =
+      measure_disturbance(roll_spec(), kStart, kDt, one_body_flight(frames, late, 0.0, 0.0), level);
+  EXPECT_NEAR(r.metrics["return_within_10pct_s"].get<double>(), kAfter * 9 / 10 * kDt, 1e-12);
+  EXPECT_EQ(r.metrics["path"].get<std::string>(), "flat_spiral");
+}
+
 TEST(Disturbance, AFlightThatEndsEarlyIsACrashWithNoReturn) {
   const int frames = kStart + kAfter + 1;
   const FlightRecording level = one_body_flight(
@@ -313,11 +326,18 @@ TEST(Disturbance, AFlightThatEndsEarlyIsACrashWithNoReturn) {
 }
 
 TEST(Disturbance, RollPathRuleSplitsAtAQuarterOfTheStartingHeight) {
-  EXPECT_EQ(classify_roll_path(true, 0.0, 10.0), RollPath::kCrash);
-  EXPECT_EQ(classify_roll_path(false, 2.5, 10.0), RollPath::kFlatSpiral);
-  EXPECT_EQ(classify_roll_path(false, 2.51, 10.0), RollPath::kFallingSpiral);
-  EXPECT_EQ(classify_roll_path(false, -4.0, 10.0), RollPath::kFlatSpiral);  // it climbed
+  EXPECT_EQ(classify_roll_path(true, false, 0.0, 10.0), RollPath::kCrash);
+  EXPECT_EQ(classify_roll_path(false, false, 2.5, 10.0), RollPath::kFlatSpiral);
+  EXPECT_EQ(classify_roll_path(false, false, 2.51, 10.0), RollPath::kFallingSpiral);
+  EXPECT_EQ(classify_roll_path(false, false, -4.0, 10.0), RollPath::kFlatSpiral);  // it climbed
   EXPECT_STREQ(roll_path_name(RollPath::kFallingSpiral), "falling_spiral");
+}
+
+TEST(Disturbance, ARollThatComesBackLevelLevelsOutUnlessItCrashed) {
+  EXPECT_EQ(classify_roll_path(false, true, 0.0, 10.0), RollPath::kLevelsOut);
+  EXPECT_EQ(classify_roll_path(false, true, 6.0, 10.0), RollPath::kLevelsOut);
+  EXPECT_EQ(classify_roll_path(true, true, 0.0, 10.0), RollPath::kCrash);
+  EXPECT_STREQ(roll_path_name(RollPath::kLevelsOut), "levels_out");
 }
 
 // Pinned outcome of the first runs' M1 (tests/data; a converged 45 s flyer, shipped until the

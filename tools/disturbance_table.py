@@ -10,8 +10,10 @@ after the impulse): pitch up and down, 10 N m for 10 steps with gravity off, and
          changes sign after the peak (0: no oscillation), the mean deviation over the last 5 s
          of the window (the offset it settles at), and when it comes back within 10% of its
          peak for good (return_within_10pct_s; "never" within the window);
-  roll:  metrics.json's path (flat_spiral, falling_spiral, crash), the height lost against the
-         undisturbed twin, and for a crash when it came after the impulse.
+  roll:  metrics.json's path (levels_out, flat_spiral, falling_spiral, crash), the height lost
+         against the undisturbed twin, for a levelling out when the bank came back within 10%
+         of its peak for good, for a spiral the heading's turn over the window, and for a crash
+         when it came after the impulse.
 The flights run one a core. With --check MARKDOWN it prints nothing but each creature row
 that MARKDOWN does not hold verbatim (or followed by more cells), and exits 1 if there is one.
 """
@@ -53,7 +55,10 @@ def pitch_cells(m, folder):
 def roll_cell(m):
     if m["crashed"]:
         return f"crash {m['flown_after_impulse_s']:g} s after"
-    return f"{m['path'].replace('_', ' ')}, {m['altitude_lost_m']:.1f} m lost"
+    lost = f"{round(m['altitude_lost_m'], 1) + 0.0:.1f} m lost"  # + 0.0: no "-0.0"
+    if m["path"] == "levels_out":
+        return f"levels out at {m['return_within_10pct_s']:.2f} s, {lost}"
+    return f"{m['path'].replace('_', ' ')}, {abs(m['heading_change_deg']):.0f}° turned, {lost}"
 
 
 def main():

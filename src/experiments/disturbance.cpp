@@ -63,8 +63,10 @@ const char* roll_path_name(RollPath p) {
   return enum_name(kRollPathNames, p);
 }
 
-RollPath classify_roll_path(bool crashed, double altitude_lost_m, double start_altitude_m) {
+RollPath classify_roll_path(bool crashed, bool levelled, double altitude_lost_m,
+                            double start_altitude_m) {
   if (crashed) return RollPath::kCrash;
+  if (levelled) return RollPath::kLevelsOut;
   return altitude_lost_m > 0.25 * start_altitude_m ? RollPath::kFallingSpiral
                                                    : RollPath::kFlatSpiral;
 }
@@ -167,7 +169,11 @@ DisturbanceResult measure_disturbance(const DisturbanceSpec& spec, int start, do
     }
     const double start_altitude = out.profile.front().disturbed.altitude_m;
     m["heading_change_deg"] = turned;
-    m["path"] = roll_path_name(classify_roll_path(crashed, altitude_lost, start_altitude));
+    // Levelled: banked, then back within 10% for the window's last quarter at least (5 s of the
+    // default 20), not a swing through level at its end.
+    const bool levelled = peak != 0.0 && back >= 0 && flown - back >= flown / 4;
+    m["path"] =
+        roll_path_name(classify_roll_path(crashed, levelled, altitude_lost, start_altitude));
   }
   out.metrics = m;
   return out;

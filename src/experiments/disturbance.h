@@ -45,7 +45,8 @@ struct DisturbanceResult {
   /// deviation_at_release_deg (when the torque stops), peak_deviation_deg and peak_step over
   /// the window, return_within_10pct_s (from the impulse until the deviation stays within 10%
   /// of its peak; null if never), altitude_lost_m (undisturbed minus disturbed at the end),
-  /// crashed, and for a roll heading_change_deg and path (flat_spiral, falling_spiral, crash).
+  /// crashed, and for a roll heading_change_deg and path (levels_out, flat_spiral, falling_spiral,
+  /// crash).
   Json metrics;
 };
 
@@ -69,15 +70,20 @@ DisturbanceResult measure_disturbance(const DisturbanceSpec& spec, int impulse_s
                                       double time_step_s, FlightRecording disturbed,
                                       FlightRecording undisturbed);
 
-/// The path after a roll: a crash, a falling spiral (more than a quarter of the starting
-/// height lost against the undisturbed flight), or a flat spiral.
-enum class RollPath { kFlatSpiral, kFallingSpiral, kCrash };
+/// The path after a roll: a crash; levelling out (the bank comes back within 10% of its peak
+/// and stays there for the last quarter of the window at least: the article's "stabilises",
+/// whatever height it lost); else a falling
+/// spiral (more than a quarter of the starting height lost against the undisturbed flight)
+/// or a flat spiral.
+enum class RollPath { kFlatSpiral, kFallingSpiral, kCrash, kLevelsOut };
 inline constexpr EnumName<RollPath> kRollPathNames[] = {
     {RollPath::kFlatSpiral, "flat_spiral"},
     {RollPath::kFallingSpiral, "falling_spiral"},
-    {RollPath::kCrash, "crash"}};
+    {RollPath::kCrash, "crash"},
+    {RollPath::kLevelsOut, "levels_out"}};
 const char* roll_path_name(RollPath path);
-RollPath classify_roll_path(bool crashed, double altitude_lost_m, double start_altitude_m);
+RollPath classify_roll_path(bool crashed, bool levelled, double altitude_lost_m,
+                            double start_altitude_m);
 
 /// profile.csv: step, time and the two flights' altitude, pitch, roll, yaw, speed, centre of
 /// mass and wingtips.
