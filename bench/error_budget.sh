@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# The step's error budget (docs/RESULTS.md, "The step's error budget"): S1, M1 and H1 flown
-# 45 s at 1, 2, 4 and 8 sub-steps with each term of the step set on its own (bench/probe_substeps
-# --terms), against the explicit step at four times its automatic count; then random viable
-# genomes per species at each integrator, the share whose flight at n agrees with 2n (SPEC
-# section 7). Prints Markdown.
+# The step's error budget (docs/RESULTS.md, "The step's error budget"): S1, the level-bred M1
+# and H1 flown 45 s at 1, 2, 4 and 8 sub-steps with each term of the step set on its own
+# (bench/probe_substeps --terms), against the explicit step at four times its automatic count;
+# then random viable genomes per species at each integrator, the share whose flight at n agrees
+# with 2n (SPEC section 7). Prints Markdown.
 #   bench/error_budget.sh [BUILD_DIR] [GENOMES_PER_SPECIES]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -15,20 +15,21 @@ probe="$build/bench/probe_substeps"
 study="$build/bench/convergence_study"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-creatures=(small/S1 medium/M1 heavy/H1)
+# NAME=GENOME: M1 is the level-bred M1 (tests/data/genomes), which the tables are of.
+creatures=(S1=assets/creatures/small/S1.json M1=tests/data/genomes/level_bred_M1.json
+           H1=assets/creatures/heavy/H1.json)
 # name|terms (MIDSTEP,ERP,FINITE,GYROSCOPIC,PROJECT)
 terms=("explicit|0,0.2,0,1,0" "forces at mid-step|1,0.2,0,1,0" "ERP 1 (corrected)|0,1.0,0,1,0"
        "finite rotation|0,0.2,1,1,0" "gyroscopic term off|0,0.2,0,0,0"
        "joints projected|0,0.2,0,1,1" "mid-step and ERP 1 (midpoint)|1,1.0,0,1,0")
-for c in "${creatures[@]}"; do
+for entry in "${creatures[@]}"; do
+  name="${entry%%=*}" genome="${entry#*=}"
   # The reference: the explicit step at four times its automatic count.
-  auto=$("$probe" --integrator explicit --substeps 1 --seconds 0.01 "assets/creatures/$c.json" |
+  auto=$("$probe" --integrator explicit --substeps 1 --seconds 0.01 "$genome" |
     sed -n 's/.*auto \([0-9]*\).*/\1/p')
-  "$probe" --integrator explicit --substeps $((4 * auto)) "assets/creatures/$c.json" \
-    >"$work/$(basename "$c").ref" &
+  "$probe" --integrator explicit --substeps $((4 * auto)) "$genome" >"$work/$name.ref" &
   for t in "${terms[@]}"; do
-    "$probe" --terms "${t#*|}" --substeps 1,2,4,8 "assets/creatures/$c.json" \
-      >"$work/$(basename "$c").${t#*|}" &
+    "$probe" --terms "${t#*|}" --substeps 1,2,4,8 "$genome" >"$work/$name.${t#*|}" &
     while [ "$(jobs -rp | wc -l)" -ge "$(nproc)" ]; do sleep 0.2; done
   done
 done

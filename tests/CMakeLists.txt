@@ -41,10 +41,10 @@ set(FLYER_SLOW_TESTS
 Checkpoint.RoundTripRestoresTheWholeState:BestCreatures.FittestFirstAndDistinctDesigns:\
 Integrator.CorrectedAndMidpointAtTwoSubstepsAreCloserToTheFineFlightThanExplicit")
 # The first runs' creatures (tests/data) flown as docs/RESULTS.md says they fly, and the
-# shipped M1's and H1's 120 s flights banked and rolled: with the shipped creatures' flights,
-# after the fast suite.
+# level-bred and shipped M1's and H1's 120 s flights banked and rolled: with the shipped
+# creatures' flights, after the fast suite.
 set(FLYER_SHIPPING_TESTS
-  "Shipped/*:Disturbance.ATinyRollGrowsIntoACrashOnM1AndDiesAwayOnH1:\
+  "Shipped/*:Disturbance.ATinyRollCrashesTheLevelBredM1AndDiesAwayOnTheShippedM1AndH1:\
 Evaluation.ABankedLaunchShowsTheSpiralThatALevelOneHides")
 gtest_discover_tests(flyer_tests TEST_FILTER "-${FLYER_SLOW_TESTS}:${FLYER_SHIPPING_TESTS}"
                      PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
@@ -126,11 +126,13 @@ if(Python3_Interpreter_FOUND)
            COMMAND ${Python3_EXECUTABLE} tools/docs_refs.py README.md ${FLYER_DOCS} ${FLYER_REFERRING}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(DocsReferencesNameHeadings PROPERTIES LABELS style)
-  # docs/RESULTS.md's disturbance tables hold M1's rows as the program flies them today
+  # docs/RESULTS.md's disturbance tables hold M1-M4's rows as the program flies them today
   # (tools/disturbance_table.py: the article's pitch and roll experiments).
   add_test(NAME docs.disturbance_tables_are_current
            COMMAND ${Python3_EXECUTABLE} tools/disturbance_table.py --flyer $<TARGET_FILE:flyer>
                    --check docs/RESULTS.md assets/creatures/medium/M1.json
+                   assets/creatures/medium/M2.json assets/creatures/medium/M3.json
+                   assets/creatures/medium/M4.json
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(docs.disturbance_tables_are_current PROPERTIES LABELS "cli;shipping" COST 10
                        ENVIRONMENT FLYER_ASSETS=${PROJECT_SOURCE_DIR}/assets

@@ -374,21 +374,25 @@ TEST(Disturbance, SettlesTwoSecondsBeforeTheImpulseUnlessTheCreatureCrashesFirst
 }
 
 // docs/RESULTS.md, "Lateral stability": a roll 10,000 times smaller than the article's smallest
-// grows on M1 into a spiral that crashes it (its 120 s cruise needs the mirror symmetry of an
-// undisturbed flight), where H1 damps even the article's 100 N m away.
+// grows on the level-bred M1 (tests/data/genomes/level_bred_M1.json) into a spiral that
+// crashes it (its 120 s cruise needs the mirror symmetry of an undisturbed flight), and dies
+// away on the shipped M1, bred with a banked launch; H1 damps even the article's 100 N m away.
 double roll_deg_at(const FlightRecording& r, int frame) {
   return rad_to_deg(attitude_of(r.orientation(frame, 0)).roll);
 }
 
-TEST(Disturbance, ATinyRollGrowsIntoACrashOnM1AndDiesAwayOnH1) {
+TEST(Disturbance, ATinyRollCrashesTheLevelBredM1AndDiesAwayOnTheShippedM1AndH1) {
   DisturbanceSpec spec = roll_spec();
   spec.torque = 0.01;
   spec.after_steps = 11800;  // to 120 s at M1's 10 ms step
-  const DisturbanceResult m1 = run_disturbance(test::shipped_creature("medium", "M1"), spec);
+  const DisturbanceResult m1 = run_disturbance(test::data_creature("level_bred_M1.json"), spec);
   EXPECT_LT(m1.metrics["deviation_at_release_deg"].get<double>(), 0.001);
   EXPECT_EQ(m1.metrics["crashed"].get<bool>(), true);
   EXPECT_GT(m1.metrics["peak_deviation_deg"].get<double>(), 30.0);
   EXPECT_EQ(m1.undisturbed.summary.end_reason, EndReason::kCompleted);
+  const DisturbanceResult bred = run_disturbance(test::shipped_creature("medium", "M1"), spec);
+  EXPECT_EQ(bred.metrics["crashed"].get<bool>(), false);
+  EXPECT_LT(std::abs(bred.metrics["peak_deviation_deg"].get<double>()), 1.0);
 
   spec.torque = 100.0;
   spec.after_steps = 5900;  // to 120 s at H1's 20 ms step

@@ -131,10 +131,11 @@ TEST(Evaluation, AFixedLaunchStartsEveryCreatureAtTheSpeciesHeight) {
   EXPECT_EQ(eval_options_from_json(old, "old").launch, Launch::kEq14);
 }
 
-// docs/RESULTS.md, "Lateral stability": M1 flies the 120 s level only because nothing banks it.
-// Launched banked 1 degree it spirals into the ground; H1 levels out and flies on.
+// docs/RESULTS.md, "Lateral stability": the M1 of the level-launched runs flies the 120 s level
+// only because nothing banks it. Launched banked 1 degree it spirals into the ground; H1 levels
+// out and flies on.
 TEST(Evaluation, ABankedLaunchShowsTheSpiralThatALevelOneHides) {
-  const auto m1 = test::shipped_creature("medium", "M1");
+  const auto m1 = test::data_creature("level_bred_M1.json");
   const auto h1 = test::shipped_creature("heavy", "H1");
   EvalOptions o;
   o.fitness.eval_seconds = 120.0;

@@ -101,11 +101,12 @@ FlightSummary fly(const CreatureModel& m, double seconds, int substeps, Integrat
   return simulate_flight(m, o);
 }
 
-// The error budget of docs/RESULTS.md in one case: M1 over 20 s at two sub-steps against the
+// The error budget of docs/RESULTS.md in one case: the M1 of the level-launched runs
+// (tests/data/genomes/level_bred_M1.json) over 20 s at two sub-steps against the
 // explicit step at 48 (four times its automatic 12), the reference. The joint correction
 // halves the altitude's error; forces at mid-step halve the speed's too.
 TEST(Integrator, CorrectedAndMidpointAtTwoSubstepsAreCloserToTheFineFlightThanExplicit) {
-  const CreatureModel m = shipped_creature("medium", "M1");
+  const CreatureModel m = test::data_creature("level_bred_M1.json");
   const FlightSummary fine = fly(m, 20.0, 48, Integrator::kExplicit);
   ASSERT_EQ(fine.end_reason, EndReason::kCompleted);
   auto errors = [&](Integrator i) {

@@ -124,8 +124,9 @@ TEST(Substeps, ExplicitRuleIsIssueTensSoOldRunsResumeAsTheyWere) {
   EXPECT_EQ(r.min_steps_per_wingbeat, 20.0);
   EXPECT_EQ(r.max_step_per_time_constant, 0.5);
   EXPECT_EQ(r.max_joint_turn_rad, 0.05);
-  // The shipped M1 took 12 sub-steps under it (docs/RESULTS.md).
-  EXPECT_EQ(substep_needs(shipped_creature("medium", "M1"), Integrator::kExplicit).substeps, 12);
+  // The M1 of the level-launched runs took 12 sub-steps under it (docs/RESULTS.md).
+  EXPECT_EQ(
+      substep_needs(test::data_creature("level_bred_M1.json"), Integrator::kExplicit).substeps, 12);
 }
 
 TEST(Substeps, JointRateIsThePeakOfEquationOne) {

@@ -69,8 +69,9 @@ cat "$out/table.md"
 
 echo
 echo "== the shipping rule (flyer qualify): a 120 s flight at its sub-steps and twice them, its first 45 s the evaluation"
-echo "-- M1, from the article-setting medium run (docs/RESULTS.md):"
-"$flyer" qualify assets/creatures/medium/M1.json
+echo "-- M1, from the article-setting medium runs, bred launched banked 5 deg (docs/RESULTS.md); the"
+echo "   120 s flight flown again launched banked 2 deg (--banked-cruise 2), as M1-M4 are shipped:"
+"$flyer" qualify assets/creatures/medium/M1.json --banked-cruise 2
 echo "-- the demo's best, bred in minutes: it crashes within its 20 s evaluation, let alone the rule's 45 and 120 s:"
 "$flyer" qualify "$out/best1.json" || [ $? -eq 3 ]  # 3: it does not qualify, as expected
 

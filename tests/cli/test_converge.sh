@@ -105,10 +105,11 @@ done
 check "abs(__import__('json').load(open('launch_eq14.json'))[0]['flights'][0]['altitude_start_m'] - 14.6) < 0.1" "eq14 launch height"
 check "abs(__import__('json').load(open('launch_fixed.json'))[0]['flights'][0]['altitude_start_m'] - 10.0) < 0.1" "fixed launch height"
 expect_one_line_error "$FLYER" converge "$CREATURES/medium/glider.json" --launch high
-# --launch-bank as evolve takes it: M1, which cruises 45 s from a level launch, crashes at
-# 16.6 s launched banked 60 degrees. (1 degree is enough, at 61 s: Evaluation.ABankedLaunch
-# ShowsTheSpiralThatALevelOneHides; this is the option's way through converge, 8 -> 2 s here.)
-run "$FLYER" converge "$CREATURES/medium/M1.json" --seconds 20 --launch-bank 60 --flights 2 --json
+# --launch-bank as evolve takes it: the level-bred M1, which cruises 45 s from a level launch,
+# crashes at 16.6 s launched banked 60 degrees. (1 degree is enough, at 61 s: Evaluation.
+# ABankedLaunchShowsTheSpiralThatALevelOneHides; this is the option's way through converge,
+# 8 -> 2 s here.)
+run "$FLYER" converge "$GENOMES/level_bred_M1.json" --seconds 20 --launch-bank 60 --flights 2 --json
 [ "$(json_get out.txt "j[0]['flights'][0]['end_reason']")" = crashed ] ||
   fail "M1 launched banked 60 degrees did not crash in 20 s: $(cat out.txt)"
 expect_one_line_error "$FLYER" converge "$CREATURES/medium/M1.json" --launch-bank -91

@@ -3,7 +3,7 @@
 # copy of the species file.
 source "$(dirname "$0")/lib.sh"
 SWEEP="$ROOT/tools/frequency_sweep.py"
-M1="$CREATURES/medium/M1.json"
+M1="$GENOMES/level_bred_M1.json"  # the M1 of the level-launched runs
 expect_status 0 /usr/bin/python3 "$SWEEP" "$M1" --points 2 --seconds 2 --flyer "$FLYER" --csv a.csv
 expect_status 0 /usr/bin/python3 "$SWEEP" "$M1" --points 2 --seconds 2 --flyer "$FLYER" \
   --torque-mgb 0.5 --csv b.csv
