@@ -18,6 +18,26 @@ picked=(picked/*.json)
 [ "${#picked[@]}" -ge 1 ] || fail "nothing picked: $(cat out.txt)"
 expect_status 0 "$FLYER" qualify "${picked[@]}" "${RULE[@]}" --threads 2
 [ "$(grep -c ': qualifies$' out.txt)" -eq "${#picked[@]}" ] || fail "$(cat out.txt)"
+# --banked-cruise DEG adds the rule's banked long flight, as flyer qualify flies it: each level
+# pick that fails it launched banked 60 degrees (at least one does) is skipped for it, named,
+# and each that passes it is still picked.
+expect_status 0 "$FLYER" best run --top 3 --qualified --candidates 12 "${RULE[@]}" --threads 2 \
+  --banked-cruise 60 --out picked60
+cp err.txt skipped60.txt
+failing=0
+for g in picked/*.json; do
+  id=$(json_get "$g" "j['meta']['id']")
+  run "$FLYER" qualify "$g" "${RULE[@]}" --banked-cruise 60
+  if [ "$status" = 3 ]; then
+    failing=$((failing + 1))
+    grep -q "skipped id $id (fitness [-0-9.]*): launched banked 60 deg, the 2 s flight ends" \
+      skipped60.txt || fail "id $id fails the banked flight but was not skipped for it: $(cat skipped60.txt)"
+  else
+    [ "$status" = 0 ] || fail "qualify --banked-cruise 60 of $g: exit $status"
+    grep -lq "\"id\": $id," picked60/*.json || fail "id $id passes the banked flight but was not picked"
+  fi
+done
+[ "$failing" -ge 1 ] || fail "no level pick fails launched banked 60 degrees: nothing tested"
 # The rule flies a run's creatures launched level, as flyer qualify flies a genome, whatever
 # bank the run was bred at: the same run marked banked 60 degrees picks the same creatures.
 cp -r run banked
