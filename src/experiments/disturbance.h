@@ -72,9 +72,8 @@ DisturbanceResult measure_disturbance(const DisturbanceSpec& spec, int impulse_s
 
 /// The path after a roll: a crash; levelling out (the bank comes back within 10% of its peak
 /// and stays there for the last quarter of the window at least: the article's "stabilises",
-/// whatever height it lost); else a falling
-/// spiral (more than a quarter of the starting height lost against the undisturbed flight)
-/// or a flat spiral.
+/// whatever height it lost); else a falling spiral (more than a quarter of the starting height
+/// lost against the undisturbed flight) or a flat spiral.
 enum class RollPath { kFlatSpiral, kFallingSpiral, kCrash, kLevelsOut };
 inline constexpr EnumName<RollPath> kRollPathNames[] = {
     {RollPath::kFlatSpiral, "flat_spiral"},
