@@ -18,6 +18,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 COLORS = {"small": "tab:green", "medium": "tab:orange", "heavy": "tab:purple"}
+# A species' second and later runs (a second seed) in darker shades of its colour.
+SHADES = {"small": ("tab:green", "#0b5e0b", "#7fd67f"), "medium": ("tab:orange", "#8c4a00", "#ffc27f"),
+          "heavy": ("tab:purple", "#4b2566", "#c9a3e0")}
 
 
 def rows(path):
@@ -163,13 +166,26 @@ def label_of(path):
     return os.path.basename(path)[6:-4].split("_", 1)[1] + " run " + os.path.basename(path)[6:-4].split("_", 1)[0]
 
 
+def run_colors(paths):
+    """One colour per run: the species' colour, a shade of it for each further run."""
+    seen, colors = {}, {}
+    for path in paths:
+        species = label_of(path).split(" ")[0]
+        shades = SHADES.get(species, ("k",))
+        colors[path] = shades[seen.get(species, 0) % len(shades)]
+        seen[species] = seen.get(species, 0) + 1
+    return colors
+
+
 def fig14(out, data):
     fig, (l, r) = plt.subplots(1, 2, figsize=(11, 4))
-    for path in stats_files(data):
+    paths = stats_files(data)
+    colors = run_colors(paths)
+    for path in paths:
         d = rows(path)
         g = col(d, "generation")
         name = label_of(path)
-        color = COLORS.get(name.split(" ")[0])  # one colour per species, one line style per series
+        color = colors[path]  # one colour per run, one line style per series
         l.plot(g, col(d, "best_fitness"), color=color, label=f"{name}: best")
         l.plot(g, col(d, "mean_fitness"), "--", color=color, alpha=0.7, label=f"{name}: mean")
         for key, style in (("mean_speed_ratio", "-"), ("mean_equilibrium", "--"), ("mean_moment", ":"),
@@ -185,12 +201,14 @@ def fig14(out, data):
 
 def fig15(out, data):
     fig, ax = plt.subplots(figsize=(7, 4))
-    for path in stats_files(data):
+    paths = stats_files(data)
+    colors = run_colors(paths)
+    for path in paths:
         d = rows(path)
         g = col(d, "generation")
         name = label_of(path)
-        ax.plot(g, col(d, "morph_errors"), label=f"{name}: morphological errors")
-        ax.plot(g, col(d, "clapping"), "--", label=f"{name}: clapping")
+        ax.plot(g, col(d, "morph_errors"), color=colors[path], label=f"{name}: morphological errors")
+        ax.plot(g, col(d, "clapping"), "--", color=colors[path], label=f"{name}: clapping")
     ax.set(xlabel="generation", ylabel="creatures per generation (count)",
            title="Morphological errors and clapping")
     ax.grid(alpha=0.3)

@@ -85,6 +85,18 @@ empty = [(c, i) for c in charts for i, n in enumerate(drawn[c]) if n == 0]
 assert drawn and not empty, empty
 PY
 ls -a figs | grep -q '\.tmp\.' && fail "temporary files left in figs"
+# Figs. 14 and 15 draw each run in its own colour, a species' seeds in shades of its colour.
+real_python=python3
+[ -x /usr/bin/python3 ] && real_python=/usr/bin/python3  # the one flyer takes, with matplotlib
+$real_python - "$ROOT/tools" <<'PY' || fail "two runs of one species share a colour"
+import sys
+sys.path.insert(0, sys.argv[1])
+import figures
+paths = ["d/stats_1_medium.csv", "d/stats_2_medium.csv", "d/stats_3_heavy.csv", "d/stats_4_heavy.csv"]
+colors = figures.run_colors(paths)
+assert len(set(colors.values())) == 4, colors
+assert colors[paths[0]] == figures.COLORS["medium"] and colors[paths[2]] == figures.COLORS["heavy"], colors
+PY
 
 # A given genome stands in for its species in every figure (and is the disturbances' subject);
 # the run's medium creatures are picked by the shipping rule (here over 1 s and 2 s flights).
@@ -136,8 +148,6 @@ contains err.txt "matplotlib"
 [ -e figs3 ] && fail "figures without matplotlib left a folder"
 # tools/figures.py failing (a Python that runs everything but it) is an internal failure,
 # exit 1, naming where the data it was drawing from is kept; the renderer's images stay.
-real_python=python3
-[ -x /usr/bin/python3 ] && real_python=/usr/bin/python3  # the one flyer takes, with matplotlib
 cat >python_without_figures <<SH
 #!/bin/bash
 for a in "\$@"; do case "\$a" in *figures.py) echo "Traceback: figures.py broke" >&2; exit 1 ;; esac; done
