@@ -11,13 +11,20 @@ export FLYER_ASSETS="$root/assets"
 flyer="${FLYER_BUILD_DIR:-build}/apps/flyer/flyer"
 [ $# -gt 0 ] || set -- assets/creatures/small/S1.json assets/creatures/medium/M1.json \
   assets/creatures/heavy/H1.json
+# best_of_three GENOME OPTIONS...: the shortest wall time of three flights, or "ends: REASON"
+# when the flight does not fly its seconds (a flight that blows up early costs nothing to
+# compare: the bare step does that to creatures bred at the converged one).
 best_of_three() {
   local best=""
   for _ in 1 2 3; do
-    local t0 t1
+    local t0 t1 out
     t0=$(date +%s.%N)
-    "$flyer" simulate "$@" --no-gravity >/dev/null
+    out=$("$flyer" simulate "$@" --no-gravity)
     t1=$(date +%s.%N)
+    if ! head -1 <<<"$out" | grep -q "completed after"; then
+      echo "ends: $(head -1 <<<"$out" | sed -E 's/^[^:]*: ([a-z]+) after ([0-9.]+) s.*/\1 at \2 s/')"
+      return
+    fi
     best=$(python3 -c "print(min(float('${best:-inf}'), $t1 - $t0))")
   done
   echo "$best"
@@ -31,9 +38,15 @@ for g in "$@"; do
     short=$(best_of_three "$g" --seconds 10 $opts)
     # shellcheck disable=SC2086
     long=$(best_of_three "$g" --seconds 60 $opts)
-    costs+=("$(python3 -c "print(($long - $short) / 50 * 1000)")")
+    case "$short $long" in
+      *ends:*) costs+=("'$(sed 's/.*ends: //' <<<"$short $long" | head -1)'") ;;
+      *) costs+=("$(python3 -c "print(($long - $short) / 50 * 1000)")") ;;
+    esac
   done
   python3 -c "
 b, e, c = ${costs[0]}, ${costs[1]}, ${costs[2]}
-print(f'| $(basename "$g" .json) | {b:.2f} | {e:.1f} | {c:.1f} | {e / b:.1f}x | {c / b:.1f}x | {c / e:.2f} |')"
+cell = lambda x, f: x if isinstance(x, str) else format(x, f)
+ratio = lambda x, y: '–' if isinstance(x, str) or isinstance(y, str) else f'{x / y:.1f}x'
+print(f'| $(basename "$g" .json) | {cell(b, \".2f\")} | {cell(e, \".1f\")} | {cell(c, \".1f\")} | '
+      f'{ratio(e, b)} | {ratio(c, b)} | ' + ('–' if isinstance(c, str) or isinstance(e, str) else f'{c / e:.2f}') + ' |')"
 done
