@@ -9,6 +9,7 @@
 #include "evolve/best_creatures.h"
 #include "evolve/checkpoint.h"
 #include "evolve/evolution.h"
+#include "evolve/skeleton_census.h"
 #include "evolve/thread_pool_evaluator.h"
 #include "model/development.h"
 #include "model/species.h"
@@ -525,6 +526,57 @@ TEST(Evolution, TheBestNeverDecreasesWithDistinctNeighbourPicks) {
   // but the same run with them shows it, so the count above can fail.
   c.distinct_neighbours = false;
   EXPECT_EQ(generations_that_lost_the_best(c), 1);
+}
+
+// The count docs/RUNS.md gives for each run: the population's skeletons, commonest first,
+// each with the fittest creature that has it; the hall of fame is not the population.
+TEST(SkeletonCensus, CountsEachSkeletonOfThePopulationCommonestFirst) {
+  const Genome a = test::sample_genome();
+  Genome b = a;  // another joint at the tip
+  b.segments.back().joint =
+      a.segments.back().joint == JointType::kSweep ? JointType::kDihedral : JointType::kSweep;
+  Genome c = a;  // one segment fewer
+  c.segments.pop_back();
+  Genome resized = a;  // a's skeleton at another size
+  for (SegmentGene& s : resized.segments) s.length *= 1.2;
+  EvolutionState state;
+  auto cell = [&](const Genome& g, std::uint64_t id, double fitness) {
+    Individual i;
+    i.id = id;
+    i.genome = g;
+    i.result.fitness = fitness;
+    state.cells.push_back(i);
+  };
+  // b twice, a three times (once resized), c once; a's fittest is 5, and 2 ties 7 at 0.8.
+  cell(b, 1, 0.9);
+  cell(a, 2, 0.8);
+  cell(c, 3, 1.5);
+  cell(b, 4, 0.1);
+  cell(resized, 5, 1.2);
+  cell(a, 6, 0.3);
+  Individual famous;
+  famous.id = 99;
+  famous.genome = c;
+  famous.result.fitness = 3.0;
+  state.hall_of_fame = {famous, famous};
+  const std::vector<SkeletonCount> census = skeleton_census(state);
+  ASSERT_EQ(census.size(), 3u);
+  EXPECT_EQ(census[0].creatures, 3);
+  EXPECT_EQ(census[0].fittest.id, 5u);
+  EXPECT_EQ(census[0].joints.size(), a.segments.size());
+  EXPECT_EQ(census[0].joints.back(), a.segments.back().joint);
+  EXPECT_EQ(census[1].creatures, 2);
+  EXPECT_EQ(census[1].fittest.id, 1u);
+  EXPECT_EQ(census[1].joints.back(), b.segments.back().joint);
+  EXPECT_EQ(census[2].creatures, 1);  // not the hall of fame's two
+  EXPECT_EQ(census[2].fittest.id, 3u);
+  EXPECT_EQ(census[2].joints.size(), c.segments.size());
+  // Equal counts: the skeleton with the fitter fittest first.
+  cell(c, 7, 0.2);
+  const std::vector<SkeletonCount> tied = skeleton_census(state);
+  ASSERT_EQ(tied.size(), 3u);
+  EXPECT_EQ(tied[1].fittest.id, 3u);
+  EXPECT_EQ(tied[2].fittest.id, 1u);
 }
 
 }  // namespace

@@ -21,6 +21,7 @@ add_library(flyer_cli STATIC
   cmd_qualify.cpp
   cmd_render.cpp
   cmd_simulate.cpp
+  cmd_skeletons.cpp
   cmd_strouhal.cpp
   cmd_table.cpp
   cmd_validate.cpp

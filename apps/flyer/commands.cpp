@@ -21,6 +21,8 @@ const std::vector<Command>& commands() {
       {"coefficients", "lift and drag coefficient curves", run_coefficients, coefficients_options},
       {"evolve", "evolve a population (resumable)", run_evolve, evolve_options},
       {"best", "the best distinct creatures of a run", run_best, best_options},
+      {"skeletons", "the skeletons of a run's population, commonest first", run_skeletons,
+       skeletons_options},
       {"render", "render a flight to MP4, PNG frames or a still", run_render, render_options},
       {"filmstrip", "consecutive images of a flight with the wingtip path", run_filmstrip,
        filmstrip_options},

@@ -8,6 +8,7 @@ namespace flyer::cli {
 /// Each command's option table: what it parses, its --help, and the fuzz target's input.
 OptionTable batch_render_options();
 OptionTable best_options();
+OptionTable skeletons_options();
 OptionTable coefficients_options();
 OptionTable converge_options();
 OptionTable qualify_options();
@@ -37,6 +38,7 @@ int run_export(int argc, char** argv);
 int run_power_curve(int argc, char** argv);
 int run_evolve(int argc, char** argv);
 int run_best(int argc, char** argv);
+int run_skeletons(int argc, char** argv);
 int run_render(int argc, char** argv);
 int run_filmstrip(int argc, char** argv);
 int run_lineup(int argc, char** argv);

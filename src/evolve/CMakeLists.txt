@@ -2,6 +2,7 @@
 # never the renderer.
 add_library(flyer_evolve STATIC
   best_creatures.cpp
+  skeleton_census.cpp
   checkpoint.cpp
   convergence.cpp
   qualification.cpp

@@ -29,12 +29,6 @@ std::vector<int> skeleton_of(const Genome& g) {
   return out;
 }
 
-// Fittest first, ties by id: the order of every pick.
-bool fitter(const Individual& a, const Individual& b) {
-  if (a.result.fitness != b.result.fitness) return a.result.fitness > b.result.fitness;
-  return a.id < b.id;
-}
-
 std::optional<Design> design_of_genome(const Genome& g, const Species& species) {
   const CreatureModel m = develop(g, species);
   if (!m.viable) return std::nullopt;

@@ -49,10 +49,7 @@ void add_to_hall(EvolutionState& s, const std::vector<Individual>& candidates) {
     keys.push_back(key);
     hall.push_back(c);
   }
-  std::stable_sort(hall.begin(), hall.end(), [](const Individual& a, const Individual& b) {
-    if (a.result.fitness != b.result.fitness) return a.result.fitness > b.result.fitness;
-    return a.id < b.id;
-  });
+  std::stable_sort(hall.begin(), hall.end(), fitter);
   if (static_cast<int>(hall.size()) > s.config.hall_of_fame_size) {
     hall.resize(s.config.hall_of_fame_size);
   }
@@ -239,6 +236,11 @@ EvolutionConfig evolution_config_from_json(const Json& j, const std::string& sou
   }
   c.eval = eval_options_from_json(*eval, source + " (eval)");
   return c;
+}
+
+bool fitter(const Individual& a, const Individual& b) {
+  if (a.result.fitness != b.result.fitness) return a.result.fitness > b.result.fitness;
+  return a.id < b.id;
 }
 
 Json individual_to_json(const Individual& i) {

@@ -45,6 +45,10 @@ struct Individual {
   bool operator==(const Individual&) const = default;
 };
 
+/// Whether `a` comes before `b` in fitness order (fitter first, ties: the lower id): the order
+/// of the hall of fame and of every pick.
+bool fitter(const Individual& a, const Individual& b);
+
 Json individual_to_json(const Individual& i);
 Individual individual_from_json(const Json& j, const Species& species, const std::string& source);
 

@@ -2,7 +2,7 @@ source "$(dirname "$0")/lib.sh"
 # The examples of the command reference (apps/flyer/examples.cpp, in every --help and in
 # docs/COMMANDS.md) run as written from a folder that holds the repository's assets: those of
 # the commands that take seconds, in the reference's order (export reads what simulate wrote).
-# The run-wide ones (evolve, best, table, figures, report, batch-render, montage), render --out
+# The run-wide ones (evolve, best, skeletons, table, figures, report, batch-render, montage), render --out
 # and disturb (a 720p movie for each roll) take minutes or tens of seconds at their settings:
 # cli.test_help checks that they name only real options.
 ln -s "$ROOT/assets" assets
