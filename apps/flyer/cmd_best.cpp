@@ -59,15 +59,8 @@ int run_best(int argc, char** argv) {
     throw InputError("--also: adds an earlier checkpoint of one run; " +
                      std::to_string(args.size()) + " runs given");
   }
-  std::vector<EvolutionState> states;
-  for (const std::string& dir : args) states.push_back(read_checkpoint(dir));
+  const std::vector<EvolutionState> states = read_runs_of_one_species(args);
   const Species& species = states[0].config.species;
-  for (std::size_t k = 1; k < states.size(); ++k) {
-    if (states[k].config.species.name != species.name) {
-      throw InputError(args[k] + ": a run of species " + states[k].config.species.name + ", " +
-                       args[0] + " of " + species.name + ": runs picked together share one");
-    }
-  }
   const bool several = states.size() > 1;
   const std::string prefix = r.given("prefix") ? r.text("prefix") : species_prefix(species.name);
   std::filesystem::path out;

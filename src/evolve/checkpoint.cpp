@@ -88,6 +88,19 @@ EvolutionState read_checkpoint(const std::filesystem::path& dir) {
   return checkpoint_from_json(parse_json(text, path.string()), path.string());
 }
 
+std::vector<EvolutionState> read_runs_of_one_species(const std::vector<std::string>& dirs) {
+  std::vector<EvolutionState> states;
+  for (const std::string& dir : dirs) states.push_back(read_checkpoint(dir));
+  for (std::size_t k = 1; k < states.size(); ++k) {
+    const std::string& species = states[0].config.species.name;
+    if (states[k].config.species.name != species) {
+      throw InputError(dirs[k] + ": a run of species " + states[k].config.species.name + ", " +
+                       dirs[0] + " of " + species + ": runs picked together share one");
+    }
+  }
+  return states;
+}
+
 std::vector<Individual> read_earlier_individuals(const EvolutionState& run,
                                                  const std::vector<std::filesystem::path>& files) {
   std::vector<Individual> out;

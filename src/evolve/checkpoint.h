@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "core/json_fields.h"
@@ -19,6 +20,10 @@ EvolutionState checkpoint_from_json(const Json& json, const std::string& source)
 void write_checkpoint(const std::filesystem::path& dir, const EvolutionState& state);
 /// Reads `dir`/checkpoint.json.
 EvolutionState read_checkpoint(const std::filesystem::path& dir);
+
+/// The checkpoints of `dirs`, runs picked together (flyer best over two seeds, say): InputError
+/// naming the first and the odd one out when they are not all of one species.
+std::vector<EvolutionState> read_runs_of_one_species(const std::vector<std::string>& dirs);
 
 /// The hall of fame and population of each of `files`, checkpoints of `run` from earlier
 /// generations (a copy of its checkpoint.json then: flyer best --also). InputError for a
