@@ -11,13 +11,15 @@
 #                                  each generation's best (best.tar.xz) in
 #                                  docs/results/article/RUN/ for the next session
 #   tools/article_runs.sh status   the generation each run stands at
-#   tools/article_runs.sh pick SPECIES
+#   tools/article_runs.sh pick SPECIES [OPTION...]
 #                                  the species' new creatures (the article-runs issue, item 4):
 #                                  flyer best over its two seeds' finished runs, four distinct
 #                                  skeletons that meet the shipping rule and fly the 120 s
 #                                  launched banked 2 deg, written with what best printed to
-#                                  docs/results/article/picks/SPECIES/
-# FLYER names the program (default build/apps/flyer/flyer). A run keeps one build: when
+#                                  docs/results/article/picks/SPECIES/; OPTIONs go to flyer best
+#                                  after these (a shorter rule, say: the last one given counts)
+# FLYER names the program (default build/apps/flyer/flyer); ARTICLE_GENERATIONS the generations
+# a run is finished at (default 150; tests/cli/test_article_runs.sh runs shorter ones). A run keeps one build: when
 # docs/results/article/RUN/BUILD names a commit, runs/bin/RUN is that commit's flyer (built
 # from a worktree of that commit when this machine lacks it) and resumes the run. A run
 # that starts here keeps the build it starts with: its commit goes to BUILD, the program to
@@ -32,7 +34,7 @@ FLYER="${FLYER:-build/apps/flyer/flyer}"
 RUNS=(article2-medium-s1-eq14:medium:1:--launch=eq14 article2-medium-s2:medium:2
   article2-heavy-s1:heavy:1 article2-heavy-s2:heavy:2 article2-small-s1:small:1
   article2-small-s2:small:2 article2-medium-s1:medium:1:--launch=fixed)
-GENERATIONS=150
+GENERATIONS="${ARTICLE_GENERATIONS:-150}"
 
 # generation RUN: the generation of runs/RUN's checkpoint (-1 when there is none).
 generation() {
@@ -138,7 +140,8 @@ save)
   done
   ;;
 pick)
-  species="${2:?usage: tools/article_runs.sh pick small|medium|heavy}"
+  species="${2:?usage: tools/article_runs.sh pick small|medium|heavy [OPTION...]}"
+  shift 2
   runs=()
   for entry in "${RUNS[@]}"; do
     IFS=: read -r run sp _ option <<<"$entry"
@@ -157,7 +160,13 @@ pick)
   rm -rf "$out.tmp" && mkdir -p "$out.tmp"
   prefix=$(echo "${species:0:1}" | tr a-z A-Z)
   "$FLYER" best "${runs[@]}" --top 4 --qualified --designs skeleton --banked-cruise 2 \
-    --candidates 40 --threads 2 --out "$out.tmp" --prefix "$prefix" >"$out.tmp/picks.txt" 2>&1
+    --candidates 40 --threads 2 --out "$out.tmp" --prefix "$prefix" "$@" >"$out.tmp/picks.txt" 2>&1 ||
+    {
+      status=$?  # flyer best refused or failed: what it said, and no picks folder
+      cat "$out.tmp/picks.txt" >&2
+      rm -rf "$out.tmp"
+      exit "$status"
+    }
   sed -i "s|$out.tmp|$out|g" "$out.tmp/picks.txt"  # the folder it was written to is renamed
   rm -rf "$out" && mv "$out.tmp" "$out"
   cat "$out/picks.txt"
