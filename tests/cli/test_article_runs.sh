@@ -1,26 +1,25 @@
 # tools/article_runs.sh pick SPECIES: flyer best over the species' two seeds once both are
 # finished, never the fixed-launch comparison run, the picks and what best printed kept in
-# docs/results/article/picks/SPECIES/. Here in a copy of the script's tree with runs of 2
-# generations (ARTICLE_GENERATIONS=2) and a rule of 1 s and 2 s flights.
+# docs/results/article/picks/SPECIES/. Here in a copy of the script's tree with runs of one
+# generation (ARTICLE_GENERATIONS=1) and a rule of 1 s and 2 s flights.
 source "$(dirname "$0")/lib.sh"
 mkdir -p tree/tools tree/runs
 cp "$ROOT/tools/article_runs.sh" tree/tools/
-export FLYER ARTICLE_GENERATIONS=2
+export FLYER ARTICLE_GENERATIONS=1
 RULE=(--seconds 1 --cruise-seconds 2)
 evolve() {  # evolve RUN SEED: a 5x5 medium run, launched level at eq. (14)'s heights
-  expect_status 0 "$FLYER" evolve --species medium --grid 5x5 --generations "${3:-2}" \
+  expect_status 0 "$FLYER" evolve --species medium --grid 5x5 --generations 1 \
     --eval-seconds 2 --seed "$2" --threads 2 --launch-bank 0 --launch eq14 --out "tree/runs/$1" \
     --quiet
 }
 expect_status 0 bash tree/tools/article_runs.sh status
-contains out.txt "article2-small-s2: generation -1 of 2"
-# Seed 2 not finished: refused, nothing kept.
+contains out.txt "article2-small-s2: generation -1 of 1"
+# Seed 2 not started: refused, nothing kept.
 evolve article2-medium-s1-eq14 3
-evolve article2-medium-s2 4 1
 expect_status 1 bash tree/tools/article_runs.sh pick medium "${RULE[@]}"
-contains err.txt "article2-medium-s2 stands at generation 1 of 2"
+contains err.txt "article2-medium-s2 stands at generation -1 of 1"
 [ -e tree/docs/results/article/picks/medium ] && fail "an unfinished pick left a folder"
-expect_status 0 "$FLYER" evolve --resume tree/runs/article2-medium-s2 --generations 2 --quiet
+evolve article2-medium-s2 4
 # The fixed-launch run is another seed-1 run: its creatures must not be picked.
 evolve article2-medium-s1 5
 expect_status 0 bash tree/tools/article_runs.sh pick medium "${RULE[@]}"

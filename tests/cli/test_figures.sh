@@ -103,10 +103,22 @@ PY
 # The given one is the first runs' H2, without its name, so that it goes by its file's (as the
 # run's qualifier files do). This call draws the figures at the converged default, which
 # leaves the pick alone (qualify's rule, its own steps).
+# Its tools/figures.py fails after drawing (a Python that runs everything, then says figures.py
+# broke): an internal failure, exit 1, naming where the data it drew from is kept; the
+# renderer's images and the data stay, and everything checked below is theirs.
 $PY -c 'import json, sys; g = json.load(open(sys.argv[1])); del g["name"]; json.dump(g, open("H2.json", "w"))' \
   "$GENOMES/first_runs_H2.json"
-expect_status 0 "$FLYER" figures --runs run --out figs2 --creatures H2.json --top 2 \
-  --qualified --candidates 8 --seconds 1 --cruise-seconds 2 --threads 2
+cat >python_failing_figures <<SH
+#!/bin/bash
+$real_python "\$@" || exit
+for a in "\$@"; do case "\$a" in *figures.py) echo "Traceback: figures.py broke" >&2; exit 1 ;; esac; done
+SH
+chmod +x python_failing_figures
+FLYER_PYTHON="$PWD/python_failing_figures" expect_status 1 "$FLYER" figures --runs run \
+  --out figs2 --creatures H2.json --top 2 --qualified --candidates 8 --seconds 1 \
+  --cruise-seconds 2 --threads 2 --quiet
+contains err.txt "flyer figures: internal error: tools/figures.py failed (exit 1); the data is in figs2/data"
+ls -a figs2 figs2/data | grep -q '\.tmp' && fail "temporary files left in figs2"
 $PY - <<'PY' || fail "figures with --creatures and --qualified: $(cat figs2/data/creatures.csv)"
 import csv, json
 rows = list(csv.DictReader(open("figs2/data/creatures.csv")))
@@ -146,17 +158,4 @@ expect_one_line_error "$FLYER" figures --runs notarun --out figs2
 FLYER_PYTHON=false expect_one_line_error "$FLYER" figures --runs run --out figs3
 contains err.txt "matplotlib"
 [ -e figs3 ] && fail "figures without matplotlib left a folder"
-# tools/figures.py failing (a Python that runs everything but it) is an internal failure,
-# exit 1, naming where the data it was drawing from is kept; the renderer's images stay.
-cat >python_without_figures <<SH
-#!/bin/bash
-for a in "\$@"; do case "\$a" in *figures.py) echo "Traceback: figures.py broke" >&2; exit 1 ;; esac; done
-exec $real_python "\$@"
-SH
-chmod +x python_without_figures
-FLYER_PYTHON="$PWD/python_without_figures" expect_status 1 "$FLYER" figures --runs run --out figs4 \
-  --substeps 1 --quiet
-contains err.txt "flyer figures: internal error: tools/figures.py failed (exit 1); the data is in figs4/data"
-[ -s figs4/data/creatures.csv ] && [ -s figs4/fig16_lineup.png ] || fail "the data and images went"
-ls -a figs4 figs4/data | grep -q '\.tmp' && fail "temporary files left in figs4"
 echo ok

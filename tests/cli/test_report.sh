@@ -9,7 +9,7 @@ command -v chromium >/dev/null || fail "no chromium: run tools/bootstrap.sh"
 expect_status 0 "$FLYER" evolve --species medium --population 25 --generations 2 --eval-seconds 5 \
   --seed 3 --threads 2 --out runA
 expect_status 0 "$FLYER" evolve --species small --population 25 --generations 1 --eval-seconds 5 \
-  --seed 4 --threads 2 --out runB
+  --seed 3 --threads 2 --out runB
 expect_status 0 "$FLYER" report --runs runA runB --out rep --top 1 --seconds 2 --threads 2
 contains out.txt "rep/index.html: 2 creatures (2 rendered, 0 up to date)"
 for f in index.html run-runA.html run-runB.html creature-runA-M1.html creature-runB-S1.html \
