@@ -8,7 +8,6 @@ namespace flyer::cli {
 /// Each command's option table: what it parses, its --help, and the fuzz target's input.
 OptionTable batch_render_options();
 OptionTable best_options();
-OptionTable skeletons_options();
 OptionTable coefficients_options();
 OptionTable converge_options();
 OptionTable qualify_options();
@@ -24,6 +23,7 @@ OptionTable montage_options();
 OptionTable power_curve_options();
 OptionTable render_options();
 OptionTable simulate_options();
+OptionTable skeletons_options();
 OptionTable strouhal_options();
 OptionTable table_options();
 OptionTable validate_options();

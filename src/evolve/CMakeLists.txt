@@ -2,7 +2,6 @@
 # never the renderer.
 add_library(flyer_evolve STATIC
   best_creatures.cpp
-  skeleton_census.cpp
   checkpoint.cpp
   convergence.cpp
   qualification.cpp
@@ -16,6 +15,7 @@ add_library(flyer_evolve STATIC
   run.cpp
   run_dir.cpp
   selection.cpp
+  skeleton_census.cpp
   thread_pool_evaluator.cpp
 )
 target_include_directories(flyer_evolve PUBLIC ${PROJECT_SOURCE_DIR}/src)
