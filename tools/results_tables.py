@@ -2,13 +2,20 @@
 """Markdown tables for docs/RESULTS.md, from evolution run directories and shipped genomes.
 
 usage: tools/results_tables.py [--flyer build/apps/flyer/flyer] [--run SPECIES=RUN_DIR ...]
-           [--species SPECIES ...] > tables.md
+           [--species SPECIES ...] [--summary] [--check MARKDOWN] > tables.md
 
 Each --run (a run directory, or its copy in docs/results/) prints the run's settings and its
 statistics at a few generations; then the table of the shipped creatures of the --species
 (by default those of the runs, or all three without runs). Every number comes from the run
 directories (config.json, stats.csv) or from running the flyer program on the shipped genomes
-(flyer info, flyer simulate for 45 s)."""
+(flyer info, flyer simulate for 45 s).
+
+--summary prints the summary table of docs/RESULTS.md instead of Table 2: for each creature
+flyer info's mass, loading and frequency, V/V_mp of its 45 s flight, St of that flight (flyer
+strouhal), how a 120 s flight ends level and launched banked 2 deg (flyer simulate
+--launch-bank 2) and the article's roll at its smallest torque (flyer disturb --roll --torque
+100 --no-render: its path, when it levels out, the height lost). --check compares the table
+with the one between MARKDOWN's table2 (or, with --summary, summary) markers."""
 import argparse
 import concurrent.futures
 import csv
@@ -17,6 +24,7 @@ import json
 import os
 import subprocess
 import sys
+import tempfile
 
 PREFIX = {"small": "S", "medium": "M", "heavy": "H"}
 
@@ -81,10 +89,60 @@ def creature_table(flyer, assets, species_list, flown=None):
     return rows
 
 
-def committed_table(path):
-    """The lines between <!-- table2 begin --> and <!-- table2 end --> of a Markdown file."""
+def ends(sim, survived):
+    """How a flight of flyer simulate --json ends: `survived`, or where it stopped."""
+    if sim["end_reason"] == "completed":
+        return survived
+    verb = "crashes" if sim["end_reason"] == "crashed" else f"ends {sim['end_reason']}"
+    return f"{verb} at {sim['flight_time_s']:.1f} s"
+
+
+def roll_cell(m):
+    """The summary's roll column from flyer disturb's metrics.json: the path, when the bank
+    comes back within 10% of its peak, the height lost against the undisturbed twin."""
+    lost = m["altitude_lost_m"]
+    lost_text = "no height lost" if lost <= 0 else f"{lost:.2g} m lost"
+    if m["path"] == "levels_out":
+        return f"levels out at {m['return_within_10pct_s']:.3g} s, {lost_text}"
+    if m["path"] in ("flat_spiral", "falling_spiral"):
+        return f"{m['path'].replace('_', ' ')}, {lost_text}"
+    if m["path"] == "crash":
+        over = "rolls over, " if abs(m["peak_deviation_deg"]) >= 90 else ""
+        return f"{over}crashes {m['flown_after_impulse_s']:.4g} s after"
+    raise SystemExit(f"results_tables: unknown roll path {m['path']!r}")
+
+
+def summary_table(flyer, assets, species_list):
+    rows = ["| creature | mass (kg) | loading (g/cm²) | frequency (Hz) | V/V_mp | St | 120 s | "
+            "launched banked 2° | 100 N·m of roll (2000 steps after) |",
+            "|---|---|---|---|---|---|---|---|---|"]
+    names = [(species, f"{PREFIX[species]}{k}") for species in species_list for k in range(1, 5)]
+
+    def row(name):
+        species, short = name
+        g = f"{assets}/creatures/{species}/{short}.json"
+        info = flyer_json(flyer, "info", g)
+        with tempfile.TemporaryDirectory() as tmp:
+            sim = flyer_json(flyer, "simulate", g, "--seconds", "45", "--out", f"{tmp}/f.rec")
+            st = flyer_json(flyer, "strouhal", f"{tmp}/f.rec")
+            level = flyer_json(flyer, "simulate", g, "--seconds", "120")
+            banked = flyer_json(flyer, "simulate", g, "--seconds", "120", "--launch-bank", "2")
+            subprocess.run([flyer, "disturb", g, "--roll", "--torque", "100", "--no-render",
+                            "--out", f"{tmp}/roll"], capture_output=True, text=True, check=True)
+            roll = json.load(open(f"{tmp}/roll/roll_100Nm/metrics.json"))
+        return (f"| {short} | {info['mass_kg']:.3f} | {info['wing_loading_g_cm2']:.3f} | "
+                f"{info['frequency_hz']:.2f} | {sim['speed_ratio']:.2f} | {st['st']:.3f} | "
+                f"{ends(level, 'completed')} | {ends(banked, 'flies the 120 s')} | {roll_cell(roll)} |")
+
+    with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
+        rows += pool.map(row, names)
+    return rows
+
+
+def committed_table(path, marker="table2"):
+    """The lines between <!-- MARKER begin --> and <!-- MARKER end --> of a Markdown file."""
     lines = open(path, encoding="utf-8").read().split("\n")
-    begin, end = lines.index("<!-- table2 begin -->"), lines.index("<!-- table2 end -->")
+    begin, end = lines.index(f"<!-- {marker} begin -->"), lines.index(f"<!-- {marker} end -->")
     return lines[begin + 1:end]
 
 
@@ -94,8 +152,11 @@ def main():
     ap.add_argument("--assets", default="assets")
     ap.add_argument("--run", action="append", default=[], help="SPECIES=RUN_DIR")
     ap.add_argument("--species", action="append", choices=sorted(PREFIX), help="shipped creatures' species")
+    ap.add_argument("--summary", action="store_true",
+                    help="the summary table (120 s, banked and roll flights) instead of Table 2")
     ap.add_argument("--check", metavar="MARKDOWN",
-                    help="compare the creature table with the one between MARKDOWN's table2 markers; exit 1 if they differ")
+                    help="compare the creature table with the one between MARKDOWN's table2 (or summary) "
+                         "markers; exit 1 if they differ")
     ap.add_argument("--qualify-json", metavar="JSON",
                     help="take the 45 s flights from this flyer qualify --json output of the shipped creatures "
                          "instead of flying them")
@@ -104,9 +165,16 @@ def main():
     for species, run in runs:
         run_section(species, run)
     species = a.species or [s for s, _ in runs] or ["small", "medium", "heavy"]
-    table = creature_table(a.flyer, a.assets, species, qualify_flights(a.qualify_json) if a.qualify_json else None)
+    if a.summary and a.qualify_json:
+        ap.error("--qualify-json: Table 2's flights; --summary flies its own")
+    marker = "summary" if a.summary else "table2"
+    if a.summary:
+        table = summary_table(a.flyer, a.assets, species)
+    else:
+        table = creature_table(a.flyer, a.assets, species,
+                               qualify_flights(a.qualify_json) if a.qualify_json else None)
     if a.check:
-        committed = committed_table(a.check)
+        committed = committed_table(a.check, marker)
         if committed != table:
             print(f"results_tables: the creature table of {a.check} is not what flyer prints today:")
             sys.stdout.writelines(line + "\n" for line in difflib.unified_diff(
