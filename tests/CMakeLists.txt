@@ -88,6 +88,12 @@ foreach(script ${FLYER_CLI_TESTS})
   set_tests_properties(cli.${name} PROPERTIES TIMEOUT ${FLYER_CLI_TIMEOUT} LABELS "${labels}"
                                               COST ${cost} SKIP_RETURN_CODE 77)
 endforeach()
+# The shipped creatures' qualify flights, kept for shipped.same_flights_as_the_reference, which
+# compares them with the reference instead of flying them again.
+set(FLYER_SHIPPED_QUALIFY_JSON ${CMAKE_CURRENT_BINARY_DIR}/shipped_qualify.json)
+set_tests_properties(cli.test_shipped_qualify PROPERTIES
+                     ENVIRONMENT FLYER_QUALIFY_JSON=${FLYER_SHIPPED_QUALIFY_JSON}
+                     FIXTURES_SETUP shipped_qualify_flights)
 
 # Our sources follow the checked-in .clang-format (tools/bootstrap.sh installs clang-format).
 find_program(CLANG_FORMAT clang-format)
@@ -141,7 +147,9 @@ endif()
 
 # The shipped creatures flown at the default against their reference flights (the explicit
 # step at four times its sub-steps; docs/RESULTS.md, "The same flights"), 45 s and 120 s each,
-# by SPEC section 7's criterion. tests/reference_flights.cpp says how the data was made.
+# by SPEC section 7's criterion. tests/reference_flights.cpp says how the data was made. The
+# flights cli.test_shipped_qualify flew (S1-S4, M1-M4, H1-H4: the same ones) come from it; the
+# hand-designed gliders and flappers are flown here.
 add_executable(reference_flights reference_flights.cpp)
 target_link_libraries(reference_flights PRIVATE flyer_evolve)
 target_compile_options(reference_flights PRIVATE ${FLYER_WARNINGS})
@@ -159,10 +167,12 @@ foreach(k ${FLYER_KNOWN_DIFFERENCES})
 endforeach()
 add_test(NAME shipped.same_flights_as_the_reference
          COMMAND reference_flights --compare tests/data/reference_flights.jsonl --threads 2
-                 ${FLYER_KNOWN_ARGS} ${FLYER_SHIPPED_GENOMES}
+                 --flights ${FLYER_SHIPPED_QUALIFY_JSON} ${FLYER_KNOWN_ARGS}
+                 ${FLYER_SHIPPED_GENOMES}
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(shipped.same_flights_as_the_reference PROPERTIES LABELS "cli;shipping" COST 120
+set_tests_properties(shipped.same_flights_as_the_reference PROPERTIES LABELS "cli;shipping" COST 10
                      ENVIRONMENT FLYER_ASSETS=${PROJECT_SOURCE_DIR}/assets
+                     FIXTURES_REQUIRED shipped_qualify_flights
                      TIMEOUT ${FLYER_CLI_TIMEOUT})
 
 # Soak and faults (tests/soak/, docs/RELIABILITY.md): the short forms run here, the long ones

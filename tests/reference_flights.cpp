@@ -3,7 +3,8 @@
 // line per genome with both summaries and fitnesses.
 //   reference_flights [--integrator midpoint|explicit] [--multiple K] [--threads 2] GENOME...
 //       > ref.jsonl
-//   reference_flights --compare ref.jsonl [--known GENOME:FLIGHT]... [--threads 2] GENOME...
+//   reference_flights --compare ref.jsonl [--known GENOME:FLIGHT]... [--flights QUALIFY.json]
+//       [--threads 2] GENOME...
 // tests/data/reference_flights.jsonl was made from the repository root with
 //   FLYER_ASSETS=assets build/tests/reference_flights --integrator explicit --multiple 4
 //     assets/creatures/*/*.json
@@ -11,13 +12,18 @@
 // step at four times its count); without it, the automatic sub-steps as flights take them.
 // --compare flies the default and holds it to ref.jsonl by SPEC section 7's criterion: one
 // line per genome and flight, exit 3 when any differs but those named by --known (FLIGHT is
-// evaluation or cruise; docs/RESULTS.md says why each differs).
+// evaluation or cruise; docs/RESULTS.md says why each differs). --flights takes the flights of
+// the genomes that `flyer qualify --json` flew (QUALIFY.json: its 45 s evaluation and its 120 s
+// cruise at the automatic sub-steps, the same flights bit for bit) instead of flying them
+// again, and flies the others: cli.test_shipped_qualify's qualify, compared here.
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -52,12 +58,30 @@ ConvergenceFlight flight_from(const Json& j, const std::string& source) {
   return f;
 }
 
+// The flights of `flyer qualify --json` output, by the genome file's absolute path: its
+// evaluation's and its cruise's first flight (at the automatic sub-steps), where it flew both.
+std::map<std::string, Flights> qualify_flights(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot read");
+  const Json all = Json::parse(in);
+  std::map<std::string, Flights> out;
+  for (const Json& q : all) {
+    const Json& e = q.at("evaluation").at("flights");
+    const Json* c =
+        q.contains("cruise") && !q.at("cruise").is_null() ? &q.at("cruise").at("flights") : nullptr;
+    if (e.empty() || c == nullptr || c->empty()) continue;
+    out[std::filesystem::absolute(q.at("file").get<std::string>()).lexically_normal().string()] = {
+        flight_from(e.at(0), path), flight_from(c->at(0), path)};
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   EvalOptions how;
   int multiple = 0, threads = 2;
-  std::string compare;
+  std::string compare, flights_from;
   std::vector<std::string> known;
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {
@@ -73,6 +97,8 @@ int main(int argc, char** argv) {
       compare = next();
     } else if (a == "--known") {
       known.push_back(next());
+    } else if (a == "--flights") {
+      flights_from = next();
     } else {
       files.push_back(a);
     }
@@ -85,9 +111,24 @@ int main(int argc, char** argv) {
       species.push_back(load_species(genomes.back().species));
     }
     std::vector<Flights> out(genomes.size());
+    std::vector<bool> flown(genomes.size(), true);
+    if (!flights_from.empty()) {
+      // Qualify flies the default: the automatic sub-steps and integrator, nothing else.
+      if (compare.empty() || multiple > 0 || how.integrator != EvalOptions{}.integrator) {
+        throw std::runtime_error("--flights: with --compare, at the default step only");
+      }
+      const std::map<std::string, Flights> taken = qualify_flights(flights_from);
+      for (std::size_t g = 0; g < genomes.size(); ++g) {
+        const auto at = taken.find(std::filesystem::absolute(files[g]).lexically_normal().string());
+        if (at == taken.end()) continue;
+        out[g] = at->second;
+        flown[g] = false;
+      }
+    }
     std::atomic<std::size_t> next{0};
     auto work = [&] {
       for (std::size_t g; (g = next++) < genomes.size();) {
+        if (!flown[g]) continue;
         const int n = multiple > 0 ? multiple * automatic_substeps(genomes[g], species[g], how) : 0;
         out[g].cruise = fly_for_convergence(genomes[g], species[g], kCruiseSeconds, n, how,
                                             kEvaluationSeconds, &out[g].evaluation);
@@ -144,9 +185,15 @@ int main(int argc, char** argv) {
                     fine.flight.altitude_end_m);
       }
     }
-    std::printf("%d of %zu flights agree with the reference; %d of the others are known\n",
+    std::printf("%d of %zu flights agree with the reference; %d of the others are known",
                 static_cast<int>(2 * genomes.size()) - differing, 2 * genomes.size(),
                 differing - unexpected);
+    const auto read = std::count(flown.begin(), flown.end(), false);
+    if (read > 0) {
+      std::printf(" (the flights of %td genome%s read from %s)", read, read == 1 ? "" : "s",
+                  flights_from.c_str());
+    }
+    std::printf("\n");
     return unexpected == 0 ? 0 : 3;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "reference_flights: %s\n", e.what());

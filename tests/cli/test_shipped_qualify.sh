@@ -8,11 +8,14 @@
 # minutes. They passed that one too when shipped (docs/RESULTS.md, "The shipping rule in
 # CI"). S1-S4 come from runs/article-small-s1 (picked at generations 141-150), M1-M4 from
 # runs/article2-medium-s1-eq14 and runs/article2-medium-s2 (generation 150), H1-H4 from
-# runs/article2-heavy-s2 (generation 150; picked over both heavy seeds). The small ones go first: at 17-24 sub-steps they are most of the cost.
+# runs/article2-heavy-s2 (generation 150; picked over both heavy seeds). The small ones go first: at 9-12 sub-steps of a 5 ms step they are most of the cost.
 # Their 45 s flights at the sub-steps are also docs/RESULTS.md's Table 2: the table there must
 # be what the program prints today (tools/results_tables.py --check, which reads the flights
 # from qualify's JSON rather than flying them again).
+# Under CTest the flights are kept in $FLYER_QUALIFY_JSON for
+# shipped.same_flights_as_the_reference, which compares them with the reference flights.
 source "$(dirname "$0")/lib.sh"
+[ -n "${FLYER_QUALIFY_JSON:-}" ] && rm -f "$FLYER_QUALIFY_JSON"
 expect_status 0 "$FLYER" qualify "$CREATURES"/small/S{1,2,3,4}.json \
   --converge-evaluation-only --threads 2 --json
 cp out.txt level.json
@@ -20,6 +23,9 @@ expect_status 0 "$FLYER" qualify "$CREATURES"/medium/M{1,2,3,4}.json "$CREATURES
   --banked-cruise 2 --converge-evaluation-only --threads 2 --json
 cp out.txt banked.json
 $PY -c "import json; json.dump(json.load(open('level.json')) + json.load(open('banked.json')), open('qualify.json', 'w'))"
+if [ -n "${FLYER_QUALIFY_JSON:-}" ]; then
+  cp qualify.json "$FLYER_QUALIFY_JSON.tmp" && mv "$FLYER_QUALIFY_JSON.tmp" "$FLYER_QUALIFY_JSON"
+fi
 check "[q['name'] for q in __import__('json').load(open('qualify.json')) if not q['qualifies']] == []" \
   "expected 12 that qualify: $(head -c 2000 qualify.json)"
 check "[q['banked']['end_reason'] for q in __import__('json').load(open('banked.json'))] == ['completed'] * 8" \
