@@ -15,7 +15,13 @@ flyer info's mass, loading and frequency, V/V_mp of its 45 s flight, St of that 
 strouhal), how a 120 s flight ends level and launched banked 2 deg (flyer simulate
 --launch-bank 2) and the article's roll at its smallest torque (flyer disturb --roll --torque
 100 --no-render: its path, when it levels out, the height lost). --check compares the table
-with the one between MARKDOWN's table2 (or, with --summary, summary) markers."""
+with the one between MARKDOWN's table2 (or, with --summary, summary) markers.
+
+--lateral prints the rows of the lateral-stability table instead: the largest roll of a 120 s
+flight undisturbed and after a roll torque of 0.01 N m for one step at step 200 (flyer simulate
+--csv, roll_deg; --impulse torque:200:1:0.01,0,0:body), how the 120 s launched banked 2 deg
+and a 300 s flight end. With --check it prints each row MARKDOWN does not hold verbatim and
+exits 1 if there is one (the table there holds other creatures' rows too)."""
 import argparse
 import concurrent.futures
 import csv
@@ -139,6 +145,53 @@ def summary_table(flyer, assets, species_list):
     return rows
 
 
+SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
+
+
+def degrees(x):
+    """A roll angle as the lateral table writes it: two figures from 0.1 deg, else one figure
+    and a power of ten (5·10⁻³°)."""
+    if x >= 0.1:
+        return f"{x:.2g}°"
+    if x == 0:
+        return "0°"
+    mantissa, exponent = f"{x:.0e}".split("e")
+    return f"{mantissa}·10{str(int(exponent)).translate(SUPERSCRIPT)}°"
+
+
+def largest_roll(csv_path):
+    return max(abs(float(r["roll_deg"])) for r in csv.DictReader(open(csv_path)))
+
+
+def lateral_table(flyer, assets, species_list):
+    names = [(species, f"{PREFIX[species]}{k}") for species in species_list for k in range(1, 5)]
+
+    def row(name):
+        species, short = name
+        g = f"{assets}/creatures/{species}/{short}.json"
+        with tempfile.TemporaryDirectory() as tmp:
+            level = flyer_json(flyer, "simulate", g, "--seconds", "120", "--csv", f"{tmp}/level.csv")
+            nudged = flyer_json(flyer, "simulate", g, "--seconds", "120", "--impulse",
+                                "torque:200:1:0.01,0,0:body", "--csv", f"{tmp}/nudged.csv")
+            banked = flyer_json(flyer, "simulate", g, "--seconds", "120", "--launch-bank", "2")
+            long = flyer_json(flyer, "simulate", g, "--seconds", "300")
+            rolls = largest_roll(f"{tmp}/level.csv"), largest_roll(f"{tmp}/nudged.csv")
+
+        def end(sim, flew):
+            if sim["end_reason"] == "completed":
+                return flew
+            return f"{'crash' if sim['end_reason'] == 'crashed' else sim['end_reason']} at {sim['flight_time_s']:.1f} s"
+
+        after = end(nudged, "flies the 120 s")
+        after += (", largest roll " if nudged["end_reason"] == "completed" else " (largest roll ") + \
+            degrees(rolls[1]) + ("" if nudged["end_reason"] == "completed" else ")")
+        return (f"| {short} | {degrees(rolls[0])} | {after} | {end(banked, 'flies the 120 s')} | "
+                f"{end(long, '300 s, %.1f m up' % long['altitude_end_m'])} |")
+
+    with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
+        return list(pool.map(row, names))
+
+
 def committed_table(path, marker="table2"):
     """The lines between <!-- MARKER begin --> and <!-- MARKER end --> of a Markdown file."""
     lines = open(path, encoding="utf-8").read().split("\n")
@@ -154,6 +207,8 @@ def main():
     ap.add_argument("--species", action="append", choices=sorted(PREFIX), help="shipped creatures' species")
     ap.add_argument("--summary", action="store_true",
                     help="the summary table (120 s, banked and roll flights) instead of Table 2")
+    ap.add_argument("--lateral", action="store_true",
+                    help="the lateral-stability table's rows (120 s rolled and banked, 300 s) instead of Table 2")
     ap.add_argument("--check", metavar="MARKDOWN",
                     help="compare the creature table with the one between MARKDOWN's table2 (or summary) "
                          "markers; exit 1 if they differ")
@@ -165,8 +220,22 @@ def main():
     for species, run in runs:
         run_section(species, run)
     species = a.species or [s for s, _ in runs] or ["small", "medium", "heavy"]
-    if a.summary and a.qualify_json:
-        ap.error("--qualify-json: Table 2's flights; --summary flies its own")
+    if (a.summary or a.lateral) and a.qualify_json:
+        ap.error("--qualify-json: Table 2's flights; --summary and --lateral fly their own")
+    if a.summary and a.lateral:
+        ap.error("--summary and --lateral: one table at a time")
+    if a.lateral:
+        rows = lateral_table(a.flyer, a.assets, species)
+        if a.check:
+            held = set(open(a.check, encoding="utf-8").read().split("\n"))
+            missing = [r for r in rows if r not in held]
+            for r in missing:
+                print(f"results_tables: not in {a.check}: {r}")
+            if not missing:
+                print(f"results_tables: {a.check} holds the {len(rows)} lateral rows flyer prints")
+            return 1 if missing else 0
+        print("\n".join(rows))
+        return 0
     marker = "summary" if a.summary else "table2"
     if a.summary:
         table = summary_table(a.flyer, a.assets, species)

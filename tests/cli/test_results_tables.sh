@@ -1,8 +1,8 @@
-# tools/results_tables.py --summary: the summary table of docs/RESULTS.md from flyer info,
-# simulate, strouhal and disturb, and --check against a Markdown file's summary markers. On
-# the medium flapper as M1 (45 s flights for under a second) and gliders as M2-M4 (they reach
-# the ground in 4 s), and, for each roll path and flight end, on metrics and flights made up
-# here.
+# tools/results_tables.py --summary and --lateral: the summary and lateral-stability tables of
+# docs/RESULTS.md from flyer info, simulate, strouhal and disturb, and --check against a
+# Markdown file. On the medium flapper as M1 (45 s flights for under a second) and gliders as
+# M2-M4 (they reach the ground in 4 s), and, for each roll path and flight end, on metrics and
+# flights made up here.
 source "$(dirname "$0")/lib.sh"
 real_python=python3
 [ -x /usr/bin/python3 ] && real_python=/usr/bin/python3
@@ -22,6 +22,9 @@ assert roll_cell(dict(m, path="crash", flown_after_impulse_s=0.44)) == "crashes 
 assert ends({"end_reason": "completed", "flight_time_s": 120.0}, "flies the 120 s") == "flies the 120 s"
 assert ends({"end_reason": "crashed", "flight_time_s": 70.61}, "completed") == "crashes at 70.6 s"
 assert ends({"end_reason": "nonviable", "flight_time_s": 0.3}, "completed") == "ends nonviable at 0.3 s"
+from results_tables import degrees
+assert [degrees(x) for x in (0.27, 10.4, 43.2, 0.005, 2e-5, 4.2e-10, 0.0)] == \
+    ["0.27°", "10°", "43°", "5·10⁻³°", "2·10⁻⁵°", "4·10⁻¹⁰°", "0°"], [degrees(x) for x in (0.27, 0.005)]
 PY
 mkdir -p assets/creatures/medium
 cp "$CREATURES/medium/flapper.json" assets/creatures/medium/M1.json
@@ -55,4 +58,25 @@ sed -i "s/^| M1 | $mass /| M1 | 9.999 /" doc_trim.md
 expect_status 1 $real_python "$ROOT/tools/results_tables.py" --flyer "$FLYER" --assets assets \
   --species medium --summary --check doc_trim.md
 contains out.txt "+| M1 | $mass"
+# --lateral: a row per creature; the flapper's largest roll is flyer simulate --csv's, and
+# --check names the one row a file lacks and passes those it holds among others.
+expect_status 0 $real_python "$ROOT/tools/results_tables.py" --flyer "$FLYER" --assets assets \
+  --species medium --lateral
+cp out.txt lateral.md
+[ "$(grep -c '^| M[1-4] |' lateral.md)" = 4 ] || fail "--lateral: not four rows: $(cat lateral.md)"
+expect_status 0 "$FLYER" simulate assets/creatures/medium/M1.json --seconds 120 --csv m1.csv
+roll=$($PY -c "
+import csv, sys
+sys.path.insert(0, '$ROOT/tools')
+from results_tables import degrees
+print(degrees(max(abs(float(r['roll_deg'])) for r in csv.DictReader(open('m1.csv')))))")
+grep -qF "| M1 | $roll | " lateral.md || fail "--lateral: M1's largest roll is not $roll: $(cat lateral.md)"
+grep -q "^| M2 | [^|]*° | crash at 3.9 s (largest roll [^|]*°) | crash at 3.9 s | crash at 3.9 s |$" lateral.md ||
+  fail "--lateral: the glider's row: $(grep '^| M2 ' lateral.md)"
+# (One call: the other rows found among a row of another creature prove the match.)
+{ echo "| level-bred M9 | 1° | x | y | z |"; grep -v '^| M3 ' lateral.md; } >lacking.md
+expect_status 1 $real_python "$ROOT/tools/results_tables.py" --flyer "$FLYER" --assets assets \
+  --species medium --lateral --check lacking.md
+[ "$(grep -c '^results_tables: not in' out.txt)" = 1 ] || fail "--check: $(cat out.txt)"
+contains out.txt "not in lacking.md: | M3 |"
 echo "results_tables: ok"
