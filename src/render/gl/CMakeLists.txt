@@ -5,7 +5,8 @@ find_package(Threads REQUIRED)
 
 add_library(flyer_gl STATIC gl.cpp gl_context.cpp)
 target_include_directories(flyer_gl PUBLIC ${PROJECT_SOURCE_DIR}/src)
-# -lOSMesa only, never libGL: libglvnd's dispatch would win and glGetString would return NULL.
-# PUBLIC: the renderer calls GL entry points that libOSMesa exports.
-target_link_libraries(flyer_gl PUBLIC PkgConfig::OSMESA PRIVATE Threads::Threads)
+# OSMesa's headers only: gl_context.cpp loads libOSMesa (never libGL) when the first context is
+# made, so that a program linking flyer_gl loads Mesa and LLVM only when it draws.
+target_include_directories(flyer_gl SYSTEM PUBLIC ${OSMESA_INCLUDE_DIRS})
+target_link_libraries(flyer_gl PRIVATE Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_options(flyer_gl PRIVATE ${FLYER_WARNINGS})

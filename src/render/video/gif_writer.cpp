@@ -1,10 +1,5 @@
 #include "render/video/gif_writer.h"
 
-extern "C" {
-#include <libavcodec/avcodec.h>
-#include <libavformat/avformat.h>
-}
-
 #include <algorithm>
 #include <array>
 #include <cstdio>
@@ -13,6 +8,7 @@ extern "C" {
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "render/video/libav.h"
 
 namespace flyer {
 namespace {
@@ -191,6 +187,7 @@ std::uintmax_t GifWriter::finish() {
   const std::string where = file_.path().string() + ": ";
   const GifPalette palette = median_cut_palette(histogram_);
   std::rewind(store_);
+  load_libav();
   av_log_set_level(AV_LOG_ERROR);
   AVFormatContext* format = nullptr;
   AVCodecContext* codec = nullptr;

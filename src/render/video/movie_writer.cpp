@@ -1,17 +1,12 @@
 #include "render/video/movie_writer.h"
 
-extern "C" {
-#include <libavcodec/avcodec.h>
-#include <libavformat/avformat.h>
-#include <libavutil/opt.h>
-}
-
 #include <cctype>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 
 #include "core/error.h"
+#include "render/video/libav.h"
 
 namespace flyer {
 namespace {
@@ -86,6 +81,7 @@ MovieWriter::MovieWriter(const std::filesystem::path& path, int width, int heigh
     throw InputError(where + (webm ? "VP9" : "H.264") + " needs even, positive dimensions");
   }
   Av& a = *av_;
+  load_libav();
   av_log_set_level(AV_LOG_ERROR);
   const std::string temp = file_.temp_path().string();
   check(avformat_alloc_output_context2(&a.format, nullptr, webm ? "webm" : "mp4", temp.c_str()),
@@ -218,6 +214,7 @@ void MovieWriter::finish() {
 }
 
 Provenance read_movie_tags(const std::filesystem::path& path) {
+  load_libav();
   AVFormatContext* format = nullptr;
   const std::string name = path.string();
   if (const int err = avformat_open_input(&format, name.c_str(), nullptr, nullptr); err < 0) {
