@@ -12,8 +12,8 @@
 namespace flyer {
 namespace {
 
-// Debian 12's libosmesa6 (the soname OSMesa has kept since Mesa 10). Never libGL: libglvnd's
-// dispatch would answer glGetString with NULL.
+// The soname of Debian 12's libosmesa6 (Mesa 22.3). Never libGL: libglvnd's dispatch would
+// answer glGetString with NULL.
 constexpr const char* kOsMesaLibrary = "libOSMesa.so.8";
 
 /// The OSMesa entry points flyer calls, from libOSMesa loaded at run time: Mesa and LLVM cost

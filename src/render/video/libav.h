@@ -1,6 +1,6 @@
-// libavcodec, libavformat and libavutil (FFmpeg), loaded at run time by load_libav(): their
-// 130 libraries cost a command 40 ms to load, so only one that writes or reads a movie loads
-// them.
+// libavcodec, libavformat and libavutil (FFmpeg), loaded at run time by load_libav(): with
+// their codecs' 130 libraries they cost a command 40 ms to load, so only one that writes or
+// reads a movie loads them.
 #pragma once
 
 extern "C" {
