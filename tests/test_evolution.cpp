@@ -293,6 +293,14 @@ TEST(BestCreatures, PicksFromSeveralRunsAreTheFittestOfEachDesignAcrossThem) {
                                                  : pick_creatures_from_runs({other, b}, pick);
   ASSERT_EQ(with_twin.size(), 3u);
   for (const RunPick& p : with_twin) EXPECT_NE(p.individual.id, 999999u);
+  // Extra candidates go to their own run only: the twin made the fittest of all, given as the
+  // second run's, is its pick and the first.
+  twin.result.fitness += 1.0;
+  const std::vector<RunPick> with_extra = pick_creatures_from_runs({a, b}, pick, {}, {{}, {twin}});
+  ASSERT_FALSE(with_extra.empty());
+  EXPECT_EQ(with_extra[0].individual.id, 999999u);
+  EXPECT_EQ(with_extra[0].run, 1u);
+  EXPECT_THROW(pick_creatures_from_runs({a, b}, pick, {}, {{twin}}), std::invalid_argument);
   EvolutionConfig heavy = small_run();
   heavy.species = load_species("heavy");
   const EvolutionState h = scored_run(heavy);
@@ -478,6 +486,15 @@ TEST(BestCreatures, EarlierCheckpointsAddTheirCreaturesOnce) {
   other.config.seed = 7;
   EXPECT_THROW(read_earlier_individuals(other, {earlier}), InputError);
   EXPECT_THROW(read_earlier_individuals(s, {dir / "missing.json"}), InputError);
+  // Over several runs each checkpoint goes to the run of its seed; one of none of them, or of
+  // two runs of one seed, is refused.
+  const std::vector<std::vector<Individual>> per_run =
+      read_earlier_individuals_of_runs({other, s}, {"other", "s"}, {earlier});
+  ASSERT_EQ(per_run.size(), 2u);
+  EXPECT_TRUE(per_run[0].empty());
+  EXPECT_EQ(per_run[1].size(), extra.size());
+  EXPECT_THROW(read_earlier_individuals_of_runs({other}, {"other"}, {earlier}), InputError);
+  EXPECT_THROW(read_earlier_individuals_of_runs({s, s}, {"s", "twin"}, {earlier}), InputError);
   std::filesystem::remove_all(dir);
 }
 

@@ -28,7 +28,8 @@ OptionTable best_options() {
       "saying why each one it skips fails (one that fails at the run's sub-steps is not flown "
       "at twice them). --designs skeleton counts another segment count or "
       "joint type as another design instead; --also adds the creatures of an earlier "
-      "checkpoint of the run. --out writes them as genome files P1.json ... PN.json (with "
+      "checkpoint of the run of its seed. --out writes them as genome files P1.json ... PN.json "
+      "(with "
       "several runs, each names its run in meta.run).");
   table.add({text_opt("runs", nullptr, "The run directory (or give it as RUN_DIR)"),
              text_opt("out", nullptr, "Folder for the genome files"),
@@ -36,9 +37,9 @@ OptionTable best_options() {
                       "File and creature name prefix (default: S, M or H by "
                       "species)"),
              list_opt("also",
-                      "An earlier checkpoint of the same run (a copy of its checkpoint.json; "
-                      "repeat for more): its population and hall of fame are candidates too. "
-                      "With one run only"),
+                      "An earlier checkpoint of a run given (a copy of its checkpoint.json; "
+                      "repeat for more): its population and hall of fame are candidates of the "
+                      "run of its species and seed"),
              flag_opt("json", "Print a JSON array")});
   table.add(creature_pick_options(1000));
   return table;
@@ -55,10 +56,6 @@ int run_best(int argc, char** argv) {
   }
   if (args.empty()) throw InputError("missing RUN_DIR (a flyer evolve run directory)");
   const std::vector<std::string> also = r.list("also");
-  if (!also.empty() && args.size() > 1) {
-    throw InputError("--also: adds an earlier checkpoint of one run; " +
-                     std::to_string(args.size()) + " runs given");
-  }
   const std::vector<EvolutionState> states = read_runs_of_one_species(args);
   const Species& species = states[0].config.species;
   const bool several = states.size() > 1;
@@ -73,11 +70,14 @@ int run_best(int argc, char** argv) {
     }
   }
   CreaturePick pick = creature_pick_from(r);
-  pick.extra = read_earlier_individuals(states[0], {also.begin(), also.end()});
-  const std::vector<RunPick> best =
-      pick_creatures_from_runs(states, pick, [&](std::size_t run, const QualifiedCandidate& c) {
+  const std::vector<std::vector<Individual>> earlier =
+      read_earlier_individuals_of_runs(states, args, {also.begin(), also.end()});
+  const std::vector<RunPick> best = pick_creatures_from_runs(
+      states, pick,
+      [&](std::size_t run, const QualifiedCandidate& c) {
         report_skipped("best", c, several ? args[run] : "");
-      });
+      },
+      earlier);
   Json list = Json::array();
   if (!r.flag("json")) {
     // One run: "RUN: generation G, N distinct creatures"; several: a line each, then the count.

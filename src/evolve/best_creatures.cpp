@@ -322,7 +322,8 @@ std::vector<Individual> pick_creatures(
 
 std::vector<RunPick> pick_creatures_from_runs(
     const std::vector<EvolutionState>& runs, const CreaturePick& pick,
-    const std::function<void(std::size_t, const QualifiedCandidate&)>& skipped) {
+    const std::function<void(std::size_t, const QualifiedCandidate&)>& skipped,
+    const std::vector<std::vector<Individual>>& extra) {
   for (std::size_t r = 1; r < runs.size(); ++r) {  // before any flight
     if (runs[r].config.species.name != runs[0].config.species.name) {
       throw std::invalid_argument("pick_creatures_from_runs: runs of species " +
@@ -330,12 +331,19 @@ std::vector<RunPick> pick_creatures_from_runs(
                                   runs[r].config.species.name);
     }
   }
+  if (!extra.empty() && extra.size() != runs.size()) {
+    throw std::invalid_argument("pick_creatures_from_runs: " + std::to_string(extra.size()) +
+                                " lists of extra candidates for " + std::to_string(runs.size()) +
+                                " runs");
+  }
   std::vector<RunPick> all;
   for (std::size_t r = 0; r < runs.size(); ++r) {
     const auto report = [&](const QualifiedCandidate& c) {
       if (skipped) skipped(r, c);
     };
-    for (Individual& i : pick_creatures(runs[r], pick, report)) all.push_back({r, std::move(i)});
+    CreaturePick own = pick;
+    if (!extra.empty()) own.extra.insert(own.extra.end(), extra[r].begin(), extra[r].end());
+    for (Individual& i : pick_creatures(runs[r], own, report)) all.push_back({r, std::move(i)});
   }
   // Fittest first; ties: the earlier run, then by id, as within one run.
   const auto first = [](const RunPick& a, const RunPick& b) {

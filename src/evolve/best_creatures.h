@@ -110,10 +110,13 @@ struct RunPick {
 /// pick_creatures over several runs of one species (two seeds, say): each run's own picks,
 /// then up to pick.top of them, fittest first (ties: the earlier run), first one of each
 /// design under pick.designs, then, where the runs together hold fewer designs, the fittest
-/// others. `skipped` gets each run's failed candidates with that run's index. One run gives
-/// exactly pick_creatures' picks. The runs must be of one species (std::invalid_argument).
+/// others. `skipped` gets each run's failed candidates with that run's index. `extra`, empty or
+/// one list per run, adds to each run's pick.extra (its earlier checkpoints' creatures:
+/// read_earlier_individuals_of_runs). One run gives exactly pick_creatures' picks. The runs
+/// must be of one species, and `extra` of their number (std::invalid_argument).
 std::vector<RunPick> pick_creatures_from_runs(
     const std::vector<EvolutionState>& runs, const CreaturePick& pick,
-    const std::function<void(std::size_t, const QualifiedCandidate&)>& skipped = {});
+    const std::function<void(std::size_t, const QualifiedCandidate&)>& skipped = {},
+    const std::vector<std::vector<Individual>>& extra = {});
 
 }  // namespace flyer

@@ -101,25 +101,65 @@ std::vector<EvolutionState> read_runs_of_one_species(const std::vector<std::stri
   return states;
 }
 
+namespace {
+
+EvolutionState read_earlier_checkpoint(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) {
+    throw InputError(file.string() +
+                     ": no such checkpoint file (a copy of a run's checkpoint.json)");
+  }
+  return checkpoint_from_json(parse_json(read_file(file), file.string()), file.string());
+}
+
+bool same_run(const EvolutionState& a, const EvolutionState& b) {
+  return a.config.species.name == b.config.species.name && a.config.seed == b.config.seed;
+}
+
+void add_candidates(const EvolutionState& s, std::vector<Individual>& out) {
+  out.insert(out.end(), s.hall_of_fame.begin(), s.hall_of_fame.end());
+  out.insert(out.end(), s.cells.begin(), s.cells.end());
+}
+
+}  // namespace
+
 std::vector<Individual> read_earlier_individuals(const EvolutionState& run,
                                                  const std::vector<std::filesystem::path>& files) {
   std::vector<Individual> out;
   for (const std::filesystem::path& file : files) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(file, ec)) {
-      throw InputError(file.string() +
-                       ": no such checkpoint file (a copy of a run's checkpoint.json)");
-    }
-    const EvolutionState s =
-        checkpoint_from_json(parse_json(read_file(file), file.string()), file.string());
-    if (s.config.species.name != run.config.species.name || s.config.seed != run.config.seed) {
+    const EvolutionState s = read_earlier_checkpoint(file);
+    if (!same_run(s, run)) {
       throw InputError(file.string() + ": a checkpoint of another run (species " +
                        s.config.species.name + ", seed " + std::to_string(s.config.seed) +
                        "; expected species " + run.config.species.name + ", seed " +
                        std::to_string(run.config.seed) + ")");
     }
-    out.insert(out.end(), s.hall_of_fame.begin(), s.hall_of_fame.end());
-    out.insert(out.end(), s.cells.begin(), s.cells.end());
+    add_candidates(s, out);
+  }
+  return out;
+}
+
+std::vector<std::vector<Individual>> read_earlier_individuals_of_runs(
+    const std::vector<EvolutionState>& runs, const std::vector<std::string>& names,
+    const std::vector<std::filesystem::path>& files) {
+  if (runs.size() == 1) return {read_earlier_individuals(runs[0], files)};  // its message
+  std::vector<std::vector<Individual>> out(runs.size());
+  for (const std::filesystem::path& file : files) {
+    const EvolutionState s = read_earlier_checkpoint(file);
+    std::vector<std::size_t> matches;
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      if (same_run(s, runs[r])) matches.push_back(r);
+    }
+    const std::string what =
+        "species " + s.config.species.name + ", seed " + std::to_string(s.config.seed);
+    if (matches.empty()) {
+      throw InputError(file.string() + ": a checkpoint of none of the runs given (" + what + ")");
+    }
+    if (matches.size() > 1) {
+      throw InputError(file.string() + ": a checkpoint of " + what + ", as both " +
+                       names[matches[0]] + " and " + names[matches[1]] + " are: give one of them");
+    }
+    add_candidates(s, out[matches[0]]);
   }
   return out;
 }

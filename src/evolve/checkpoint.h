@@ -31,4 +31,12 @@ std::vector<EvolutionState> read_runs_of_one_species(const std::vector<std::stri
 std::vector<Individual> read_earlier_individuals(const EvolutionState& run,
                                                  const std::vector<std::filesystem::path>& files);
 
+/// The same over several runs (flyer best over two seeds with --also): each file's creatures
+/// go to the run among `runs` (named `names` in messages) of its species and seed, one list
+/// per run. InputError for a missing file, one of none of the runs, or one of two of them (a
+/// seed flown twice: give one). One run: read_earlier_individuals, its messages included.
+std::vector<std::vector<Individual>> read_earlier_individuals_of_runs(
+    const std::vector<EvolutionState>& runs, const std::vector<std::string>& names,
+    const std::vector<std::filesystem::path>& files);
+
 }  // namespace flyer

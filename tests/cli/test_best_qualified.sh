@@ -113,7 +113,27 @@ for k, c in enumerate(both, 1):
 PY
 expect_status 0 "$FLYER" best run other --top 3 --designs skeleton
 grep -q "AR run$" out.txt || fail "no run column: $(cat out.txt)"
-expect_one_line_error "$FLYER" best run other --also earlier.json
+# --also with two runs: a checkpoint goes to the run of its seed. A copy of other's in which a
+# creature of its hall of fame is the fittest of all gives the first pick, named as other's.
+$PY - other/checkpoint.json other_earlier.json <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+c = j["hall_of_fame"][0]
+c["id"], c["result"]["fitness"] = 999999, 99.0
+json.dump(j, open(sys.argv[2], "w"))
+PY
+expect_status 0 "$FLYER" best run other --top 2 --designs skeleton --json --also other_earlier.json \
+  --also earlier.json
+[ "$(json_get out.txt '(j[0]["id"], j[0]["run"])')" = "(999999, 'other')" ] ||
+  fail "the earlier checkpoint's creature is not other's first pick: $(cat out.txt)"
+# One of neither run, or of a seed two runs share, is refused.
+$PY -c 'import json, sys; j = json.load(open(sys.argv[1])); j["config"]["seed"] = 9; json.dump(j, open(sys.argv[2], "w"))' \
+  earlier.json seed9.json
+expect_one_line_error "$FLYER" best run other --also seed9.json
+contains err.txt "seed9.json: a checkpoint of none of the runs given (species medium, seed 9)"
+cp -r run twin
+expect_one_line_error "$FLYER" best run twin --also earlier.json
+contains err.txt "as both run and twin are: give one of them"
 expect_status 0 "$FLYER" evolve --species heavy --grid 5x5 --generations 1 --eval-seconds 0.5 \
   --seed 4 --threads 2 --out heavy --quiet
 expect_one_line_error "$FLYER" best run heavy
