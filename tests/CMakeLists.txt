@@ -53,6 +53,22 @@ gtest_discover_tests(flyer_tests TEST_FILTER "${FLYER_SLOW_TESTS}" PROPERTIES LA
 gtest_discover_tests(flyer_tests TEST_FILTER "${FLYER_SHIPPING_TESTS}" PROPERTIES LABELS shipping
                      COST 15 DISCOVERY_TIMEOUT 60)
 
+# An AddressSanitizer build's leak check at exit survives a dlopen'd library's thread-local
+# block wherever the heap puts it (tests/sanitizer/dynamic_tls.sh): Mesa and libav are dlopen'd.
+if(FLYER_SANITIZE MATCHES "address")
+  add_library(dtls_library MODULE sanitizer/dtls_library.cpp)
+  add_executable(dtls_probe sanitizer/dtls_probe.cpp)
+  target_link_libraries(dtls_probe PRIVATE ${CMAKE_DL_LIBS})
+  target_compile_options(dtls_probe PRIVATE ${FLYER_WARNINGS})
+  target_compile_options(dtls_library PRIVATE ${FLYER_WARNINGS})
+  add_dependencies(flyer_tests dtls_probe dtls_library)
+  add_test(NAME sanitizer.leak_check_survives_dynamic_tls_at_page_offset_16
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/dynamic_tls.sh
+                   $<TARGET_FILE:dtls_probe> $<TARGET_FILE:dtls_library>)
+  set_tests_properties(sanitizer.leak_check_survives_dynamic_tls_at_page_offset_16
+                       PROPERTIES LABELS unit)
+endif()
+
 # End-to-end tests of the flyer program on real inputs. The longest (seconds in a Release build
 # on 2 cores) are given as their COST, so that a clean clone, which has no CTest timing data
 # yet, starts them first instead of ending the run on them (about a minute's tail in CI).
