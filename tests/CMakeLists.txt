@@ -54,7 +54,7 @@ gtest_discover_tests(flyer_tests TEST_FILTER "${FLYER_SHIPPING_TESTS}" PROPERTIE
                      COST 15 DISCOVERY_TIMEOUT 60)
 
 # An AddressSanitizer build's leak check at exit survives a dlopen'd library's thread-local
-# block wherever the heap puts it (tests/sanitizer/dynamic_tls.sh): Mesa and libav are dlopen'd.
+# block wherever the heap puts it (tests/sanitizer/dynamic_tls.sh): Mesa is dlopen'd.
 if(FLYER_SANITIZE MATCHES "address")
   add_library(dtls_library MODULE sanitizer/dtls_library.cpp)
   add_executable(dtls_probe sanitizer/dtls_probe.cpp)

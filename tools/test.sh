@@ -55,7 +55,7 @@ if [ -n "$sanitize" ]; then
   supp="$root/tools/sanitizers"
   # intercept_tls_get_addr=0: clang 14's interceptor misreads a dlopen'd library's thread-local
   # block at page offset 16, and the leak check's tracer segfaults after a test has passed
-  # (Mesa's and libav's blocks land where the heap puts them; tests/sanitizer/dynamic_tls.sh).
+  # (Mesa's and LLVM's blocks land where the heap puts them; tests/sanitizer/dynamic_tls.sh).
   # The blocks are still scanned, as heap reachable from each thread's DTV.
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:intercept_tls_get_addr=0"
   export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"

@@ -1,5 +1,5 @@
-// A shared library with thread-local storage, for dtls_probe: loaded with dlopen, as Mesa and
-// libav are, its TLS block is dynamic (malloc'd on first use through __tls_get_addr).
+// A shared library with thread-local storage, for dtls_probe: loaded with dlopen, as Mesa
+// is, its TLS block is dynamic (malloc'd on first use through __tls_get_addr).
 #include <cstdint>
 
 /// 24 bytes: glibc allocates the block with malloc(24), in the same size class as the probe's
