@@ -30,10 +30,7 @@ if [ ${#missing[@]} -gt 0 ]; then
   cmake --build "$build" -j "$(nproc)" --target "${missing[@]}" >/dev/null
 fi
 
-# intercept_tls_get_addr=0 as in tools/test.sh (a dlopen'd library's thread-local block).
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:intercept_tls_get_addr=0"
-export LSAN_OPTIONS="suppressions=$root/tools/sanitizers/lsan.supp:print_suppressions=0"
-export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$root/tools/sanitizers/ubsan.supp"
+source tools/sanitizers/options.sh
 out="$build/fuzz-out"
 mkdir -p "$out"
 run_one() {

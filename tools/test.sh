@@ -52,15 +52,7 @@ if [ -n "$sanitize" ]; then
   fi
   stage "building $build on $jobs cores ${targets[*]}"
   cmake --build "$build" -j "$jobs" "${targets[@]}"
-  supp="$root/tools/sanitizers"
-  # intercept_tls_get_addr=0: clang 14's interceptor misreads a dlopen'd library's thread-local
-  # block at page offset 16, and the leak check's tracer segfaults after a test has passed
-  # (Mesa's and LLVM's blocks land where the heap puts them; tests/sanitizer/dynamic_tls.sh).
-  # The blocks are still scanned, as heap reachable from each thread's DTV.
-  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:intercept_tls_get_addr=0"
-  export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
-  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$supp/ubsan.supp"
-  export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp"
+  source tools/sanitizers/options.sh
   stage "running the tests under -fsanitize=$sanitize"
   if [ "$fast" = 1 ]; then
     ctest --test-dir "$build" --output-on-failure -j "$jobs" -L unit "$@"

@@ -4,10 +4,12 @@
 # __tls_get_addr interceptor takes such a block for a glibc 2.19 header and reads the two words
 # before it as a range to scan (llvm D147459), so the leak check's tracer segfaults ("Tracer
 # caught signal 11") after a test has passed; where the heap puts the block decides, so one
-# machine always fails and another never does. tools/test.sh sets intercept_tls_get_addr=0.
+# machine always fails and another never does. tools/sanitizers/options.sh, which tools/test.sh
+# and this test source, sets intercept_tls_get_addr=0.
 # The probe is run with 0, 1, 2, ... earlier allocations until its block lands at offset 16.
 set -uo pipefail
 probe="$1" library="$2"
+source "$(dirname "${BASH_SOURCE[0]}")/../../tools/sanitizers/options.sh"
 err="$(mktemp)"
 trap 'rm -f "$err"' EXIT
 for n in $(seq 0 1023); do
