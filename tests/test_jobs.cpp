@@ -145,5 +145,31 @@ TEST(EvolutionRun, ANewRunResumedToMoreGenerationsEqualsOneRunOfThemAll) {
   EXPECT_THROW(run_evolution(whole, evaluator, lines), InputError);
 }
 
+std::vector<GenerationStats> walls(const std::vector<double>& seconds) {
+  std::vector<GenerationStats> stats(seconds.size());
+  for (std::size_t g = 0; g < seconds.size(); ++g) {
+    stats[g].generation = static_cast<int>(g);
+    stats[g].wall_s = seconds[g];
+  }
+  return stats;
+}
+
+TEST(EvolutionRun, TimeLeftComesFromTheLastTenGenerationsNotTheRunsMean) {
+  // Generation 0 (the initial population) took 1000 s and does not count; 1-10 took 1 s each
+  // and 11-20 took 10 s: 30 generations to go at 10 s.
+  std::vector<double> s(21, 1.0);
+  s[0] = 1000.0;
+  for (int g = 11; g <= 20; ++g) s[g] = 10.0;
+  EXPECT_DOUBLE_EQ(estimate_seconds_left(walls(s), 50), 300.0);
+  // A quarter of generation 21 done: 29.75 generations to go.
+  EXPECT_DOUBLE_EQ(estimate_seconds_left(walls(s), 50, 0.25), 297.5);
+  EXPECT_DOUBLE_EQ(estimate_seconds_left(walls(s), 20), 0.0);
+  // A young run: the generations it has (3 s each, 3 to go).
+  EXPECT_DOUBLE_EQ(estimate_seconds_left(walls({1000.0, 2.0, 4.0}), 5), 9.0);
+  // Nothing to go by: the initial population only, or no stats.
+  EXPECT_LT(estimate_seconds_left(walls({1000.0}), 5), 0.0);
+  EXPECT_LT(estimate_seconds_left({}, 5), 0.0);
+}
+
 }  // namespace
 }  // namespace flyer

@@ -1,5 +1,6 @@
 #include "evolve/run.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -111,31 +112,47 @@ EvolutionState resume(const RunRequest& req, Evaluator& evaluator, RunObserver& 
 
 }  // namespace
 
+double estimate_seconds_left(const std::vector<GenerationStats>& stats, int target,
+                             double fraction) {
+  constexpr int kWindow = 10;
+  double sum = 0.0;
+  int n = 0;
+  for (auto it = stats.rbegin(); it != stats.rend() && n < kWindow && it->generation > 0; ++it) {
+    sum += it->wall_s;
+    ++n;
+  }
+  if (n == 0) return -1.0;
+  const double left = std::max(0.0, target - stats.back().generation - fraction);
+  return sum / n * left;
+}
+
 RunSummary run_evolution(const RunRequest& req, Evaluator& evaluator, RunObserver& observer) {
   EvolutionState state =
       req.config ? start_new(req, evaluator, observer) : resume(req, evaluator, observer);
   const int target = state.config.generations;
   const auto run_start = Clock::now();
-  const int first = state.generation;
   const long long evals_start = state.evaluations;
   while (state.generation < target) {
     const int per_gen = state.config.matings_per_generation();
     run_generation(state, evaluator, [&](int done, int total) {
       const double rate =
           (state.evaluations - evals_start + done) / std::max(seconds_since(run_start), 1e-9);
-      const double left = (target - state.generation - 1) * double(per_gen) + (total - done);
+      double eta = estimate_seconds_left(state.stats, target, done / double(std::max(total, 1)));
+      if (eta < 0) {  // no generation to go by yet: this one's rate so far
+        const double left = (target - state.generation - 1) * double(per_gen) + (total - done);
+        eta = left / std::max(rate, 1e-9);
+      }
       char buf[200];
       std::snprintf(buf, sizeof buf, "gen %d/%d  [%d/%d]  %.1f evals/s  ETA %s  best %.4f",
-                    state.generation + 1, target, done, total, rate,
-                    format_duration(left / std::max(rate, 1e-9)).c_str(),
+                    state.generation + 1, target, done, total, rate, format_duration(eta).c_str(),
                     state.stats.back().best_fitness);
       observer.show(buf);
     });
     save_generation(req.dir, state);
     const double el = seconds_since(run_start);
     const double rate = (state.evaluations - evals_start) / std::max(el, 1e-9);
-    const double eta = el / (state.generation - first) * (target - state.generation);
-    observer.log(status_line(state, target, rate, eta));
+    observer.log(status_line(state, target, rate,
+                             std::max(0.0, estimate_seconds_left(state.stats, target))));
   }
   return {req.dir, state.generation, state.evaluations, state.best()};
 }

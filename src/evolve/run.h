@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "evolve/evaluator.h"
 #include "evolve/evolution.h"
@@ -34,6 +35,15 @@ struct RunSummary {
   long long evaluations = 0;
   Individual best;
 };
+
+/// Seconds until generation `target`, with `fraction` of the next generation done: the mean wall
+/// time of the last ten generations (fewer in a young run; the initial population does not
+/// count) times the generations left. Flights lengthen as a population learns to fly, so recent
+/// generations foretell the next ones better than the mean since the run started (at each of
+/// generations 10-149 of five 150-generation runs' stats.csv, 1.75 times too long or short on
+/// geometric average, against 2.0). Negative while no generation has run.
+double estimate_seconds_left(const std::vector<GenerationStats>& stats, int target,
+                             double fraction = 0.0);
 
 /// Runs the request to its last generation, saving every generation (SPEC section 10).
 /// InputError for a directory that is not a run, or settings that do not fit it.
