@@ -63,7 +63,10 @@ EvolutionState start_new(const RunRequest& req, Evaluator& evaluator, RunObserve
                   " evaluated");
   });
   save_generation(req.dir, state);
-  observer.log(status_line(state, c.generations, state.evaluations / seconds_since(t0), 0.0));
+  // No generation to go by yet: the initial population's rate, over the matings to come.
+  const double rate = state.evaluations / std::max(seconds_since(t0), 1e-9);
+  observer.log(status_line(state, c.generations, rate,
+                           c.generations * double(c.matings_per_generation()) / rate));
   return state;
 }
 

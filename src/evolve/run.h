@@ -40,8 +40,8 @@ struct RunSummary {
 /// time of the last ten generations (fewer in a young run; the initial population does not
 /// count) times the generations left. Flights lengthen as a population learns to fly, so recent
 /// generations foretell the next ones better than the mean since the run started (at each of
-/// generations 10-149 of five 150-generation runs' stats.csv, 1.75 times too long or short on
-/// geometric average, against 2.0). Negative while no generation has run.
+/// generations 10-149 of the six runs that reached 150 in docs/results/article/*/stats.csv, 1.78
+/// times too long or short on geometric average, against 2.11). Negative before any generation.
 double estimate_seconds_left(const std::vector<GenerationStats>& stats, int target,
                              double fraction = 0.0);
 

@@ -1,7 +1,7 @@
 // dtls_probe N LIBRARY: makes N allocations of 24 bytes, then loads LIBRARY with dlopen and
 // touches its thread-local block, and prints that block's offset in its page. Exits 0, 1 if the
 // library cannot be loaded, 2 for bad arguments. tests/sanitizer/dynamic_tls.sh runs it for N = 0,
-// 1, ... under the sanitizers' options of tools/test.sh: the leak check at exit must survive a
+// 1, ... under tools/sanitizers/options.sh: the leak check at exit must survive a
 // block at page offset 16, where clang 14's __tls_get_addr interceptor misreads it (a tracer
 // segfault).
 #include <dlfcn.h>
