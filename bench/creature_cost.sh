@@ -9,7 +9,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 export FLYER_ASSETS="$root/assets"
 flyer="${FLYER_BUILD_DIR:-build}/apps/flyer/flyer"
-[ $# -gt 0 ] || set -- assets/creatures/small/S1.json assets/creatures/medium/M1.json \
+[ $# -gt 0 ] || set -- tests/data/genomes/level_bred_S1.json assets/creatures/medium/M1.json \
   assets/creatures/heavy/H1.json
 # best_of_three GENOME OPTIONS...: the shortest wall time of three flights, or "ends: REASON"
 # when the flight does not fly its seconds (a flight that blows up early costs nothing to

@@ -15,8 +15,8 @@ probe="$build/bench/probe_substeps"
 study="$build/bench/convergence_study"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-# NAME=GENOME: M1 and H1 are the level-bred ones (tests/data/genomes), which the tables are of.
-creatures=(S1=assets/creatures/small/S1.json M1=tests/data/genomes/level_bred_M1.json
+# NAME=GENOME: the level-bred S1, M1 and H1 (tests/data/genomes), which the tables are of.
+creatures=(S1=tests/data/genomes/level_bred_S1.json M1=tests/data/genomes/level_bred_M1.json
            H1=tests/data/genomes/level_bred_H1.json)
 # name|terms (MIDSTEP,ERP,FINITE,GYROSCOPIC,PROJECT)
 terms=("explicit|0,0.2,0,1,0" "forces at mid-step|1,0.2,0,1,0" "ERP 1 (corrected)|0,1.0,0,1,0"
