@@ -9,7 +9,7 @@
 # CI"). S1-S4 come from runs/article2-small-s1 and runs/article2-small-s2, M1-M4 from
 # runs/article2-medium-s1-eq14 and runs/article2-medium-s2, H1-H4 from runs/article2-heavy-s2
 # (generation 150 each; picked over both seeds of the species). The small ones go first: at
-# 10-25 sub-steps of a 5 ms step and 10-19 Hz beats they are most of the cost.
+# 10-25 sub-steps of a 5 ms step and 10-20 Hz beats they are most of the cost.
 # Their 45 s flights at the sub-steps are also docs/RESULTS.md's Table 2: the table there must
 # be what the program prints today (tools/results_tables.py --check, which reads the flights
 # from qualify's JSON rather than flying them again).
