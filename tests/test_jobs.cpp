@@ -171,5 +171,14 @@ TEST(EvolutionRun, TimeLeftComesFromTheLastTenGenerationsNotTheRunsMean) {
   EXPECT_LT(estimate_seconds_left({}, 5), 0.0);
 }
 
+TEST(EvolutionRun, TimeLeftAtGenerationZeroComesFromTheInitialPopulationsRate) {
+  // 400 creatures in 100 s, 0.25 s each: 150 generations of 200 matings take 7500 s.
+  EXPECT_DOUBLE_EQ(initial_seconds_left(400, 100.0, 150, 200), 7500.0);
+  EXPECT_DOUBLE_EQ(initial_seconds_left(25, 5.0, 3, 12), 7.2);
+  EXPECT_DOUBLE_EQ(initial_seconds_left(400, 100.0, 0, 200), 0.0);
+  // Nothing evaluated: nothing to go by.
+  EXPECT_LT(initial_seconds_left(0, 1.0, 3, 12), 0.0);
+}
+
 }  // namespace
 }  // namespace flyer

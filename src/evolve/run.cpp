@@ -63,10 +63,10 @@ EvolutionState start_new(const RunRequest& req, Evaluator& evaluator, RunObserve
                   " evaluated");
   });
   save_generation(req.dir, state);
-  // No generation to go by yet: the initial population's rate, over the matings to come.
-  const double rate = state.evaluations / std::max(seconds_since(t0), 1e-9);
-  observer.log(status_line(state, c.generations, rate,
-                           c.generations * double(c.matings_per_generation()) / rate));
+  const double seconds = std::max(seconds_since(t0), 1e-9);
+  observer.log(status_line(
+      state, c.generations, state.evaluations / seconds,
+      initial_seconds_left(state.evaluations, seconds, c.generations, c.matings_per_generation())));
   return state;
 }
 
@@ -127,6 +127,11 @@ double estimate_seconds_left(const std::vector<GenerationStats>& stats, int targ
   if (n == 0) return -1.0;
   const double left = std::max(0.0, target - stats.back().generation - fraction);
   return sum / n * left;
+}
+
+double initial_seconds_left(long long evaluations, double seconds, int generations, int matings) {
+  if (evaluations <= 0) return -1.0;
+  return seconds / static_cast<double>(evaluations) * generations * static_cast<double>(matings);
 }
 
 RunSummary run_evolution(const RunRequest& req, Evaluator& evaluator, RunObserver& observer) {

@@ -45,6 +45,11 @@ struct RunSummary {
 double estimate_seconds_left(const std::vector<GenerationStats>& stats, int target,
                              double fraction = 0.0);
 
+/// Generation 0's seconds until generation `generations`, with no generation to go by: the
+/// initial population's `evaluations` took `seconds`, and each generation evaluates `matings`
+/// children at that rate.
+double initial_seconds_left(long long evaluations, double seconds, int generations, int matings);
+
 /// Runs the request to its last generation, saving every generation (SPEC section 10).
 /// InputError for a directory that is not a run, or settings that do not fit it.
 RunSummary run_evolution(const RunRequest& request, Evaluator& evaluator, RunObserver& observer);
