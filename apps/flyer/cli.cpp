@@ -244,8 +244,9 @@ void report_skipped(const char* command, const QualifiedCandidate& c, const std:
   std::string why;
   for (const std::string& f : c.qualification.failures) why += (why.empty() ? "" : "; ") + f;
   if (why.empty() && c.same_design_as != 0) {
-    why = "qualifies, but has the design of id " + std::to_string(c.same_design_as) +
-          ", picked before it";
+    // "in its run": with several runs the one named may lose its place to another run's.
+    why = "qualifies, but id " + std::to_string(c.same_design_as) +
+          ", of its design, ranks above it in its run";
   }
   std::fprintf(stderr, "flyer %s: skipped id %llu (fitness %.4f)%s: %s\n", command,
                static_cast<unsigned long long>(c.individual.id), c.individual.result.fitness,

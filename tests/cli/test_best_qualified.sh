@@ -77,6 +77,29 @@ n_skeleton=$(tr ',' '\n' <<<"$by_skeleton" | wc -l)
 [ "$n_skeleton" -eq "$picks" ] || fail "two picks share a skeleton: $by_skeleton"
 [ "$n_skeleton" -gt "$n_size" ] || fail "skeleton picks $by_skeleton, size picks $by_size"
 expect_one_line_error "$FLYER" best run --designs shape
+# A qualifier's twin (its skeleton, a 10% slower beat, 0.01 less fit) is skipped for its design,
+# named with the one that ranks above it in its run; with two runs that one need not be picked
+# at all (a fitter one of the design in the other run is), so the message does not say it is.
+$PY - run/checkpoint.json picked/M1.json twin_run/checkpoint.json <<'PY' || fail "could not make the twin"
+import copy, json, os, shutil, sys
+shutil.copytree("run", "twin_run")
+j = json.load(open(sys.argv[1]))
+top = json.load(open(sys.argv[2]))["meta"]["id"]
+original = next(c for c in j["population"] + j["hall_of_fame"] if c["id"] == top)
+twin = copy.deepcopy(original)
+twin["id"], j["next_id"] = j["next_id"], j["next_id"] + 1
+twin["genome"]["cycle_period"] *= 1.1
+twin["result"]["fitness"] -= 0.01
+weakest = min(range(len(j["population"])), key=lambda k: j["population"][k]["result"]["fitness"])
+j["population"][weakest] = twin
+json.dump(j, open(sys.argv[3], "w"))
+print(top, twin["id"], file=open("twin_ids.txt", "w"))
+PY
+read -r top twin_id <twin_ids.txt
+expect_status 0 "$FLYER" best twin_run --top 2 --qualified --designs skeleton --candidates 12 \
+  "${RULE[@]}" --threads 2
+grep -q "skipped id $twin_id (fitness [-0-9.]*): qualifies, but id $top, of its design, ranks above it in its run$" err.txt ||
+  fail "the twin $twin_id is not skipped for the design of $top: $(cat err.txt)"
 # --also: an earlier checkpoint of the run adds its creatures (this copy adds none new);
 # another run's is refused.
 cp run/checkpoint.json earlier.json
