@@ -80,9 +80,9 @@ expect_one_line_error "$FLYER" best run --designs shape
 # A qualifier's twin (its skeleton, a 10% slower beat, 0.01 less fit) is skipped for its design,
 # named with the one that ranks above it in its run; with two runs that one need not be picked
 # at all (a fitter one of the design in the other run is), so the message does not say it is.
+cp -r run twin_run
 $PY - run/checkpoint.json picked/M1.json twin_run/checkpoint.json <<'PY' || fail "could not make the twin"
-import copy, json, os, shutil, sys
-shutil.copytree("run", "twin_run")
+import copy, json, sys
 j = json.load(open(sys.argv[1]))
 top = json.load(open(sys.argv[2]))["meta"]["id"]
 original = next(c for c in j["population"] + j["hall_of_fame"] if c["id"] == top)
